@@ -1,0 +1,10 @@
+#pragma once
+// The SDK's ABI version. A plugin built against one ABI version is refused by a host of
+// another: bump it whenever a type in this directory changes layout or meaning.
+#include <cstdint>
+
+namespace behave {
+
+inline constexpr std::uint32_t sdk_abi_version = 1;
+
+}  // namespace behave

@@ -1,0 +1,5 @@
+# Warnings are errors for every target the project builds.
+function(behave_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
+                                           -Wnon-virtual-dtor -Werror)
+endfunction()

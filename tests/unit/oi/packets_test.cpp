@@ -1,0 +1,49 @@
+#include "behave/oi/packets.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace behave::oi {
+namespace {
+
+TEST(PacketTable, GroupsHaveTheSpecSizes) {
+  const std::vector<std::pair<int, int>> sizes{{0, 26},   {1, 10},   {2, 6},  {3, 10},
+                                               {4, 14},   {5, 12},   {6, 52}, {100, 80},
+                                               {101, 28}, {106, 12}, {107, 9}};
+  for (auto [id, size] : sizes) {
+    ASSERT_TRUE(data_size(static_cast<std::uint8_t>(id))) << id;
+    EXPECT_EQ(*data_size(static_cast<std::uint8_t>(id)), size) << id;
+  }
+}
+
+TEST(PacketTable, UndefinedIdsHaveNoSize) {
+  for (int id : {59, 60, 99, 102, 103, 104, 105, 108, 255}) {
+    EXPECT_FALSE(data_size(static_cast<std::uint8_t>(id))) << id;
+  }
+}
+
+TEST(PacketTable, SignednessFollowsTheSpec) {
+  EXPECT_TRUE(packet_info(19)->is_signed);   // distance
+  EXPECT_TRUE(packet_info(23)->is_signed);   // current
+  EXPECT_FALSE(packet_info(22)->is_signed);  // voltage
+  EXPECT_FALSE(packet_info(43)->is_signed);  // encoder counts wrap as unsigned
+  EXPECT_EQ(packet_info(51)->name, "light_bump_right_signal");
+}
+
+TEST(PacketTable, StreamFrameSizeCountsHeaderLengthIdsDataAndChecksum) {
+  const std::vector<std::uint8_t> ids{29, 13};
+  EXPECT_EQ(*stream_payload_size(ids), 5U);
+  EXPECT_EQ(*stream_frame_size(ids), 8U);
+  const std::vector<std::uint8_t> bad{29, 200};
+  EXPECT_FALSE(stream_frame_size(bad));
+}
+
+TEST(PacketTable, Group100StreamedWholeFitsTheFifteenMillisecondSlot) {
+  const std::vector<std::uint8_t> ids{100};
+  EXPECT_EQ(*stream_frame_size(ids), 84U);
+  EXPECT_LE(*stream_frame_size(ids), stream_slot_bytes);
+}
+
+}  // namespace
+}  // namespace behave::oi
