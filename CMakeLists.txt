@@ -22,6 +22,8 @@ include(cmake/Sanitizers.cmake)
 
 add_subdirectory(api)
 add_subdirectory(oi)
+add_subdirectory(daemon)
+add_subdirectory(sim)
 
 if(BEHAVE_BUILD_TESTS)
   enable_testing()

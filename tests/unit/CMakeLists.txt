@@ -11,3 +11,13 @@ behave_unit_test(unit_oi
   oi/stream_parser_test.cpp
   oi/decode_test.cpp)
 target_link_libraries(unit_oi PRIVATE behave::oi)
+
+behave_unit_test(unit_sim
+  sim/world_loader_test.cpp
+  sim/oi_conformance_test.cpp
+  sim/safety_test.cpp
+  sim/physics_test.cpp
+  sim/sensors_test.cpp
+  sim/determinism_faults_test.cpp)
+target_link_libraries(unit_sim PRIVATE behave::sim)
+target_compile_definitions(unit_sim PRIVATE BEHAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,124 @@
+#include "behave/core/toml_fields.hpp"
+
+#include <sstream>
+
+namespace behave::core {
+
+void TomlErrors::add(const toml::source_region& where, std::string_view key,
+                     std::string_view what) {
+  if (!first.empty()) return;
+  std::ostringstream out;
+  out << file << ':' << where.begin.line << ':' << where.begin.column << ": ";
+  if (!key.empty()) out << key << ": ";
+  out << what;
+  first = out.str();
+}
+
+TomlFields::TomlFields(const toml::table& table, std::string key_prefix, TomlErrors& errors)
+    : table_(table), prefix_(std::move(key_prefix)), errors_(errors) {}
+
+std::string TomlFields::key_path(std::string_view key) const {
+  return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key);
+}
+
+const toml::node* TomlFields::find(std::string_view key, bool required) {
+  known_.emplace(key);
+  const toml::node* node = table_.get(key);
+  if (!node && required) errors_.add(table_.source(), key_path(key), "missing required key");
+  return node;
+}
+
+TomlFields& TomlFields::read(std::string_view key, double& out, bool required) {
+  if (const auto* node = find(key, required)) {
+    if (auto v = node->value<double>(); v && (node->is_floating_point() || node->is_integer())) {
+      out = *v;
+    } else {
+      errors_.add(node->source(), key_path(key), "expected a number");
+    }
+  }
+  return *this;
+}
+
+TomlFields& TomlFields::read(std::string_view key, std::int64_t& out, bool required) {
+  if (const auto* node = find(key, required)) {
+    if (auto v = node->as_integer()) {
+      out = v->get();
+    } else {
+      errors_.add(node->source(), key_path(key), "expected an integer");
+    }
+  }
+  return *this;
+}
+
+TomlFields& TomlFields::read(std::string_view key, bool& out, bool required) {
+  if (const auto* node = find(key, required)) {
+    if (auto v = node->as_boolean()) {
+      out = v->get();
+    } else {
+      errors_.add(node->source(), key_path(key), "expected true or false");
+    }
+  }
+  return *this;
+}
+
+TomlFields& TomlFields::read(std::string_view key, std::string& out, bool required) {
+  if (const auto* node = find(key, required)) {
+    if (auto v = node->as_string()) {
+      out = v->get();
+    } else {
+      errors_.add(node->source(), key_path(key), "expected a string");
+    }
+  }
+  return *this;
+}
+
+TomlFields& TomlFields::read_in(std::string_view key, double& out, double min, double max,
+                                bool required) {
+  double value = out;
+  read(key, value, required);
+  if (table_.get(key) && (value < min || value > max)) {
+    std::ostringstream what;
+    what << "must be between " << min << " and " << max << ", not " << value;
+    errors_.add(table_.get(key)->source(), key_path(key), what.str());
+  } else {
+    out = value;
+  }
+  return *this;
+}
+
+const toml::table* TomlFields::table(std::string_view key) {
+  const auto* node = find(key, false);
+  if (!node) return nullptr;
+  if (!node->is_table()) errors_.add(node->source(), key_path(key), "expected a table");
+  return node->as_table();
+}
+
+const toml::array* TomlFields::array(std::string_view key) {
+  const auto* node = find(key, false);
+  if (!node) return nullptr;
+  if (!node->is_array()) errors_.add(node->source(), key_path(key), "expected an array");
+  return node->as_array();
+}
+
+void TomlFields::reject_unknown_keys() {
+  for (const auto& [key, node] : table_) {
+    (void)node;
+    if (!known_.contains(key.str())) {
+      errors_.add(key.source(), key_path(key.str()), "unknown key");
+      return;
+    }
+  }
+}
+
+Result<toml::table> parse_toml_file(const std::string& path) {
+  try {
+    return toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream out;
+    const auto& where = e.source();
+    out << path << ':' << where.begin.line << ':' << where.begin.column << ": " << e.description();
+    return Error{out.str()};
+  }
+}
+
+}  // namespace behave::core

@@ -1,0 +1,22 @@
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+
+# The simulated robot as a library: the lockstep API for tests and the runner.
+add_library(behave_sim STATIC
+  src/geometry.cpp
+  src/oi_state.cpp
+  src/pty.cpp
+  src/robot_body.cpp
+  src/sensors.cpp
+  src/serve.cpp
+  src/simulation.cpp
+  src/svg.cpp
+  src/world_loader.cpp)
+add_library(behave::sim ALIAS behave_sim)
+target_include_directories(behave_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(behave_sim PUBLIC behave::oi behave::core_config Eigen3::Eigen)
+behave_warnings(behave_sim)
+
+add_executable(behave-sim src/main.cpp)
+target_link_libraries(behave-sim PRIVATE behave_sim CLI11::CLI11)
+behave_warnings(behave-sim)

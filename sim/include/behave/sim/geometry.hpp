@@ -1,0 +1,47 @@
+#pragma once
+// Plane geometry for the simulated world, in millimetres (x east, y north, angles CCW).
+#include <Eigen/Core>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace behave::sim {
+
+using Vec2 = Eigen::Vector2d;
+
+struct Segment {
+  Vec2 a;
+  Vec2 b;
+};
+
+struct Pose {
+  Vec2 position_mm = Vec2::Zero();
+  double heading_rad = 0.0;  // CCW from +x
+
+  Vec2 forward() const;
+  // A point given in the robot's frame (x forward, y left), in world coordinates.
+  Vec2 to_world(const Vec2& local_mm) const;
+};
+
+Vec2 unit_vector(double angle_rad);
+double wrap_angle(double angle_rad);  // into (-pi, pi]
+double degrees_to_radians(double degrees);
+double radians_to_degrees(double radians);
+
+// Distance along a ray from `origin` in direction `unit` to the first segment it hits.
+std::optional<double> ray_distance(const Vec2& origin, const Vec2& unit,
+                                   std::span<const Segment> segments, double max_range);
+
+// The closest point of a segment to p.
+Vec2 closest_point(const Segment& segment, const Vec2& p);
+
+// Even-odd rule; the polygon's last point joins its first.
+bool inside_polygon(std::span<const Vec2> polygon, const Vec2& p);
+
+// Whether the segment from a to b crosses any of the segments (line of sight).
+bool blocked(const Vec2& a, const Vec2& b, std::span<const Segment> segments);
+
+// The edges of a polyline; a closed polygon adds its closing edge.
+std::vector<Segment> edges(std::span<const Vec2> points, bool closed);
+
+}  // namespace behave::sim

@@ -1,0 +1,24 @@
+#pragma once
+// `behave-sim serve`: the simulation against the wall clock, on a pty.
+#include <atomic>
+#include <string>
+
+#include "behave/sim/simulation.hpp"
+
+namespace behave::sim {
+
+struct ServeOptions {
+  std::string link_path = "/tmp/behave-sim.tty";
+  double speed = 1.0;       // simulated seconds per wall-clock second
+  bool pace_bytes = true;   // release bytes at the 115200 8N1 wire rate (× speed)
+  std::string svg_path;     // written at exit when set
+  double duration_s = 0.0;  // stop after this much simulated time; 0 = until a signal
+};
+
+// Wire rate of 115200 8N1: ten bits per byte.
+inline constexpr double wire_bytes_per_s = 115200.0 / 10.0;
+
+// Serves until `stop` is set (by SIGINT/SIGTERM). Prints "device: PATH" once ready.
+int serve(Simulation& sim, const ServeOptions& options, const std::atomic<bool>& stop);
+
+}  // namespace behave::sim

@@ -1,0 +1,95 @@
+#pragma once
+// A simulated world: what config/worlds/*.toml describes. Lengths in mm, angles in degrees
+// where a person writes them (the loader converts), times in seconds.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "behave/sim/geometry.hpp"
+
+namespace behave::sim {
+
+struct Polygon {
+  std::vector<Vec2> points;
+};
+
+// Uncertain values (⚠ in create2-oi.md) are parameters with these defaults.
+struct DockModel {
+  Pose pose;                             // on the wall, heading = the way the dock faces
+  double buoy_range_mm = 2000.0;         // ⚠ 1.5–2.5 m
+  double buoy_lobe_deg = 28.0;           // ⚠ each lobe 25–30° wide
+  double buoy_overlap_deg = 10.0;        // ⚠ red and green overlap at the centre
+  double force_field_radius_mm = 550.0;  // ⚠ 0.5–0.6 m
+  double body_depth_mm = 90.0;           // the dock's footprint in front of the wall
+  double body_width_mm = 160.0;
+  double contact_lateral_mm = 35.0;    // how far off centre the contacts still touch
+  double contact_heading_deg = 20.0;   // how far off facing the dock they still touch
+  double charge_detect_delay_s = 0.4;  // contacts → charging state reported (Passive)
+};
+
+struct Receivers {
+  double omni_fov_deg = 360.0;    // ⚠ omni on the bumper's top front
+  double side_yaw_deg = 35.0;     // ⚠ left receiver faces +yaw, right −yaw
+  double side_fov_deg = 100.0;    // ⚠ each side receiver's field of view
+  double side_range_scale = 1.0;  // ⚠ side receivers' range relative to the beams'
+};
+
+struct LightBumpModel {
+  // ⚠ Positions are unknown: symmetric pairs on the bumper at these yaws (L, FL, CL).
+  double yaw_left_deg = 70.0;
+  double yaw_front_left_deg = 40.0;
+  double yaw_centre_left_deg = 15.0;
+  double range_mm = 250.0;       // nothing is seen beyond this
+  double half_signal_mm = 25.0;  // signal = peak / (1 + (d / half)^2)
+  double peak_signal = 4095.0;
+  double detect_signal = 120.0;  // packet 45's bit is set at or above this
+};
+
+struct BumperModel {
+  double both_within_deg = 30.0;  // contact within ± this of ahead sets both bits
+  double side_to_deg = 90.0;      // and up to this, one side's bit
+};
+
+struct Noise {
+  double light_bump_sd = 0.0;    // counts
+  double cliff_signal_sd = 0.0;  // counts
+  double ir_dropout = 0.0;       // probability a receiver misses a character in a frame
+  double wheel_slip_sd = 0.0;    // fraction of wheel speed
+};
+
+struct Battery {
+  double capacity_mah = 2068.0;
+  double charge_mah = 1888.0;
+  double idle_current_ma = -111.0;
+  double drive_current_ma_per_mm_s = -1.2;  // both wheels, per mm/s of mean |speed|
+  double charging_current_ma = 1500.0;
+  double temperature_c = 21.0;
+};
+
+struct StartPose {
+  Pose pose;
+  double spread_mm = 0.0;   // uniform in a square of ± this around the pose
+  double spread_deg = 0.0;  // uniform in ± this around the heading
+};
+
+struct World {
+  std::string name;
+  std::uint64_t seed = 1;
+  std::vector<Polygon> walls;               // polylines, not closed
+  std::vector<Polygon> obstacles;           // closed polygons
+  std::vector<Polygon> cliffs;              // closed regions where the floor drops away
+  std::vector<Polygon> wheel_drop_regions;  // closed regions where the wheels drop
+  bool has_dock = false;
+  DockModel dock;
+  Receivers receivers;
+  LightBumpModel light_bumps;
+  BumperModel bumper;
+  Noise noise;
+  Battery battery;
+  std::vector<StartPose> starts;
+  double cliff_floor_signal = 2800.0;      // cliff signal over floor
+  double cliff_drop_signal = 20.0;         // over a drop
+  double max_acceleration_mm_s2 = 2000.0;  // wheel speed changes at most this fast
+};
+
+}  // namespace behave::sim

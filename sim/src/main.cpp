@@ -1,0 +1,88 @@
+// behave-sim: a simulated Create 2 that speaks the OI on a pty.
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <iostream>
+
+#include "behave/sim/serve.hpp"
+#include "behave/sim/world_loader.hpp"
+
+namespace {
+
+std::atomic<bool> stop_requested{false};
+
+void on_stop_signal(int) {
+  stop_requested.store(true);
+}
+
+void install_stop_signals() {
+  struct sigaction action {};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  std::signal(SIGPIPE, SIG_IGN);
+}
+
+void add_fault_options(CLI::App& cmd, behave::sim::Faults& f) {
+  cmd.add_option("--garbage-bursts-per-s", f.garbage_bursts_per_s,
+                 "random-byte bursts between frames");
+  cmd.add_option("--garbage-burst-bytes", f.garbage_burst_bytes, "bytes per garbage burst");
+  cmd.add_option("--chatter-lines-per-s", f.chatter_lines_per_s, "ASCII text lines between frames");
+  cmd.add_option("--drop-byte-probability", f.drop_byte_probability, "each byte sent may be lost");
+  cmd.add_option("--corrupt-checksum-probability", f.corrupt_checksum_probability,
+                 "each frame's checksum may be wrong");
+  cmd.add_option("--stall-at", f.stall_at_s, "stream stops at this simulated second");
+  cmd.add_option("--stall-for", f.stall_for_s, "for this many seconds");
+  cmd.add_option("--unplug-at", f.unplug_at_s, "the pty disappears at this simulated second");
+  cmd.add_option("--unplug-for", f.unplug_for_s, "and comes back at the same path after this");
+}
+
+int run_serve(const std::string& world_path, behave::sim::SimOptions sim_options,
+              const behave::sim::ServeOptions& serve_options, bool seed_given) {
+  auto world = behave::sim::load_world(world_path);
+  if (!world) {
+    std::cerr << "behave-sim: " << world.error() << '\n';
+    return 1;
+  }
+  if (!seed_given) sim_options.seed = world->seed;
+  behave::sim::Simulation sim(std::move(*world), sim_options);
+  install_stop_signals();
+  return behave::sim::serve(sim, serve_options, stop_requested);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"behave-sim: a simulated iRobot Create 2 speaking the Open Interface on a pty"};
+  app.require_subcommand(1);
+
+  std::string world_path;
+  behave::sim::SimOptions sim_options;
+  behave::sim::ServeOptions serve_options;
+  bool no_pacing = false;
+  auto* serve = app.add_subcommand("serve", "serve the OI on a pty linked at --link");
+  serve->add_option("--world", world_path, "world TOML file")->required()->check(CLI::ExistingFile);
+  serve->add_option("--link", serve_options.link_path, "path of the device link")
+      ->capture_default_str();
+  serve->add_option("--speed", serve_options.speed, "simulated seconds per second")
+      ->check(CLI::Range(0.01, 100.0))
+      ->capture_default_str();
+  auto* seed = serve->add_option("--seed", sim_options.seed, "random seed (default: the world's)");
+  serve->add_option("--start", sim_options.start_index, "which [[start]] pose; -1 = by seed");
+  serve->add_option("--svg", serve_options.svg_path, "write the path as SVG here at exit");
+  serve->add_option("--duration", serve_options.duration_s,
+                    "stop after this many simulated seconds");
+  serve->add_flag("--no-pacing", no_pacing, "send bytes at once, not at the 115200 wire rate");
+  add_fault_options(*serve, sim_options.faults);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;  // CLI11's own codes start at 100; usage errors are 2 here
+  }
+  serve_options.pace_bytes = !no_pacing;
+  if (*serve) return run_serve(world_path, sim_options, serve_options, seed->count() > 0);
+  return 2;
+}

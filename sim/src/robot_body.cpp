@@ -1,0 +1,119 @@
+#include "behave/sim/robot_body.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace behave::sim {
+
+Polygon dock_body(const DockModel& dock) {
+  const Vec2 out = dock.pose.forward();
+  const Vec2 side(-out.y(), out.x());
+  const Vec2 c = dock.pose.position_mm;
+  const double w = dock.body_width_mm / 2.0;
+  return {{c + side * w, c + side * w + out * dock.body_depth_mm,
+           c - side * w + out * dock.body_depth_mm, c - side * w}};
+}
+
+std::vector<Segment> wall_and_obstacle_segments(const World& world) {
+  std::vector<Segment> out;
+  for (const auto& wall : world.walls) {
+    auto e = edges(wall.points, false);
+    out.insert(out.end(), e.begin(), e.end());
+  }
+  for (const auto& obstacle : world.obstacles) {
+    auto e = edges(obstacle.points, true);
+    out.insert(out.end(), e.begin(), e.end());
+  }
+  return out;
+}
+
+std::vector<Segment> solid_segments(const World& world) {
+  auto out = wall_and_obstacle_segments(world);
+  if (world.has_dock) {
+    const auto body = dock_body(world.dock);
+    auto e = edges(body.points, true);
+    out.insert(out.end(), e.begin(), e.end());
+  }
+  return out;
+}
+
+RobotBody::RobotBody(const World& world, Pose start)
+    : world_(world), solid_(sim::solid_segments(world)), pose_(start) {}
+
+void RobotBody::set_wheel_targets(double left_mm_s, double right_mm_s) {
+  target_left_ = left_mm_s;
+  target_right_ = right_mm_s;
+}
+
+double RobotBody::nearest_solid_mm(const Vec2& p) const {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const auto& s : solid_)
+    nearest = std::min(nearest, (closest_point(s, p) - p).norm());
+  return nearest;
+}
+
+double RobotBody::take_left_travel_mm() {
+  return std::exchange(left_travel_, 0.0);
+}
+double RobotBody::take_right_travel_mm() {
+  return std::exchange(right_travel_, 0.0);
+}
+
+void RobotBody::step(double dt_s, std::mt19937_64& rng) {
+  const double max_change = world_.max_acceleration_mm_s2 * dt_s;
+  const auto approach = [&](double current, double target) {
+    return current + std::clamp(target - current, -max_change, max_change);
+  };
+  left_mm_s_ = approach(left_mm_s_, target_left_);
+  right_mm_s_ = approach(right_mm_s_, target_right_);
+  // The wheels turn even when the body cannot move (lifted, or pushing a wall).
+  left_travel_ += left_mm_s_ * dt_s;
+  right_travel_ += right_mm_s_ * dt_s;
+  if (lifted_ || fell_) {
+    update_bumper();
+    return;
+  }
+  double left = left_mm_s_, right = right_mm_s_;
+  if (world_.noise.wheel_slip_sd > 0) {
+    std::normal_distribution<double> slip(1.0, world_.noise.wheel_slip_sd);
+    left *= slip(rng);
+    right *= slip(rng);
+  }
+  const double v = (left + right) / 2.0;
+  const double omega = (right - left) / create2::wheelbase_mm;
+  const double mid_heading = pose_.heading_rad + omega * dt_s / 2.0;
+  const Vec2 next = pose_.position_mm + unit_vector(mid_heading) * (v * dt_s);
+  pose_.heading_rad = wrap_angle(pose_.heading_rad + omega * dt_s);
+  const double clearance_now = nearest_solid_mm(pose_.position_mm);
+  const double clearance_next = nearest_solid_mm(next);
+  blocked_ = clearance_next < robot_radius_mm && clearance_next < clearance_now;
+  if (!blocked_) pose_.position_mm = next;
+  for (const auto& cliff : world_.cliffs) {
+    if (inside_polygon(cliff.points, pose_.position_mm)) fell_ = true;
+  }
+  update_bumper();
+}
+
+void RobotBody::update_bumper() {
+  bumper_ = {};
+  const double touch = robot_radius_mm + 1.0;
+  const double both = degrees_to_radians(world_.bumper.both_within_deg);
+  const double side = degrees_to_radians(world_.bumper.side_to_deg);
+  for (const auto& s : solid_) {
+    const Vec2 contact = closest_point(s, pose_.position_mm);
+    const Vec2 towards = contact - pose_.position_mm;
+    if (towards.norm() > touch) continue;
+    const double angle = wrap_angle(std::atan2(towards.y(), towards.x()) - pose_.heading_rad);
+    if (std::abs(angle) <= both) {
+      bumper_.left = bumper_.right = true;
+    } else if (angle > 0 && angle <= side) {
+      bumper_.left = true;
+    } else if (angle < 0 && angle >= -side) {
+      bumper_.right = true;
+    }
+  }
+}
+
+}  // namespace behave::sim

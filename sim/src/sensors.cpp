@@ -1,0 +1,148 @@
+#include "behave/sim/sensors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace behave::sim {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+// Cliff sensor positions, robot frame, mm (create2-oi.md §7 ⚠): L, FL, FR, R.
+const std::array<Vec2, 4> cliff_sensor_mm{Vec2(70, 140), Vec2(150, 40), Vec2(150, -40),
+                                          Vec2(70, -140)};
+constexpr double omni_x_mm = 145.0;
+
+std::uint16_t clamp_signal(double value) {
+  return static_cast<std::uint16_t>(std::clamp(std::lround(value), 0L, 4095L));
+}
+
+bool chance(std::mt19937_64& rng, double probability) {
+  if (probability <= 0) return false;
+  return std::uniform_real_distribution<double>(0, 1)(rng) < probability;
+}
+
+}  // namespace
+
+std::array<double, 6> light_bump_yaws_rad(const LightBumpModel& m) {
+  const auto r = degrees_to_radians;
+  return {r(m.yaw_left_deg),         r(m.yaw_front_left_deg),  r(m.yaw_centre_left_deg),
+          -r(m.yaw_centre_left_deg), -r(m.yaw_front_left_deg), -r(m.yaw_left_deg)};
+}
+
+LightBumpReading read_light_bumps(const World& world, const RobotBody& body, std::mt19937_64& rng) {
+  const auto& m = world.light_bumps;
+  const auto yaws = light_bump_yaws_rad(m);
+  LightBumpReading out;
+  std::normal_distribution<double> noise(0.0, std::max(world.noise.light_bump_sd, 1e-9));
+  for (std::size_t i = 0; i < yaws.size(); ++i) {
+    const Vec2 origin = body.pose().to_world(unit_vector(yaws[i]) * (robot_radius_mm - 5.0));
+    const Vec2 direction = unit_vector(body.pose().heading_rad + yaws[i]);
+    const auto hit = ray_distance(origin, direction, body.solid_segments(), m.range_mm);
+    out.distance_mm[i] = hit ? std::max(0.0, *hit - 5.0) : std::numeric_limits<double>::infinity();
+    double signal = 0.0;
+    if (hit) {
+      const double ratio = out.distance_mm[i] / m.half_signal_mm;
+      signal = m.peak_signal / (1.0 + ratio * ratio);
+    }
+    if (world.noise.light_bump_sd > 0 && signal > 0) signal += noise(rng);
+    out.signal[i] = clamp_signal(signal);
+    out.detected[i] = out.signal[i] >= m.detect_signal;
+  }
+  return out;
+}
+
+CliffReading read_cliffs(const World& world, const Pose& pose, std::mt19937_64& rng) {
+  CliffReading out;
+  std::normal_distribution<double> noise(0.0, std::max(world.noise.cliff_signal_sd, 1e-9));
+  for (std::size_t i = 0; i < cliff_sensor_mm.size(); ++i) {
+    const Vec2 p = pose.to_world(cliff_sensor_mm[i]);
+    const bool over_drop =
+        std::any_of(world.cliffs.begin(), world.cliffs.end(),
+                    [&](const Polygon& c) { return inside_polygon(c.points, p); });
+    double signal = over_drop ? world.cliff_drop_signal : world.cliff_floor_signal;
+    if (world.noise.cliff_signal_sd > 0) signal += noise(rng);
+    out.cliff[i] = over_drop;
+    out.signal[i] = clamp_signal(signal);
+  }
+  return out;
+}
+
+bool wheel_dropped(const World& world, const RobotBody& body, bool left_wheel) {
+  if (body.lifted() || body.fell()) return true;
+  const double y = (left_wheel ? 1.0 : -1.0) * create2::wheelbase_mm / 2.0;
+  const Vec2 wheel = body.pose().to_world(Vec2(0, y));
+  return std::any_of(world.wheel_drop_regions.begin(), world.wheel_drop_regions.end(),
+                     [&](const Polygon& r) { return inside_polygon(r.points, wheel); });
+}
+
+DockBeams beams_at(const World& world, const std::vector<Segment>& occluders, const Vec2& position,
+                   double facing_rad, double fov_rad, double range_scale) {
+  if (!world.has_dock) return {};
+  const auto& dock = world.dock;
+  const Vec2 emitter = dock.pose.position_mm + dock.pose.forward() * (dock.body_depth_mm + 1.0);
+  const Vec2 from_dock = position - emitter;
+  const double distance = from_dock.norm();
+  const Vec2 to_dock = -from_dock;
+  const double look = wrap_angle(std::atan2(to_dock.y(), to_dock.x()) - facing_rad);
+  if (std::abs(look) > fov_rad / 2.0 && fov_rad < 2.0 * pi) return {};
+  if (blocked(position, emitter, occluders)) return {};
+  DockBeams beams;
+  const double bearing =
+      wrap_angle(std::atan2(from_dock.y(), from_dock.x()) - dock.pose.heading_rad);
+  const double half_overlap = degrees_to_radians(dock.buoy_overlap_deg) / 2.0;
+  const double lobe = degrees_to_radians(dock.buoy_lobe_deg);
+  if (distance <= dock.buoy_range_mm * range_scale) {
+    // From the dock looking out, red is on its left (positive bearing), green on its right.
+    beams.red_buoy = bearing >= -half_overlap && bearing <= lobe - half_overlap;
+    beams.green_buoy = bearing <= half_overlap && bearing >= -(lobe - half_overlap);
+  }
+  beams.force_field =
+      distance <= dock.force_field_radius_mm * range_scale && std::abs(bearing) < pi / 2.0;
+  return beams;
+}
+
+IrReading read_ir(const World& world, const RobotBody& body, const std::vector<Segment>& occluders,
+                  std::mt19937_64& rng) {
+  if (!world.has_dock) return {};
+  const auto& r = world.receivers;
+  const Pose& pose = body.pose();
+  const double side_yaw = degrees_to_radians(r.side_yaw_deg);
+  const double side_fov = degrees_to_radians(r.side_fov_deg);
+  const auto receive = [&](DockBeams beams) {
+    return chance(rng, world.noise.ir_dropout) ? IrCharacter{} : home_base_character(beams);
+  };
+  IrReading out;
+  out.omni = receive(beams_at(world, occluders, pose.to_world(Vec2(omni_x_mm, 0)), pose.heading_rad,
+                              degrees_to_radians(r.omni_fov_deg), 1.0));
+  const Vec2 left_at = pose.to_world(unit_vector(side_yaw) * robot_radius_mm);
+  const Vec2 right_at = pose.to_world(unit_vector(-side_yaw) * robot_radius_mm);
+  out.left = receive(beams_at(world, occluders, left_at, pose.heading_rad + side_yaw, side_fov,
+                              r.side_range_scale));
+  out.right = receive(beams_at(world, occluders, right_at, pose.heading_rad - side_yaw, side_fov,
+                               r.side_range_scale));
+  return out;
+}
+
+Pose docked_pose(const DockModel& dock) {
+  // The contacts engage 10 mm before the bumper would touch the dock's body.
+  const double along = dock.body_depth_mm + robot_radius_mm + 10.0;
+  return {dock.pose.position_mm + dock.pose.forward() * along,
+          wrap_angle(dock.pose.heading_rad + pi)};
+}
+
+DockContact read_dock_contact(const World& world, const Pose& pose) {
+  if (!world.has_dock) return {};
+  const auto& dock = world.dock;
+  const Pose docked = docked_pose(dock);
+  const Vec2 offset = pose.position_mm - docked.position_mm;
+  const Vec2 out = dock.pose.forward();
+  const double along = offset.dot(out);  // positive: further from the dock
+  const double lateral = offset.dot(Vec2(-out.y(), out.x()));
+  const double heading_error = std::abs(wrap_angle(pose.heading_rad - docked.heading_rad));
+  return {along <= 15.0 && along >= -12.0 && std::abs(lateral) <= dock.contact_lateral_mm &&
+          heading_error <= degrees_to_radians(dock.contact_heading_deg)};
+}
+
+}  // namespace behave::sim

@@ -1,0 +1,133 @@
+#include "behave/sim/serve.hpp"
+
+#include <poll.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <fstream>
+#include <iostream>
+
+#include "behave/sim/pty.hpp"
+#include "behave/sim/svg.hpp"
+
+namespace behave::sim {
+namespace {
+
+using WallClock = std::chrono::steady_clock;
+
+// The robot's side of the cable: bytes waiting for the wire, and the pty while plugged in.
+class Cable {
+ public:
+  Cable(const ServeOptions& options) : options_(options) {}
+
+  bool plug() {
+    auto pty = Pty::open(options_.link_path);
+    if (!pty) {
+      std::cerr << "behave-sim: " << pty.error() << '\n';
+      return false;
+    }
+    pty_ = std::move(*pty);
+    last_release_ = WallClock::now();
+    return true;
+  }
+  void unplug() {
+    pty_.close();
+    pending_.clear();
+  }
+  bool plugged() const { return pty_.is_open(); }
+
+  void read_into(Simulation& sim) {
+    std::uint8_t buffer[512];
+    while (plugged()) {
+      const ssize_t n = ::read(pty_.master_fd(), buffer, sizeof buffer);
+      if (n <= 0) break;  // EAGAIN, or EIO while no client has the slave open
+      sim.receive(std::span(buffer, static_cast<std::size_t>(n)));
+    }
+  }
+
+  void queue(const oi::Bytes& bytes) {
+    if (plugged()) pending_.insert(pending_.end(), bytes.begin(), bytes.end());
+  }
+
+  // Writes what the wire rate allows by now; bytes nobody can take are lost, as on a wire.
+  void release(WallClock::time_point now) {
+    if (!plugged() || pending_.empty()) {
+      last_release_ = now;
+      return;
+    }
+    std::size_t allowed = pending_.size();
+    if (options_.pace_bytes) {
+      const double elapsed = std::chrono::duration<double>(now - last_release_).count();
+      allowed = static_cast<std::size_t>(elapsed * wire_bytes_per_s * options_.speed);
+      if (allowed == 0) return;
+      allowed = std::min(allowed, pending_.size());
+      last_release_ = now;
+    }
+    std::uint8_t chunk[4096];
+    allowed = std::min(allowed, sizeof chunk);
+    std::copy(pending_.begin(), pending_.begin() + static_cast<long>(allowed), chunk);
+    pending_.erase(pending_.begin(), pending_.begin() + static_cast<long>(allowed));
+    (void)::write(pty_.master_fd(), chunk, allowed);
+  }
+
+  bool has_pending() const { return !pending_.empty(); }
+  int fd() const { return pty_.master_fd(); }
+
+ private:
+  const ServeOptions& options_;
+  Pty pty_;
+  std::deque<std::uint8_t> pending_;
+  WallClock::time_point last_release_;
+};
+
+bool in_window(double t, double at, double length) {
+  return at >= 0 && t >= at && t < at + length;
+}
+
+void write_svg(const Simulation& sim, const std::string& path) {
+  std::ofstream out(path);
+  out << render_svg(sim.world(), sim.trace(), sim.labels(), sim.events());
+  if (!out) std::cerr << "behave-sim: cannot write " << path << '\n';
+}
+
+}  // namespace
+
+int serve(Simulation& sim, const ServeOptions& options, const std::atomic<bool>& stop) {
+  Cable cable(options);
+  if (!cable.plug()) return 1;
+  std::cout << "device: " << options.link_path << std::endl;
+  const auto start = WallClock::now();
+  const auto& faults = sim.faults();
+  while (!stop.load()) {
+    const auto now = WallClock::now();
+    const auto sim_target = std::chrono::duration_cast<SimDuration>(
+        std::chrono::duration<double>(now - start) * options.speed);
+    const double t = std::chrono::duration<double>(sim.now()).count();
+    if (options.duration_s > 0 && t >= options.duration_s) break;
+    const bool unplugged = in_window(t, faults.unplug_at_s, faults.unplug_for_s);
+    if (unplugged && cable.plugged()) cable.unplug();
+    if (!unplugged && !cable.plugged() && !cable.plug()) return 1;
+    cable.read_into(sim);
+    if (sim_target > sim.now()) sim.step(sim_target - sim.now());
+    cable.queue(sim.take_output());
+    cable.release(now);
+    // Wake at the next physics step, or sooner while bytes are on their way out.
+    const auto next_step = start + std::chrono::duration_cast<WallClock::duration>(
+                                       (sim.now() + physics_step) / options.speed);
+    auto wait = std::chrono::duration_cast<std::chrono::nanoseconds>(next_step - WallClock::now());
+    if (cable.has_pending()) wait = std::min(wait, std::chrono::nanoseconds(250'000));
+    wait = std::max(wait, std::chrono::nanoseconds(0));
+    pollfd fds{cable.fd(), POLLIN, 0};
+    const timespec timeout{static_cast<time_t>(wait.count() / 1'000'000'000),
+                           static_cast<long>(wait.count() % 1'000'000'000)};
+    ::ppoll(&fds, cable.plugged() ? 1 : 0, &timeout, nullptr);
+  }
+  if (!options.svg_path.empty()) write_svg(sim, options.svg_path);
+  return 0;
+}
+
+}  // namespace behave::sim

@@ -1,0 +1,176 @@
+#include "behave/sim/world_loader.hpp"
+
+#include "behave/core/toml_fields.hpp"
+
+namespace behave::sim {
+namespace {
+
+using core::TomlErrors;
+using core::TomlFields;
+
+std::optional<Vec2> read_point(const toml::node& node) {
+  const auto* pair = node.as_array();
+  if (!pair || pair->size() != 2) return std::nullopt;
+  auto x = (*pair)[0].value<double>();
+  auto y = (*pair)[1].value<double>();
+  if (!x || !y) return std::nullopt;
+  return Vec2(*x, *y);
+}
+
+Polygon read_polygon(TomlFields& fields, std::size_t min_points) {
+  Polygon polygon;
+  const auto* points = fields.array("points");
+  if (!points) {
+    fields.errors().add(fields.node().source(), fields.key_path("points"), "missing required key");
+    return polygon;
+  }
+  for (const auto& node : *points) {
+    auto point = read_point(node);
+    if (!point) {
+      fields.errors().add(node.source(), fields.key_path("points"),
+                          "each point must be [x_mm, y_mm]");
+      return polygon;
+    }
+    polygon.points.push_back(*point);
+  }
+  if (polygon.points.size() < min_points) {
+    fields.errors().add(points->source(), fields.key_path("points"),
+                        "needs at least " + std::to_string(min_points) + " points");
+  }
+  fields.reject_unknown_keys();
+  return polygon;
+}
+
+// Each entry of an array of tables, read by `read_one`.
+template <class ReadOne>
+void for_each_table(TomlFields& fields, std::string_view key, ReadOne read_one) {
+  const auto* entries = fields.array(key);
+  if (!entries) return;
+  std::size_t index = 0;
+  for (const auto& node : *entries) {
+    const auto prefix = fields.key_path(key) + "[" + std::to_string(index++) + "]";
+    if (const auto* table = node.as_table()) {
+      TomlFields entry(*table, prefix, fields.errors());
+      read_one(entry);
+    } else {
+      fields.errors().add(node.source(), prefix, "expected a table");
+    }
+  }
+}
+
+std::vector<Polygon> read_polygons(TomlFields& fields, std::string_view key,
+                                   std::size_t min_points) {
+  std::vector<Polygon> out;
+  for_each_table(fields, key,
+                 [&](TomlFields& entry) { out.push_back(read_polygon(entry, min_points)); });
+  return out;
+}
+
+Pose read_pose(TomlFields& fields) {
+  double x = 0, y = 0, heading = 0;
+  fields.read("x_mm", x, true).read("y_mm", y, true).read("heading_deg", heading, true);
+  return {Vec2(x, y), degrees_to_radians(heading)};
+}
+
+void read_dock(TomlFields& f, DockModel& d) {
+  d.pose = read_pose(f);
+  f.read_in("buoy_range_mm", d.buoy_range_mm, 100, 10000)
+      .read_in("buoy_lobe_deg", d.buoy_lobe_deg, 1, 180)
+      .read_in("buoy_overlap_deg", d.buoy_overlap_deg, 0, 90)
+      .read_in("force_field_radius_mm", d.force_field_radius_mm, 0, 5000)
+      .read_in("body_depth_mm", d.body_depth_mm, 10, 500)
+      .read_in("body_width_mm", d.body_width_mm, 10, 1000)
+      .read_in("contact_lateral_mm", d.contact_lateral_mm, 1, 200)
+      .read_in("contact_heading_deg", d.contact_heading_deg, 1, 90)
+      .read_in("charge_detect_delay_s", d.charge_detect_delay_s, 0, 10);
+  f.reject_unknown_keys();
+}
+
+template <class Read>
+void read_table(TomlFields& fields, std::string_view key, Read read) {
+  if (const auto* table = fields.table(key)) {
+    TomlFields sub(*table, fields.key_path(key), fields.errors());
+    read(sub);
+    sub.reject_unknown_keys();
+  }
+}
+
+void read_models(TomlFields& f, World& w) {
+  read_table(f, "receivers", [&](TomlFields& r) {
+    r.read_in("omni_fov_deg", w.receivers.omni_fov_deg, 1, 360)
+        .read_in("side_yaw_deg", w.receivers.side_yaw_deg, 0, 180)
+        .read_in("side_fov_deg", w.receivers.side_fov_deg, 1, 360)
+        .read_in("side_range_scale", w.receivers.side_range_scale, 0.1, 2);
+  });
+  read_table(f, "light_bumps", [&](TomlFields& l) {
+    l.read_in("yaw_left_deg", w.light_bumps.yaw_left_deg, 0, 180)
+        .read_in("yaw_front_left_deg", w.light_bumps.yaw_front_left_deg, 0, 180)
+        .read_in("yaw_centre_left_deg", w.light_bumps.yaw_centre_left_deg, 0, 180)
+        .read_in("range_mm", w.light_bumps.range_mm, 1, 2000)
+        .read_in("half_signal_mm", w.light_bumps.half_signal_mm, 1, 1000)
+        .read_in("peak_signal", w.light_bumps.peak_signal, 1, 4095)
+        .read_in("detect_signal", w.light_bumps.detect_signal, 0, 4095);
+  });
+  read_table(f, "bumper", [&](TomlFields& b) {
+    b.read_in("both_within_deg", w.bumper.both_within_deg, 0, 90)
+        .read_in("side_to_deg", w.bumper.side_to_deg, 0, 180);
+  });
+  read_table(f, "noise", [&](TomlFields& n) {
+    n.read_in("light_bump_sd", w.noise.light_bump_sd, 0, 1000)
+        .read_in("cliff_signal_sd", w.noise.cliff_signal_sd, 0, 1000)
+        .read_in("ir_dropout", w.noise.ir_dropout, 0, 1)
+        .read_in("wheel_slip_sd", w.noise.wheel_slip_sd, 0, 0.5);
+  });
+  read_table(f, "battery", [&](TomlFields& b) {
+    b.read_in("capacity_mah", w.battery.capacity_mah, 1, 65535)
+        .read_in("charge_mah", w.battery.charge_mah, 0, 65535)
+        .read_in("idle_current_ma", w.battery.idle_current_ma, -5000, 0)
+        .read_in("drive_current_ma_per_mm_s", w.battery.drive_current_ma_per_mm_s, -100, 0)
+        .read_in("charging_current_ma", w.battery.charging_current_ma, 0, 5000)
+        .read_in("temperature_c", w.battery.temperature_c, -40, 80);
+  });
+  read_table(f, "floor", [&](TomlFields& fl) {
+    fl.read_in("cliff_floor_signal", w.cliff_floor_signal, 0, 4095)
+        .read_in("cliff_drop_signal", w.cliff_drop_signal, 0, 4095)
+        .read_in("max_acceleration_mm_s2", w.max_acceleration_mm_s2, 10, 100000);
+  });
+}
+
+}  // namespace
+
+Result<World> load_world(const std::string& path) {
+  auto parsed = core::parse_toml_file(path);
+  if (!parsed) return Error{parsed.error()};
+  TomlErrors errors{path, {}};
+  TomlFields f(*parsed, "", errors);
+  World w;
+  std::int64_t seed = 1;
+  f.read("name", w.name).read("seed", seed);
+  w.seed = static_cast<std::uint64_t>(seed);
+  w.walls = read_polygons(f, "wall", 2);
+  w.obstacles = read_polygons(f, "obstacle", 3);
+  w.cliffs = read_polygons(f, "cliff", 3);
+  w.wheel_drop_regions = read_polygons(f, "wheel_drop", 3);
+  if (const auto* dock = f.table("dock")) {
+    TomlFields d(*dock, "dock", errors);
+    w.has_dock = true;
+    read_dock(d, w.dock);
+  }
+  read_models(f, w);
+  for_each_table(f, "start", [&](TomlFields& s) {
+    StartPose start;
+    start.pose = read_pose(s);
+    s.read_in("spread_mm", start.spread_mm, 0, 10000)
+        .read_in("spread_deg", start.spread_deg, 0, 180);
+    s.reject_unknown_keys();
+    w.starts.push_back(start);
+  });
+  if (errors.ok() && w.starts.empty()) {
+    errors.add(parsed->source(), "start", "a world needs at least one [[start]] pose");
+  }
+  f.reject_unknown_keys();
+  if (!errors.ok()) return Error{errors.first};
+  return w;
+}
+
+}  // namespace behave::sim

@@ -1,0 +1,133 @@
+// The simulated sensors: light bumps, cliffs, and the dock's beams at the receivers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "behave/sim/sensors.hpp"
+#include "support/sim_host.hpp"
+
+namespace behave::sim {
+namespace {
+
+using test::box_world;
+using test::SimHost;
+using namespace std::chrono_literals;
+
+// Facing north, `gap_mm` from the east wall (6000) on the robot's right.
+std::uint16_t right_signal_at(double gap_mm) {
+  World w = box_world(false, {Vec2(6000 - robot_radius_mm - gap_mm, 3000), degrees_to_radians(90)});
+  std::mt19937_64 rng(1);
+  RobotBody body(w, w.starts[0].pose);
+  return read_light_bumps(w, body, rng).signal[5];
+}
+
+TEST(LightBumps, RightSignalFallsMonotonicallyWithDistanceToTheWall) {
+  std::uint16_t previous = 4096;
+  for (double gap : {0.0, 10.0, 20.0, 40.0, 60.0, 100.0, 150.0}) {
+    const auto signal = right_signal_at(gap);
+    EXPECT_LT(signal, previous) << gap;
+    previous = signal;
+  }
+  EXPECT_EQ(right_signal_at(1000), 0);
+}
+
+TEST(LightBumps, BitIsSetNearAWallOnlyOnThatSide) {
+  SimHost host(box_world(false, {Vec2(6000 - robot_radius_mm - 20, 3000), degrees_to_radians(90)}));
+  host.start();
+  const auto f = host.latest();
+  EXPECT_TRUE(f.light_bumper.right);
+  EXPECT_FALSE(f.light_bumper.left);
+  EXPECT_TRUE(f.wall);
+  EXPECT_GT(f.light_bump_right_signal, f.light_bump_front_right_signal);
+}
+
+TEST(Cliffs, SignalDropsOverTheEdge) {
+  World w = box_world();
+  w.cliffs.push_back({{Vec2(3100, 2000), Vec2(4000, 2000), Vec2(4000, 4000), Vec2(3100, 4000)}});
+  std::mt19937_64 rng(1);
+  const auto reading = read_cliffs(w, w.starts[0].pose, rng);
+  EXPECT_FALSE(reading.cliff[0]);
+  EXPECT_TRUE(reading.cliff[1]);
+  EXPECT_TRUE(reading.cliff[2]);
+  EXPECT_FALSE(reading.cliff[3]);
+  EXPECT_LT(reading.signal[1], reading.signal[0]);
+}
+
+// A robot `distance_mm` out from the dock at `bearing_deg` (from the dock, CCW = the dock's
+// left looking out), facing the dock.
+IrReading ir_at(double distance_mm, double bearing_deg, World w = box_world(true)) {
+  const Vec2 emitter = w.dock.pose.position_mm + w.dock.pose.forward() * w.dock.body_depth_mm;
+  const double bearing = w.dock.pose.heading_rad + degrees_to_radians(bearing_deg);
+  const Vec2 at = emitter + unit_vector(bearing) * distance_mm;
+  const Pose pose{at, wrap_angle(bearing + std::numbers::pi)};
+  RobotBody body(w, pose);
+  std::mt19937_64 rng(1);
+  return read_ir(w, body, wall_and_obstacle_segments(w), rng);
+}
+
+TEST(DockBeams, OnTheCentreLineTheOmniSeesRedAndGreen) {
+  const auto ir = ir_at(1200, 0);
+  EXPECT_TRUE(ir.omni.dock().red_buoy);
+  EXPECT_TRUE(ir.omni.dock().green_buoy);
+  EXPECT_FALSE(ir.omni.dock().force_field);
+}
+
+TEST(DockBeams, FacingTheDockGreenIsOnTheRobotsLeftAndRedOnItsRight) {
+  // The dock's right looking out is the left of a robot facing it.
+  const auto on_robots_left = ir_at(1200, -15);
+  EXPECT_TRUE(on_robots_left.omni.dock().green_buoy);
+  EXPECT_FALSE(on_robots_left.omni.dock().red_buoy);
+  const auto on_robots_right = ir_at(1200, 15);
+  EXPECT_TRUE(on_robots_right.omni.dock().red_buoy);
+  EXPECT_FALSE(on_robots_right.omni.dock().green_buoy);
+}
+
+TEST(DockBeams, NothingOutsideTheLobesOrBeyondTheirRange) {
+  EXPECT_FALSE(ir_at(1200, 40).omni.dock().any());
+  EXPECT_FALSE(ir_at(2500, 0).omni.dock().any());
+}
+
+TEST(DockBeams, ForceFieldReachesItsRadius) {
+  World w = box_world(true);
+  EXPECT_TRUE(ir_at(w.dock.force_field_radius_mm - 200, 60, w).omni.dock().force_field);
+  EXPECT_FALSE(ir_at(w.dock.force_field_radius_mm + 200, 60, w).omni.dock().force_field);
+}
+
+TEST(DockBeams, SideReceiversSeeOnlyWithinTheirFieldOfView) {
+  World w = box_world(true);
+  const auto facing = ir_at(1200, 0, w);
+  EXPECT_TRUE(facing.left.dock().any());
+  EXPECT_TRUE(facing.right.dock().any());
+  // Facing away from the dock, the side receivers see nothing.
+  const Vec2 emitter = w.dock.pose.position_mm + w.dock.pose.forward() * w.dock.body_depth_mm;
+  RobotBody away(w, {emitter + Vec2(0, 1200), degrees_to_radians(90)});
+  std::mt19937_64 rng(1);
+  const auto ir = read_ir(w, away, wall_and_obstacle_segments(w), rng);
+  EXPECT_FALSE(ir.left.dock().any());
+  EXPECT_FALSE(ir.right.dock().any());
+  EXPECT_TRUE(ir.omni.dock().any());  // the omni sees all round by default
+}
+
+TEST(DockBeams, AnObstacleHidesTheDock) {
+  World w = box_world(true);
+  w.obstacles.push_back({{Vec2(2800, 500), Vec2(3200, 500), Vec2(3200, 600), Vec2(2800, 600)}});
+  EXPECT_FALSE(ir_at(1200, 0, w).omni.dock().any());
+}
+
+TEST(DockContacts, TouchOnlyWhenLinedUpOnTheDock) {
+  World w = box_world(true);
+  const Pose docked = docked_pose(w.dock);
+  EXPECT_TRUE(read_dock_contact(w, docked).touching);
+  Pose skewed = docked;
+  skewed.heading_rad += degrees_to_radians(40);
+  EXPECT_FALSE(read_dock_contact(w, skewed).touching);
+  Pose off_centre = docked;
+  off_centre.position_mm.x() += 80;
+  EXPECT_FALSE(read_dock_contact(w, off_centre).touching);
+  Pose short_of_it = docked;
+  short_of_it.position_mm.y() += 60;
+  EXPECT_FALSE(read_dock_contact(w, short_of_it).touching);
+}
+
+}  // namespace
+}  // namespace behave::sim

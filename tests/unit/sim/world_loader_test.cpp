@@ -1,0 +1,105 @@
+#include "behave/sim/world_loader.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace behave::sim {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string shipped(const std::string& name) {
+  return std::string(BEHAVE_SOURCE_DIR) + "/config/worlds/" + name + ".toml";
+}
+
+std::string write_temp(const std::string& text) {
+  const auto path =
+      std::filesystem::temp_directory_path() /
+      ("behave-world-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
+       ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".toml");
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+TEST(WorldLoader, LoadsEveryShippedWorld) {
+  for (const auto* name : {"dock-approach", "seed-arena", "corners", "room"}) {
+    auto world = load_world(shipped(name));
+    ASSERT_TRUE(world) << world.error();
+    EXPECT_EQ(world->name, name);
+    EXPECT_FALSE(world->starts.empty());
+    EXPECT_FALSE(world->walls.empty());
+  }
+}
+
+TEST(WorldLoader, ReadsTheDockAndConvertsDegrees) {
+  auto world = load_world(shipped("dock-approach"));
+  ASSERT_TRUE(world);
+  EXPECT_TRUE(world->has_dock);
+  EXPECT_NEAR(world->dock.pose.heading_rad, degrees_to_radians(90), 1e-12);
+  EXPECT_DOUBLE_EQ(world->dock.buoy_range_mm, 2000);
+}
+
+TEST(WorldLoader, RoomHasObstaclesAndACliff) {
+  auto world = load_world(shipped("room"));
+  ASSERT_TRUE(world);
+  EXPECT_EQ(world->obstacles.size(), 3U);
+  EXPECT_EQ(world->cliffs.size(), 1U);
+}
+
+TEST(WorldLoader, UnknownKeyNamesFileLineColumnAndKey) {
+  const auto path = write_temp(
+      "name = \"x\"\n[[start]]\nx_mm = 1\ny_mm = 2\nheading_deg = 0\n"
+      "\n[dock]\nx_mm = 0\ny_mm = 0\nheading_deg = 0\nbuoy_rnage_mm = 3\n");
+  auto world = load_world(path);
+  ASSERT_FALSE(world);
+  EXPECT_THAT(world.error(), HasSubstr(path + ":11:1: dock.buoy_rnage_mm: unknown key"));
+}
+
+TEST(WorldLoader, WrongTypeIsAnError) {
+  const auto path = write_temp("[[start]]\nx_mm = \"far\"\ny_mm = 2\nheading_deg = 0\n");
+  auto world = load_world(path);
+  ASSERT_FALSE(world);
+  EXPECT_THAT(world.error(), HasSubstr(":2:8: start[0].x_mm: expected a number"));
+}
+
+TEST(WorldLoader, OutOfRangeParameterIsAnError) {
+  const auto path =
+      write_temp("[[start]]\nx_mm = 1\ny_mm = 2\nheading_deg = 0\n[noise]\nir_dropout = 2\n");
+  auto world = load_world(path);
+  ASSERT_FALSE(world);
+  EXPECT_THAT(world.error(), HasSubstr(":6:14: noise.ir_dropout: must be between 0 and 1"));
+}
+
+TEST(WorldLoader, SyntaxErrorHasItsPosition) {
+  const auto path = write_temp("[[start]\nx_mm = 1\n");
+  auto world = load_world(path);
+  ASSERT_FALSE(world);
+  EXPECT_THAT(world.error(), HasSubstr(path + ":1:"));
+}
+
+TEST(WorldLoader, AWorldNeedsAStartPose) {
+  const auto path = write_temp("name = \"empty\"\n");
+  auto world = load_world(path);
+  ASSERT_FALSE(world);
+  EXPECT_THAT(world.error(), HasSubstr("at least one [[start]]"));
+}
+
+TEST(WorldLoader, BadPointIsAnError) {
+  const auto path = write_temp(
+      "[[start]]\nx_mm = 1\ny_mm = 2\nheading_deg = 0\n[[wall]]\npoints = [[0, 0], [1]]\n");
+  auto world = load_world(path);
+  ASSERT_FALSE(world);
+  EXPECT_THAT(world.error(), HasSubstr("wall[0].points: each point must be [x_mm, y_mm]"));
+}
+
+TEST(WorldLoader, MissingFileIsAnError) {
+  auto world = load_world("/nonexistent/world.toml");
+  ASSERT_FALSE(world);
+  EXPECT_THAT(world.error(), HasSubstr("/nonexistent/world.toml"));
+}
+
+}  // namespace
+}  // namespace behave::sim
