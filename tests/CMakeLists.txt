@@ -11,3 +11,20 @@ function(behave_unit_test name)
 endfunction()
 
 add_subdirectory(unit)
+
+# Helpers for integration tests: child processes, pty clients, scratch directories.
+add_library(behave_test_support STATIC support/process.cpp)
+target_include_directories(behave_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+behave_warnings(behave_test_support)
+
+# Integration tests run the real binaries; they may take a few seconds each.
+function(behave_integration_test name)
+  behave_unit_test(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE behave_test_support)
+  target_compile_definitions(${name} PRIVATE
+    BEHAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    BEHAVE_SIM_BIN="$<TARGET_FILE:behave-sim>")
+  add_dependencies(${name} behave-sim)
+endfunction()
+
+add_subdirectory(integration)

@@ -16,11 +16,8 @@ Vec2 Pose::forward() const {
   return unit_vector(heading_rad);
 }
 
-Vec2 Pose::to_world(const Vec2& local_mm) const {
-  const double c = std::cos(heading_rad);
-  const double s = std::sin(heading_rad);
-  return position_mm +
-         Vec2(c * local_mm.x() - s * local_mm.y(), s * local_mm.x() + c * local_mm.y());
+PlacedFrame Pose::placed() const {
+  return {position_mm, std::cos(heading_rad), std::sin(heading_rad)};
 }
 
 Vec2 unit_vector(double angle_rad) {
@@ -28,6 +25,7 @@ Vec2 unit_vector(double angle_rad) {
 }
 
 double wrap_angle(double angle_rad) {
+  if (angle_rad > -std::numbers::pi && angle_rad <= std::numbers::pi) return angle_rad;
   double wrapped = std::remainder(angle_rad, 2.0 * std::numbers::pi);
   if (wrapped <= -std::numbers::pi) wrapped += 2.0 * std::numbers::pi;
   return wrapped;

@@ -40,7 +40,10 @@ std::vector<Segment> solid_segments(const World& world) {
 }
 
 RobotBody::RobotBody(const World& world, Pose start)
-    : world_(world), solid_(sim::solid_segments(world)), pose_(start) {}
+    : world_(world),
+      solid_(sim::solid_segments(world)),
+      pose_(start),
+      clearance_mm_(nearest_solid_mm(start.position_mm)) {}
 
 void RobotBody::set_wheel_targets(double left_mm_s, double right_mm_s) {
   target_left_ = left_mm_s;
@@ -86,10 +89,13 @@ void RobotBody::step(double dt_s, std::mt19937_64& rng) {
   const double mid_heading = pose_.heading_rad + omega * dt_s / 2.0;
   const Vec2 next = pose_.position_mm + unit_vector(mid_heading) * (v * dt_s);
   pose_.heading_rad = wrap_angle(pose_.heading_rad + omega * dt_s);
-  const double clearance_now = nearest_solid_mm(pose_.position_mm);
   const double clearance_next = nearest_solid_mm(next);
-  blocked_ = clearance_next < robot_radius_mm && clearance_next < clearance_now;
-  if (!blocked_) pose_.position_mm = next;
+  // Moving away from a wall it touches is allowed; moving into one is not.
+  blocked_ = clearance_next < robot_radius_mm && clearance_next < clearance_mm_;
+  if (!blocked_) {
+    pose_.position_mm = next;
+    clearance_mm_ = clearance_next;
+  }
   for (const auto& cliff : world_.cliffs) {
     if (inside_polygon(cliff.points, pose_.position_mm)) fell_ = true;
   }
@@ -99,6 +105,7 @@ void RobotBody::step(double dt_s, std::mt19937_64& rng) {
 void RobotBody::update_bumper() {
   bumper_ = {};
   const double touch = robot_radius_mm + 1.0;
+  if (clearance_mm_ > touch) return;
   const double both = degrees_to_radians(world_.bumper.both_within_deg);
   const double side = degrees_to_radians(world_.bumper.side_to_deg);
   for (const auto& s : solid_) {

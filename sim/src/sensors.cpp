@@ -36,8 +36,9 @@ LightBumpReading read_light_bumps(const World& world, const RobotBody& body, std
   const auto yaws = light_bump_yaws_rad(m);
   LightBumpReading out;
   std::normal_distribution<double> noise(0.0, std::max(world.noise.light_bump_sd, 1e-9));
+  const PlacedFrame frame = body.pose().placed();
   for (std::size_t i = 0; i < yaws.size(); ++i) {
-    const Vec2 origin = body.pose().to_world(unit_vector(yaws[i]) * (robot_radius_mm - 5.0));
+    const Vec2 origin = frame.to_world(unit_vector(yaws[i]) * (robot_radius_mm - 5.0));
     const Vec2 direction = unit_vector(body.pose().heading_rad + yaws[i]);
     const auto hit = ray_distance(origin, direction, body.solid_segments(), m.range_mm);
     out.distance_mm[i] = hit ? std::max(0.0, *hit - 5.0) : std::numeric_limits<double>::infinity();
@@ -56,8 +57,9 @@ LightBumpReading read_light_bumps(const World& world, const RobotBody& body, std
 CliffReading read_cliffs(const World& world, const Pose& pose, std::mt19937_64& rng) {
   CliffReading out;
   std::normal_distribution<double> noise(0.0, std::max(world.noise.cliff_signal_sd, 1e-9));
+  const PlacedFrame frame = pose.placed();
   for (std::size_t i = 0; i < cliff_sensor_mm.size(); ++i) {
-    const Vec2 p = pose.to_world(cliff_sensor_mm[i]);
+    const Vec2 p = frame.to_world(cliff_sensor_mm[i]);
     const bool over_drop =
         std::any_of(world.cliffs.begin(), world.cliffs.end(),
                     [&](const Polygon& c) { return inside_polygon(c.points, p); });
@@ -71,6 +73,7 @@ CliffReading read_cliffs(const World& world, const Pose& pose, std::mt19937_64& 
 
 bool wheel_dropped(const World& world, const RobotBody& body, bool left_wheel) {
   if (body.lifted() || body.fell()) return true;
+  if (world.wheel_drop_regions.empty()) return false;
   const double y = (left_wheel ? 1.0 : -1.0) * create2::wheelbase_mm / 2.0;
   const Vec2 wheel = body.pose().to_world(Vec2(0, y));
   return std::any_of(world.wheel_drop_regions.begin(), world.wheel_drop_regions.end(),

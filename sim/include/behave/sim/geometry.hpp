@@ -14,13 +14,25 @@ struct Segment {
   Vec2 b;
 };
 
+// A pose with its heading's sine and cosine worked out once, for many transforms.
+struct PlacedFrame {
+  Vec2 origin_mm;
+  double cos_heading;
+  double sin_heading;
+  // A point given in the robot's frame (x forward, y left), in world coordinates.
+  Vec2 to_world(const Vec2& local_mm) const {
+    return origin_mm + Vec2(cos_heading * local_mm.x() - sin_heading * local_mm.y(),
+                            sin_heading * local_mm.x() + cos_heading * local_mm.y());
+  }
+};
+
 struct Pose {
   Vec2 position_mm = Vec2::Zero();
   double heading_rad = 0.0;  // CCW from +x
 
   Vec2 forward() const;
-  // A point given in the robot's frame (x forward, y left), in world coordinates.
-  Vec2 to_world(const Vec2& local_mm) const;
+  PlacedFrame placed() const;
+  Vec2 to_world(const Vec2& local_mm) const { return placed().to_world(local_mm); }
 };
 
 Vec2 unit_vector(double angle_rad);

@@ -50,6 +50,7 @@ class RobotBody {
   const World& world_;
   std::vector<Segment> solid_;
   Pose pose_;
+  double clearance_mm_;  // from the centre to the nearest solid edge
   double left_mm_s_ = 0, right_mm_s_ = 0;
   double target_left_ = 0, target_right_ = 0;
   double left_travel_ = 0, right_travel_ = 0;

@@ -1,0 +1,162 @@
+// behave-sim serve on a real pty, driven through its link as a host would.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "behave/oi/commands.hpp"
+#include "behave/oi/stream_parser.hpp"
+#include "support/process.hpp"
+
+namespace behave {
+namespace {
+
+using test::Process;
+using test::SerialClient;
+using ::testing::HasSubstr;
+using namespace std::chrono_literals;
+using SteadyClock = std::chrono::steady_clock;
+
+std::string world(const std::string& name) {
+  return std::string(BEHAVE_SOURCE_DIR) + "/config/worlds/" + name + ".toml";
+}
+
+struct Served {
+  explicit Served(std::vector<std::string> extra = {})
+      : dir(test::scratch_dir()), link(dir + "/create2") {
+    std::vector<std::string> argv{BEHAVE_SIM_BIN,      "serve",  "--world",
+                                  world("seed-arena"), "--link", link};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    sim = std::make_unique<Process>(argv);
+    device_line = sim->read_line(10s);
+  }
+  ~Served() { std::filesystem::remove_all(dir); }
+  std::string dir, link;
+  std::unique_ptr<Process> sim;
+  std::optional<std::string> device_line;
+};
+
+void start_stream(SerialClient& port, const std::vector<std::uint8_t>& ids) {
+  for (const auto& bytes : {oi::encode_start(), oi::encode_safe(), oi::encode_stream(ids)})
+    port.write(bytes);
+}
+
+// Frames completed in `window`, with the time each one's last byte arrived.
+std::vector<SteadyClock::time_point> frame_times(SerialClient& port, oi::StreamParser& parser,
+                                                 std::chrono::milliseconds window) {
+  std::vector<SteadyClock::time_point> times;
+  const auto end = SteadyClock::now() + window;
+  while (SteadyClock::now() < end) {
+    const auto bytes = port.read(20ms);
+    const auto now = SteadyClock::now();
+    for (std::size_t i = 0; i < parser.feed(bytes).size(); ++i)
+      times.push_back(now);
+  }
+  return times;
+}
+
+TEST(SimServe, PrintsExactlyOneDeviceLineAndLinksTheSlave) {
+  Served served;
+  ASSERT_TRUE(served.device_line);
+  EXPECT_EQ(*served.device_line, "device: " + served.link);
+  EXPECT_TRUE(std::filesystem::is_symlink(served.link));
+  EXPECT_THAT(std::filesystem::read_symlink(served.link).string(), HasSubstr("/dev/pts/"));
+  EXPECT_FALSE(served.sim->read_line(300ms));  // nothing more on stdout
+}
+
+TEST(SimServe, StreamsEveryFifteenMillisecondsOnThePty) {
+  Served served;
+  SerialClient port(served.link);
+  ASSERT_TRUE(port.is_open());
+  const std::vector<std::uint8_t> ids{100};
+  start_stream(port, ids);
+  oi::StreamParser parser(ids);
+  const auto times = frame_times(port, parser, 3s);
+  ASSERT_GT(times.size(), 150U);
+  std::vector<double> periods_ms;
+  for (std::size_t i = 1; i < times.size(); ++i) {
+    periods_ms.push_back(
+        std::chrono::duration<double, std::milli>(times[i] - times[i - 1]).count());
+  }
+  std::sort(periods_ms.begin(), periods_ms.end());
+  const double median = periods_ms[periods_ms.size() / 2];
+  const double mean =
+      std::chrono::duration<double, std::milli>(times.back() - times.front()).count() /
+      static_cast<double>(times.size() - 1);
+  EXPECT_NEAR(median, 15.0, 1.0);
+  EXPECT_NEAR(mean, 15.0, 1.0);
+  EXPECT_EQ(parser.stats().checksum_errors, 0U);
+}
+
+TEST(SimServe, SigtermStopsItWritesTheSvgAndRemovesTheLink) {
+  const auto dir = test::scratch_dir();
+  Served served({"--svg", dir + "/path.svg"});
+  ASSERT_TRUE(served.device_line);
+  served.sim->signal(SIGTERM);
+  EXPECT_EQ(served.sim->wait_exit(10s), 0);
+  EXPECT_FALSE(std::filesystem::exists(served.link));
+  std::ifstream svg(dir + "/path.svg");
+  const std::string text((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(text, HasSubstr("<svg"));
+  EXPECT_THAT(text, HasSubstr("</svg>"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SimServe, UnplugRemovesTheDeviceAndReplugRestoresItAtTheSamePath) {
+  Served served({"--unplug-at", "1.0", "--unplug-for", "1.0"});
+  SerialClient port(served.link);
+  ASSERT_TRUE(port.is_open());
+  const std::vector<std::uint8_t> ids{7};
+  start_stream(port, ids);
+  EXPECT_TRUE(port.wait_for_hangup(10s));
+  EXPECT_TRUE(test::wait_for_path(served.link, true, 10s));
+  // The robot kept its power: after the replug it answers a fresh start-up.
+  SerialClient again(served.link);
+  ASSERT_TRUE(again.is_open());
+  start_stream(again, ids);
+  oi::StreamParser parser(ids);
+  EXPECT_FALSE(frame_times(again, parser, 500ms).empty());
+}
+
+TEST(SimServe, FaultOptionsReachTheWire) {
+  Served served({"--chatter-lines-per-s", "20", "--corrupt-checksum-probability", "0.2"});
+  SerialClient port(served.link);
+  const std::vector<std::uint8_t> ids{7, 35};
+  start_stream(port, ids);
+  oi::StreamParser parser(ids);
+  frame_times(port, parser, 2s);
+  EXPECT_GT(parser.stats().checksum_errors, 0U);
+  EXPECT_GT(parser.stats().bytes_skipped, 0U);
+  EXPECT_GT(parser.stats().frames, 50U);
+}
+
+TEST(SimServe, NoPacingSendsAsFastAsThePtyTakes) {
+  Served served({"--no-pacing", "--speed", "4"});
+  SerialClient port(served.link);
+  const std::vector<std::uint8_t> ids{100};
+  start_stream(port, ids);
+  oi::StreamParser parser(ids);
+  const auto times = frame_times(port, parser, 1500ms);
+  EXPECT_GT(times.size(), 300U);  // four times the real-time rate
+}
+
+TEST(SimServe, ABadWorldIsRefusedWithItsPosition) {
+  const auto dir = test::scratch_dir();
+  std::ofstream(dir + "/bad.toml") << "[[start]]\nx_mm = 1\ny_mm = 1\nheading_deg = 0\nbogus = 1\n";
+  Process sim({BEHAVE_SIM_BIN, "serve", "--world", dir + "/bad.toml", "--link", dir + "/tty"});
+  EXPECT_EQ(sim.wait_exit(10s), 1);
+  EXPECT_THAT(sim.stderr_text(), HasSubstr(dir + "/bad.toml:5:1: start[0].bogus: unknown key"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SimServe, UsageErrorsExitWithTwo) {
+  Process sim({BEHAVE_SIM_BIN, "serve", "--speed", "fast"});
+  EXPECT_EQ(sim.wait_exit(10s), 2);
+}
+
+}  // namespace
+}  // namespace behave
