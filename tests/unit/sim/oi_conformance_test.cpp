@@ -187,3 +187,60 @@ TEST(OiStream, RequestedVelocityPacketsEchoTheLastDriveCommands) {
 
 }  // namespace
 }  // namespace behave::sim
+
+namespace behave::sim {
+namespace {
+
+using test::box_world;
+using test::SimHost;
+using namespace std::chrono_literals;
+
+TEST(OiOpcodes, EveryOtherOpcodeIsAcceptedInSafeWithItsModelledEffect) {
+  SimHost host(box_world());
+  host.send(oi::encode_start());
+  host.send({130});  // Control: the same as Safe
+  EXPECT_EQ(host.sim.oi().mode(), OiMode::safe);
+  host.send({129, 11});                 // baud 115200: accepted, the pty has no rate
+  host.send({138, 13});                 // motors: not modelled
+  host.send({144, 10, 10, 10});         // PWM motors: not modelled
+  host.send({162, 1, 1});               // scheduling LEDs
+  host.send({163, 1, 2, 3, 4});         // digit LEDs raw (broken on real firmware)
+  host.send({165, 1});                  // buttons
+  host.send({167, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});  // schedule
+  host.send({168, 0, 12, 0});           // set day/time
+  host.send(oi::encode_leds(4, 0, 128));
+  host.send(oi::encode_digit_leds_ascii({'D', 'O', 'C', 'K'}));
+  const std::vector<oi::SongNote> notes{{69, 16}};
+  host.send(oi::encode_song(1, notes));
+  host.send(oi::encode_play(1));
+  EXPECT_EQ(host.sim.oi().mode(), OiMode::safe);
+  EXPECT_EQ(host.sim.oi().led_bits, 4);
+  EXPECT_EQ(host.sim.oi().digits[0], 'D');
+  EXPECT_TRUE(host.sim.oi().song_playing);
+  EXPECT_EQ(host.sim.oi().song_number, 1);
+  EXPECT_EQ(host.sim.counters().unknown_opcodes, 0U);
+  host.send(oi::encode_drive_pwm({255, 255}));
+  EXPECT_NEAR(host.sim.oi().wheels().left_mm_s, 500, 1e-9);
+  host.send({133});  // Power: the robot powers down
+  EXPECT_EQ(host.sim.oi().mode(), OiMode::off);
+}
+
+TEST(OiOpcodes, PlayingAnUndefinedSongDoesNothing) {
+  SimHost host(box_world());
+  host.send(oi::encode_start());
+  host.send(oi::encode_safe());
+  host.send(oi::encode_play(3));
+  EXPECT_FALSE(host.sim.oi().song_playing);
+}
+
+TEST(OiOpcodes, PlayNeedsSafeOrFull) {
+  SimHost host(box_world());
+  host.send(oi::encode_start());
+  const std::vector<oi::SongNote> notes{{69, 16}};
+  host.send(oi::encode_song(0, notes));
+  host.send(oi::encode_play(0));
+  EXPECT_FALSE(host.sim.oi().song_playing);
+}
+
+}  // namespace
+}  // namespace behave::sim

@@ -132,3 +132,20 @@ TEST(DockContacts, ChargingStateTakesTheDetectDelayToAppear) {
 
 }  // namespace
 }  // namespace behave::sim
+
+namespace behave::sim {
+namespace {
+
+TEST(WheelDrops, AWorldRegionDropsTheWheelOverIt) {
+  World w = test::box_world();
+  w.wheel_drop_regions.push_back({{Vec2(3000, 2800), Vec2(3100, 2800), Vec2(3100, 2900), Vec2(3000, 2900)}});
+  test::SimHost host(std::move(w));
+  host.start();
+  const auto frame = host.latest();
+  EXPECT_TRUE(frame.wheel_drop_right);  // the right wheel is at y = 3000 - 117.5
+  EXPECT_FALSE(frame.wheel_drop_left);
+  EXPECT_EQ(host.sim.oi().mode(), OiMode::passive);
+}
+
+}  // namespace
+}  // namespace behave::sim
