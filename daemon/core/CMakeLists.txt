@@ -6,3 +6,14 @@ add_library(behave::core_config ALIAS behave_core_config)
 target_include_directories(behave_core_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(behave_core_config PUBLIC behave::sdk tomlplusplus::tomlplusplus)
 behave_warnings(behave_core_config)
+
+# The control core: pure, clock injected. No threads, sockets or serial ports in here.
+add_library(behave_core STATIC
+  src/config.cpp
+  src/controller.cpp
+  src/guarded_behaviour.cpp
+  src/mode_manager.cpp
+  src/plugin_loader.cpp)
+add_library(behave::core ALIAS behave_core)
+target_link_libraries(behave_core PUBLIC behave_core_config behave::oi ${CMAKE_DL_LIBS})
+behave_warnings(behave_core)

@@ -19,6 +19,9 @@ namespace {
 
 using WallClock = std::chrono::steady_clock;
 
+// Past this the host has stopped reading; what it never read is dropped, as on a wire.
+constexpr std::size_t max_pending_bytes = 64 * 1024;
+
 // The robot's side of the cable: bytes waiting for the wire, and the pty while plugged in.
 class Cable {
  public:
@@ -70,8 +73,10 @@ class Cable {
     std::uint8_t chunk[4096];
     allowed = std::min(allowed, sizeof chunk);
     std::copy(pending_.begin(), pending_.begin() + static_cast<long>(allowed), chunk);
-    pending_.erase(pending_.begin(), pending_.begin() + static_cast<long>(allowed));
-    (void)::write(pty_.master_fd(), chunk, allowed);
+    // A full pty buffer (the host is not reading) keeps the rest for later, in order.
+    const ssize_t written = ::write(pty_.master_fd(), chunk, allowed);
+    if (written > 0) pending_.erase(pending_.begin(), pending_.begin() + written);
+    if (pending_.size() > max_pending_bytes) pending_.clear();  // nobody is listening
   }
 
   bool has_pending() const { return !pending_.empty(); }

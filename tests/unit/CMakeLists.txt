@@ -21,3 +21,23 @@ behave_unit_test(unit_sim
   sim/determinism_faults_test.cpp)
 target_link_libraries(unit_sim PRIVATE behave::sim)
 target_compile_definitions(unit_sim PRIVATE BEHAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+behave_unit_test(unit_core
+  core/config_test.cpp
+  core/plugin_host_test.cpp
+  core/arbiter_test.cpp
+  core/mode_manager_test.cpp
+  core/controller_test.cpp)
+target_link_libraries(unit_core PRIVATE behave::core)
+target_compile_definitions(unit_core PRIVATE
+  BEHAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")
+add_dependencies(unit_core test_scripted test_wrong_abi test_no_entry)
+
+# Counts heap allocations per control tick; its own binary, as it replaces operator new
+# (with malloc/free, which GCC cannot see are paired).
+behave_unit_test(unit_core_alloc core/allocation_test.cpp)
+target_link_libraries(unit_core_alloc PRIVATE behave::core)
+target_compile_definitions(unit_core_alloc PRIVATE BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")
+add_dependencies(unit_core_alloc test_scripted)
+target_compile_options(unit_core_alloc PRIVATE -Wno-mismatched-new-delete)

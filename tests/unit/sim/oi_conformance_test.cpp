@@ -200,14 +200,14 @@ TEST(OiOpcodes, EveryOtherOpcodeIsAcceptedInSafeWithItsModelledEffect) {
   host.send(oi::encode_start());
   host.send({130});  // Control: the same as Safe
   EXPECT_EQ(host.sim.oi().mode(), OiMode::safe);
-  host.send({129, 11});                 // baud 115200: accepted, the pty has no rate
-  host.send({138, 13});                 // motors: not modelled
-  host.send({144, 10, 10, 10});         // PWM motors: not modelled
-  host.send({162, 1, 1});               // scheduling LEDs
-  host.send({163, 1, 2, 3, 4});         // digit LEDs raw (broken on real firmware)
-  host.send({165, 1});                  // buttons
+  host.send({129, 11});          // baud 115200: accepted, the pty has no rate
+  host.send({138, 13});          // motors: not modelled
+  host.send({144, 10, 10, 10});  // PWM motors: not modelled
+  host.send({162, 1, 1});        // scheduling LEDs
+  host.send({163, 1, 2, 3, 4});  // digit LEDs raw (broken on real firmware)
+  host.send({165, 1});           // buttons
   host.send({167, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});  // schedule
-  host.send({168, 0, 12, 0});           // set day/time
+  host.send({168, 0, 12, 0});                                     // set day/time
   host.send(oi::encode_leds(4, 0, 128));
   host.send(oi::encode_digit_leds_ascii({'D', 'O', 'C', 'K'}));
   const std::vector<oi::SongNote> notes{{69, 16}};

@@ -138,7 +138,8 @@ namespace {
 
 TEST(WheelDrops, AWorldRegionDropsTheWheelOverIt) {
   World w = test::box_world();
-  w.wheel_drop_regions.push_back({{Vec2(3000, 2800), Vec2(3100, 2800), Vec2(3100, 2900), Vec2(3000, 2900)}});
+  w.wheel_drop_regions.push_back(
+      {{Vec2(3000, 2800), Vec2(3100, 2800), Vec2(3100, 2900), Vec2(3000, 2900)}});
   test::SimHost host(std::move(w));
   host.start();
   const auto frame = host.latest();

@@ -1,0 +1,38 @@
+#pragma once
+// Priority arbitration: every enabled behaviour is stepped every tick, in priority order;
+// the first (highest) proposal wins at once. Losers are told through won_last_tick.
+#include <optional>
+#include <span>
+
+#include "behave/core/guarded_behaviour.hpp"
+
+namespace behave::core {
+
+struct Arbitration {
+  int winner = -1;  // index into the behaviour list, -1 when nobody proposed
+  Proposal proposal;
+};
+
+// `eligible(i)` says whether behaviour i may win this tick (all of them in auto; only the
+// ones that preempt manual driving in manual). Every enabled one is stepped regardless.
+template <class Eligible>
+Arbitration arbitrate(std::span<GuardedBehaviour> behaviours, const SensorFrame& frame,
+                      TimePoint now, std::chrono::nanoseconds period, std::mt19937_64& rng,
+                      NowFn clock, Eligible eligible) {
+  Arbitration result;
+  for (std::size_t i = 0; i < behaviours.size(); ++i) {
+    auto& b = behaviours[i];
+    const Context context{frame, now, period, b.won_last_tick(), rng};
+    auto proposal = b.step(context, clock);
+    if (proposal && result.winner < 0 && eligible(i)) {
+      result.winner = static_cast<int>(i);
+      result.proposal = *proposal;
+    }
+  }
+  for (std::size_t i = 0; i < behaviours.size(); ++i) {
+    behaviours[i].set_won(static_cast<int>(i) == result.winner);
+  }
+  return result;
+}
+
+}  // namespace behave::core

@@ -1,0 +1,61 @@
+#pragma once
+// behaved's configuration: one struct with in-class defaults; each field names its key.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "behave/params.hpp"
+#include "behave/result.hpp"
+
+namespace behave::core {
+
+struct BehaviourConfig {
+  std::string name;              // name: unique, used by the API
+  std::string plugin;            // plugin: a name in plugins.dir, or a path (default: name)
+  bool enabled = true;           // enabled
+  bool preempts_manual = false;  // preempts_manual: may take over from manual driving
+  double step_budget_ms = 2.0;   // step_budget_ms: a longer step counts against it (0: none)
+  Params params;                 // [behaviour.params]: handed to the plugin
+  std::string where;             // file:line:column of the entry
+};
+
+struct Config {
+  std::string source;  // the file it came from
+
+  std::string device = "/dev/create2";            // robot.device
+  int baud = 115200;                              // robot.baud
+  std::string oi_mode = "safe";                   // robot.oi_mode: "safe" or "full"
+  std::vector<std::uint8_t> stream_packets{100};  // robot.stream_packets: must fit 172 bytes
+  bool set_latency_timer = true;                  // robot.latency_timer: FTDI timer to 1 ms
+  double stream_timeout_ms = 100.0;               // robot.stream_timeout_ms: re-request after
+  int stream_retries = 3;                         // robot.stream_retries: then reopen the port
+  double reconnect_max_s = 5.0;                   // robot.reconnect_max_s: backoff ceiling
+  double keep_awake_s = 60.0;                     // robot.keep_awake_s: BRC pulse when docked
+
+  double period_ms = 15.0;              // control.period_ms
+  int realtime_priority = 50;           // control.realtime_priority: SCHED_FIFO, 0 = off
+  bool lock_memory = true;              // control.lock_memory: mlockall
+  double stale_after_ms = 60.0;         // control.stale_after_ms: no motion on older frames
+  std::string start_mode = "auto";      // control.start_mode: idle, auto or manual
+  double max_wheel_speed_mm_s = 350.0;  // control.max_wheel_speed_mm_s
+  double manual_timeout_ms = 500.0;     // control.manual_timeout_ms: dead-man for drive
+  int quarantine_after = 3;             // control.quarantine_after: strikes
+  std::int64_t seed = 0;                // control.seed: 0 = a new seed each start
+  double undock_speed_mm_s = 100.0;     // control.undock_speed_mm_s
+  double undock_time_s = 1.5;           // control.undock_time_s
+  std::string after_undock = "idle";    // control.after_undock: idle, auto or manual
+
+  std::string socket_path = "/run/behaved/behaved.sock";  // socket.path
+  std::string socket_mode = "0660";                       // socket.mode (octal)
+  std::string socket_group;                               // socket.group: owner group
+  std::string control_group;                              // socket.control_group: may change
+  int max_clients = 64;                                   // socket.max_clients
+
+  std::string plugin_dir;                   // plugins.dir (empty: the built-in default)
+  std::vector<BehaviourConfig> behaviours;  // [[behaviour]], highest priority first
+};
+
+// Parses and validates; every error names file:line:column and the key.
+Result<Config> load_config(const std::string& path);
+
+}  // namespace behave::core

@@ -1,0 +1,81 @@
+#pragma once
+// The host's wrapper around every call into a plugin: it times the call, catches what it
+// throws, checks its output, and quarantines a behaviour that misbehaves too often.
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "behave/behaviour.hpp"
+#include "behave/core/plugin_loader.hpp"
+
+namespace behave::core {
+
+// Monotonic nanoseconds; the daemon passes the steady clock, tests a fake.
+using NowFn = std::chrono::nanoseconds (*)();
+
+struct GuardPolicy {
+  std::chrono::nanoseconds step_budget{std::chrono::milliseconds(2)};  // 0 = no budget
+  int strikes_to_quarantine = 3;
+  double max_wheel_speed_mm_s = create2::max_wheel_speed_mm_s;
+};
+
+struct StepStats {
+  std::uint64_t steps = 0;
+  std::chrono::nanoseconds last{0};
+  std::chrono::nanoseconds max{0};
+  std::chrono::nanoseconds total{0};
+  std::uint64_t proposals = 0;
+  std::uint64_t wins = 0;
+};
+
+class GuardedBehaviour {
+ public:
+  GuardedBehaviour(std::string name, LoadedPlugin plugin, GuardPolicy policy, bool enabled,
+                   bool preempts_manual);
+
+  // Configures the plugin; a refusal, a throw or an unread/mistyped param is an error.
+  Status configure(const Params& params);
+
+  // Steps the plugin: nullopt if it has no opinion, is disabled, quarantined, or failed.
+  std::optional<Proposal> step(const Context& context, NowFn now);
+
+  // Joins or leaves the running set; the plugin's hooks are guarded too.
+  void set_enabled(bool enabled);
+  void activate();
+  void deactivate();
+
+  void set_won(bool won);
+  bool won_last_tick() const { return won_last_tick_; }
+
+  const std::string& name() const { return name_; }
+  bool enabled() const { return enabled_; }
+  bool preempts_manual() const { return preempts_manual_; }
+  bool quarantined() const { return quarantined_; }
+  std::string_view quarantine_reason() const { return {reason_.data()}; }
+  int strikes() const { return strikes_; }
+  const StepStats& stats() const { return stats_; }
+  const std::optional<Proposal>& last_proposal() const { return last_proposal_; }
+  LoadedPlugin& plugin() { return plugin_; }
+
+ private:
+  void strike(std::string_view why);
+  bool valid(const Proposal& proposal) const;
+
+  std::string name_;
+  LoadedPlugin plugin_;
+  GuardPolicy policy_;
+  bool enabled_;
+  bool preempts_manual_;
+  bool active_ = false;
+  bool won_last_tick_ = false;
+  bool quarantined_ = false;
+  int strikes_ = 0;
+  std::array<char, 128> reason_{};
+  StepStats stats_;
+  std::optional<Proposal> last_proposal_;
+};
+
+}  // namespace behave::core

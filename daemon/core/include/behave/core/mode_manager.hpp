@@ -1,0 +1,54 @@
+#pragma once
+// Owns the daemon's mode and the robot's OI mode (DESIGN.md, "OI mode ownership"): Safe or
+// Full to drive, Passive on the dock so the robot charges, re-entering Safe after a hazard
+// clears, and resuming docking if the contacts are lost without an undock request.
+#include <chrono>
+
+#include "behave/core/events.hpp"
+#include "behave/core/modes.hpp"
+#include "behave/drive_command.hpp"
+#include "behave/sensor_frame.hpp"
+
+namespace behave::core {
+
+struct ModePolicy {
+  OiMode drive_mode = OiMode::safe;                                   // safe, or full by config
+  std::chrono::nanoseconds oi_retry{std::chrono::milliseconds(250)};  // between mode commands
+  double undock_speed_mm_s = 100.0;
+  std::chrono::nanoseconds undock_time{std::chrono::milliseconds(1500)};
+  DaemonMode after_undock = DaemonMode::idle;
+};
+
+struct ModeDecision {
+  DaemonMode mode = DaemonMode::idle;
+  OiCommand oi_command = OiCommand::none;
+  bool may_drive = false;       // the robot is in the drive mode and nothing holds it
+  bool behaviours_run = false;  // auto or manual: the behaviours are stepped
+  bool undock_drive = false;    // drive `undock` instead of any proposal
+  DriveCommand undock;
+};
+
+class ModeManager {
+ public:
+  ModeManager(ModePolicy policy, DaemonMode start_mode);
+
+  ModeDecision update(const SensorFrame& frame, bool fresh, ModeRequest request, TimePoint now,
+                      EventList& events);
+  DaemonMode mode() const { return mode_; }
+
+ private:
+  void apply(ModeRequest request, bool on_contacts, TimePoint now);
+  void change(DaemonMode mode, EventList& events);
+  // The command that brings `reported` to `wanted`, at most once per oi_retry.
+  OiCommand steer(OiMode reported, OiMode wanted, TimePoint now);
+  ModeDecision drive_modes(const SensorFrame& frame, TimePoint now, EventList& events);
+
+  ModePolicy policy_;
+  DaemonMode mode_;
+  TimePoint last_oi_command_{};
+  bool sent_once_ = false;
+  TimePoint undock_started_{};
+  bool holding_ = false;
+};
+
+}  // namespace behave::core

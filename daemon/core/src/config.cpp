@@ -1,0 +1,169 @@
+#include "behave/core/config.hpp"
+
+#include <set>
+#include <sstream>
+
+#include "behave/core/modes.hpp"
+#include "behave/core/toml_fields.hpp"
+#include "behave/oi/packets.hpp"
+
+namespace behave::core {
+namespace {
+
+std::string position(const std::string& file, const toml::source_region& where) {
+  std::ostringstream out;
+  out << file << ':' << where.begin.line << ':' << where.begin.column;
+  return out.str();
+}
+
+void read_robot(TomlFields& f, Config& c) {
+  std::int64_t baud = c.baud, retries = c.stream_retries;
+  f.read("device", c.device).read("baud", baud).read("oi_mode", c.oi_mode);
+  f.read("latency_timer", c.set_latency_timer)
+      .read_in("stream_timeout_ms", c.stream_timeout_ms, 20, 10000)
+      .read("stream_retries", retries)
+      .read_in("reconnect_max_s", c.reconnect_max_s, 0.1, 600)
+      .read_in("keep_awake_s", c.keep_awake_s, 0, 3600);
+  if (const auto* packets = f.array("stream_packets")) {
+    c.stream_packets.clear();
+    for (const auto& node : *packets) {
+      auto id = node.value<std::int64_t>();
+      if (!id || *id < 0 || *id > 255 || !oi::data_size(static_cast<std::uint8_t>(*id))) {
+        f.errors().add(node.source(), f.key_path("stream_packets"), "not an OI packet or group id");
+        return;
+      }
+      c.stream_packets.push_back(static_cast<std::uint8_t>(*id));
+    }
+    const auto size = oi::stream_frame_size(c.stream_packets);
+    if (c.stream_packets.empty() || !size || *size > oi::stream_slot_bytes) {
+      f.errors().add(packets->source(), f.key_path("stream_packets"),
+                     "the stream frame must be 1.." + std::to_string(oi::stream_slot_bytes) +
+                         " bytes to fit the 15 ms slot");
+    }
+  }
+  const std::set<std::int64_t> bauds{19200, 57600, 115200};
+  if (!bauds.contains(baud))
+    f.errors().add(f.node().source(), f.key_path("baud"), "must be 19200, 57600 or 115200");
+  if (c.oi_mode != "safe" && c.oi_mode != "full") {
+    f.errors().add(f.node().source(), f.key_path("oi_mode"), "must be \"safe\" or \"full\"");
+  }
+  c.baud = static_cast<int>(baud);
+  c.stream_retries = static_cast<int>(retries);
+}
+
+void read_control(TomlFields& f, Config& c) {
+  std::int64_t priority = c.realtime_priority, strikes = c.quarantine_after;
+  f.read_in("period_ms", c.period_ms, 5, 100)
+      .read("realtime_priority", priority)
+      .read("lock_memory", c.lock_memory)
+      .read_in("stale_after_ms", c.stale_after_ms, 15, 2000)
+      .read("start_mode", c.start_mode)
+      .read_in("max_wheel_speed_mm_s", c.max_wheel_speed_mm_s, 10, 500)
+      .read_in("manual_timeout_ms", c.manual_timeout_ms, 50, 10000)
+      .read("quarantine_after", strikes)
+      .read("seed", c.seed)
+      .read_in("undock_speed_mm_s", c.undock_speed_mm_s, 10, 500)
+      .read_in("undock_time_s", c.undock_time_s, 0.1, 30)
+      .read("after_undock", c.after_undock);
+  if (priority < 0 || priority > 99)
+    f.errors().add(f.node().source(), f.key_path("realtime_priority"), "must be 0..99");
+  if (strikes < 1)
+    f.errors().add(f.node().source(), f.key_path("quarantine_after"), "must be at least 1");
+  if (!parse_start_mode(c.start_mode)) {
+    f.errors().add(f.node().source(), f.key_path("start_mode"), "must be idle, auto or manual");
+  }
+  if (!parse_start_mode(c.after_undock)) {
+    f.errors().add(f.node().source(), f.key_path("after_undock"), "must be idle, auto or manual");
+  }
+  c.realtime_priority = static_cast<int>(priority);
+  c.quarantine_after = static_cast<int>(strikes);
+}
+
+void read_socket(TomlFields& f, Config& c) {
+  std::int64_t clients = c.max_clients;
+  f.read("path", c.socket_path).read("mode", c.socket_mode).read("group", c.socket_group);
+  f.read("control_group", c.control_group).read("max_clients", clients);
+  if (clients < 1 || clients > 1024)
+    f.errors().add(f.node().source(), f.key_path("max_clients"), "must be 1..1024");
+  c.max_clients = static_cast<int>(clients);
+  if (c.socket_mode.empty() || c.socket_mode.find_first_not_of("01234567") != std::string::npos) {
+    f.errors().add(f.node().source(), f.key_path("mode"), "must be an octal mode such as \"0660\"");
+  }
+}
+
+void read_params(const toml::table& table, const std::string& prefix, TomlErrors& errors,
+                 Params& params) {
+  for (const auto& [key, node] : table) {
+    const std::string name(key.str());
+    const std::string where = position(errors.file, node.source());
+    if (auto b = node.as_boolean()) {
+      params.set(name, b->get(), where);
+    } else if (auto i = node.as_integer()) {
+      params.set(name, i->get(), where);
+    } else if (auto d = node.as_floating_point()) {
+      params.set(name, d->get(), where);
+    } else if (auto s = node.as_string()) {
+      params.set(name, s->get(), where);
+    } else {
+      errors.add(node.source(), prefix + "." + name, "params are numbers, booleans or strings");
+    }
+  }
+}
+
+void read_behaviour(TomlFields& f, BehaviourConfig& b) {
+  f.read("name", b.name, true).read("plugin", b.plugin).read("enabled", b.enabled);
+  f.read("preempts_manual", b.preempts_manual).read_in("step_budget_ms", b.step_budget_ms, 0, 1000);
+  if (b.plugin.empty()) b.plugin = b.name;
+  if (const auto* params = f.table("params"))
+    read_params(*params, f.key_path("params"), f.errors(), b.params);
+  f.reject_unknown_keys();
+}
+
+template <class Read>
+void section(TomlFields& f, std::string_view key, Read read) {
+  if (const auto* table = f.table(key)) {
+    TomlFields sub(*table, std::string(key), f.errors());
+    read(sub);
+    sub.reject_unknown_keys();
+  }
+}
+
+}  // namespace
+
+Result<Config> load_config(const std::string& path) {
+  auto parsed = parse_toml_file(path);
+  if (!parsed) return Error{parsed.error()};
+  TomlErrors errors{path, {}};
+  TomlFields top(*parsed, "", errors);
+  Config c;
+  c.source = path;
+  section(top, "robot", [&](TomlFields& f) { read_robot(f, c); });
+  section(top, "control", [&](TomlFields& f) { read_control(f, c); });
+  section(top, "socket", [&](TomlFields& f) { read_socket(f, c); });
+  section(top, "plugins", [&](TomlFields& f) { f.read("dir", c.plugin_dir); });
+  std::set<std::string> names;
+  if (const auto* entries = top.array("behaviour")) {
+    std::size_t index = 0;
+    for (const auto& node : *entries) {
+      const std::string prefix = "behaviour[" + std::to_string(index++) + "]";
+      const auto* table = node.as_table();
+      if (!table) {
+        errors.add(node.source(), prefix, "expected a [[behaviour]] table");
+        break;
+      }
+      TomlFields f(*table, prefix, errors);
+      BehaviourConfig b;
+      b.where = position(path, table->source());
+      read_behaviour(f, b);
+      if (!b.name.empty() && !names.insert(b.name).second) {
+        errors.add(table->source(), prefix + ".name", "behaviour '" + b.name + "' is listed twice");
+      }
+      c.behaviours.push_back(std::move(b));
+    }
+  }
+  top.reject_unknown_keys();
+  if (!errors.ok()) return Error{errors.first};
+  return c;
+}
+
+}  // namespace behave::core

@@ -1,0 +1,92 @@
+// Priority arbitration with scripted behaviours loaded from the real test plugin.
+#include "behave/core/arbiter.hpp"
+
+#include <gtest/gtest.h>
+
+#include "support/core_fixtures.hpp"
+
+namespace behave::core {
+namespace {
+
+using test::scripted;
+using namespace std::chrono_literals;
+
+struct Rig {
+  std::vector<GuardedBehaviour> behaviours;
+  std::mt19937_64 rng{1};
+  SensorFrame frame;
+  Arbitration tick() {
+    return arbitrate(std::span(behaviours), frame, TimePoint{}, 15ms, rng, test::fake_now,
+                     [](std::size_t) { return true; });
+  }
+};
+
+TEST(Arbiter, TheHighestPriorityProposalWins) {
+  Rig rig;
+  rig.behaviours.push_back(scripted("high", {{"action", std::string("high")}}));
+  rig.behaviours.push_back(scripted("low", {{"action", std::string("low")}}));
+  const auto a = rig.tick();
+  EXPECT_EQ(a.winner, 0);
+  EXPECT_EQ(a.proposal.action.view(), "high");
+}
+
+TEST(Arbiter, ABehaviourWithNoOpinionLetsTheNextOneWin) {
+  Rig rig;
+  rig.behaviours.push_back(scripted("high", {{"propose", std::string("never")}}));
+  rig.behaviours.push_back(scripted("low", {{"action", std::string("low")}}));
+  EXPECT_EQ(rig.tick().winner, 1);
+}
+
+TEST(Arbiter, NobodyProposingMeansNoWinner) {
+  Rig rig;
+  rig.behaviours.push_back(scripted("a", {{"propose", std::string("never")}}));
+  EXPECT_EQ(rig.tick().winner, -1);
+}
+
+TEST(Arbiter, EveryEnabledBehaviourIsSteppedEveryTickEvenWhenOutranked) {
+  Rig rig;
+  rig.behaviours.push_back(scripted("high"));
+  rig.behaviours.push_back(scripted("low"));
+  for (int i = 0; i < 5; ++i)
+    rig.tick();
+  EXPECT_EQ(rig.behaviours[1].stats().steps, 5U);
+  EXPECT_EQ(rig.behaviours[1].stats().wins, 0U);
+}
+
+TEST(Arbiter, AHigherBehaviourPreemptsAtOnceAndTheLoserIsTold) {
+  Rig rig;
+  rig.behaviours.push_back(scripted(
+      "avoid", {{"propose", std::string("on_bump")}, {"action", std::string("back_off")}}));
+  rig.behaviours.push_back(scripted("follow", {{"action", std::string("follow")}}));
+  EXPECT_EQ(rig.tick().winner, 1);
+  EXPECT_TRUE(rig.behaviours[1].won_last_tick());
+  rig.frame.bump_left = true;
+  const auto preempted = rig.tick();
+  EXPECT_EQ(preempted.winner, 0);
+  EXPECT_FALSE(rig.behaviours[1].won_last_tick());
+  // The first tick the avoider wins, it had not won the one before.
+  EXPECT_EQ(preempted.proposal.action.view(), "fresh_start");
+  EXPECT_EQ(rig.tick().proposal.action.view(), "back_off");
+}
+
+TEST(Arbiter, AQuarantinedBehaviourDropsOutAndTheTickGoesOn) {
+  Rig rig;
+  rig.behaviours.push_back(scripted("bad", {{"fault", std::string("throw")}}));
+  rig.behaviours.push_back(scripted("good", {{"action", std::string("good")}}));
+  for (int i = 0; i < 5; ++i)
+    EXPECT_EQ(rig.tick().winner, 1);
+  EXPECT_TRUE(rig.behaviours[0].quarantined());
+}
+
+TEST(Arbiter, IneligibleBehavioursAreSteppedButCannotWin) {
+  Rig rig;
+  rig.behaviours.push_back(scripted("a"));
+  rig.behaviours.push_back(scripted("b"));
+  const auto a = arbitrate(std::span(rig.behaviours), rig.frame, TimePoint{}, 15ms, rig.rng,
+                           test::fake_now, [](std::size_t i) { return i == 1; });
+  EXPECT_EQ(a.winner, 1);
+  EXPECT_EQ(rig.behaviours[0].stats().steps, 1U);
+}
+
+}  // namespace
+}  // namespace behave::core

@@ -1,0 +1,126 @@
+#include "behave/core/config.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace behave::core {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string write_config(const std::string& text) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const auto path =
+      std::filesystem::temp_directory_path() /
+      (std::string("behaved-") + info->name() + "-" + std::to_string(::getpid()) + ".toml");
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+TEST(Config, TheShippedConfigLoadsWithTheSeedsThreeBehavioursInOrder) {
+  auto c = load_config(std::string(BEHAVE_SOURCE_DIR) + "/config/behaved.toml");
+  ASSERT_TRUE(c) << c.error();
+  ASSERT_EQ(c->behaviours.size(), 3U);
+  EXPECT_EQ(c->behaviours[0].name, "docking");
+  EXPECT_EQ(c->behaviours[1].name, "obstacle_avoidance");
+  EXPECT_EQ(c->behaviours[2].name, "wall_following");
+  EXPECT_TRUE(c->behaviours[1].preempts_manual);
+  EXPECT_EQ(c->start_mode, "auto");
+  EXPECT_EQ(c->stream_packets, (std::vector<std::uint8_t>{100}));
+}
+
+TEST(Config, AnEmptyFileIsAllDefaults) {
+  auto c = load_config(write_config(""));
+  ASSERT_TRUE(c) << c.error();
+  EXPECT_EQ(c->period_ms, 15.0);
+  EXPECT_EQ(c->device, "/dev/create2");
+  EXPECT_TRUE(c->behaviours.empty());
+}
+
+TEST(Config, ParamsKeepTheirTypesAndPositions) {
+  const auto path = write_config(
+      "[[behaviour]]\nname = \"w\"\n[behaviour.params]\nside = \"left\"\nkp = 0.5\nn = 3\non = "
+      "true\n");
+  auto c = load_config(path);
+  ASSERT_TRUE(c) << c.error();
+  const auto& p = c->behaviours[0].params;
+  EXPECT_EQ(p.text("side", ""), "left");
+  EXPECT_EQ(p.number("kp", 0), 0.5);
+  EXPECT_EQ(p.integer("n", 0), 3);
+  EXPECT_TRUE(p.flag("on", false));
+  EXPECT_EQ(p.where("kp"), path + ":5:6");
+  EXPECT_EQ(c->behaviours[0].plugin, "w");
+}
+
+TEST(Config, AnUnknownKeyNamesFileLineColumnAndKey) {
+  const auto path = write_config("[control]\nperiod_ms = 15\nperoid_ms = 20\n");
+  auto c = load_config(path);
+  ASSERT_FALSE(c);
+  EXPECT_THAT(c.error(), HasSubstr(path + ":3:1: control.peroid_ms: unknown key"));
+}
+
+TEST(Config, AWrongTypeNamesTheValuesPosition) {
+  const auto path = write_config("[robot]\nbaud = \"fast\"\n");
+  auto c = load_config(path);
+  ASSERT_FALSE(c);
+  EXPECT_THAT(c.error(), HasSubstr(path + ":2:8: robot.baud: expected an integer"));
+}
+
+TEST(Config, OutOfRangeValuesAreRefused) {
+  auto c = load_config(write_config("[control]\nperiod_ms = 500\n"));
+  ASSERT_FALSE(c);
+  EXPECT_THAT(c.error(), HasSubstr("control.period_ms: must be between 5 and 100, not 500"));
+}
+
+TEST(Config, AStreamThatDoesNotFitTheSlotIsRefused) {
+  auto c = load_config(write_config("[robot]\nstream_packets = [100, 6, 101, 4]\n"));
+  ASSERT_FALSE(c);
+  EXPECT_THAT(c.error(),
+              HasSubstr(":2:18: robot.stream_packets: the stream frame must be 1..172 bytes"));
+}
+
+TEST(Config, UnknownPacketIdsAreRefused) {
+  auto c = load_config(write_config("[robot]\nstream_packets = [7, 99]\n"));
+  ASSERT_FALSE(c);
+  EXPECT_THAT(c.error(), HasSubstr("robot.stream_packets: not an OI packet or group id"));
+}
+
+TEST(Config, ABadModeNameIsRefused) {
+  auto c = load_config(write_config("[robot]\noi_mode = \"turbo\"\n"));
+  ASSERT_FALSE(c);
+  EXPECT_THAT(c.error(), HasSubstr("robot.oi_mode: must be \"safe\" or \"full\""));
+  c = load_config(write_config("[control]\nstart_mode = \"docked\"\n"));
+  ASSERT_FALSE(c);
+  EXPECT_THAT(c.error(), HasSubstr("control.start_mode: must be idle, auto or manual"));
+}
+
+TEST(Config, ABehaviourNeedsANameAndNamesAreUnique) {
+  auto c = load_config(write_config("[[behaviour]]\nplugin = \"x\"\n"));
+  ASSERT_FALSE(c);
+  EXPECT_THAT(c.error(), HasSubstr("behaviour[0].name: missing required key"));
+  c = load_config(write_config("[[behaviour]]\nname = \"a\"\n[[behaviour]]\nname = \"a\"\n"));
+  ASSERT_FALSE(c);
+  EXPECT_THAT(c.error(), HasSubstr(":3:1: behaviour[1].name: behaviour 'a' is listed twice"));
+}
+
+TEST(Config, NestedParamsAreRefused) {
+  auto c = load_config(
+      write_config("[[behaviour]]\nname = \"a\"\n[behaviour.params]\ngains = [1, 2]\n"));
+  ASSERT_FALSE(c);
+  EXPECT_THAT(
+      c.error(),
+      HasSubstr(":4:9: behaviour[0].params.gains: params are numbers, booleans or strings"));
+}
+
+TEST(Config, ASyntaxErrorHasItsPosition) {
+  const auto path = write_config("[robot\n");
+  auto c = load_config(path);
+  ASSERT_FALSE(c);
+  EXPECT_THAT(c.error(), HasSubstr(path + ":1:"));
+}
+
+}  // namespace
+}  // namespace behave::core

@@ -1,0 +1,171 @@
+// The mode manager through every dock, Passive-drop and stale-stream transition.
+#include "behave/core/mode_manager.hpp"
+
+#include <gtest/gtest.h>
+
+#include "support/core_fixtures.hpp"
+
+namespace behave::core {
+namespace {
+
+using test::at;
+using test::frame_at;
+using namespace std::chrono_literals;
+
+struct Rig {
+  ModeManager modes{ModePolicy{}, DaemonMode::automatic};
+  EventList events;
+  ModeDecision update(const SensorFrame& f, TimePoint now, ModeRequest r = ModeRequest::none,
+                      bool fresh = true) {
+    events = {};
+    return modes.update(f, fresh, r, now, events);
+  }
+};
+
+SensorFrame on_dock(TimePoint now, OiMode mode = OiMode::passive) {
+  auto f = frame_at(now, mode);
+  f.charging_sources.home_base = true;
+  return f;
+}
+
+TEST(ModeManager, AutoInSafeMayDrive) {
+  Rig rig;
+  const auto d = rig.update(frame_at(at(0ms)), at(0ms));
+  EXPECT_TRUE(d.may_drive);
+  EXPECT_TRUE(d.behaviours_run);
+  EXPECT_EQ(d.oi_command, OiCommand::none);
+}
+
+TEST(ModeManager, AnOffRobotGetsStartThenSafe) {
+  Rig rig;
+  EXPECT_EQ(rig.update(frame_at(at(0ms), OiMode::off), at(0ms)).oi_command, OiCommand::start);
+  const auto d = rig.update(frame_at(at(300ms), OiMode::passive), at(300ms));
+  EXPECT_EQ(d.oi_command, OiCommand::safe);
+  EXPECT_FALSE(d.may_drive);
+}
+
+TEST(ModeManager, ModeCommandsAreRetriedNoFasterThanTheRetryPeriod) {
+  Rig rig;
+  EXPECT_EQ(rig.update(frame_at(at(0ms), OiMode::passive), at(0ms)).oi_command, OiCommand::safe);
+  EXPECT_EQ(rig.update(frame_at(at(100ms), OiMode::passive), at(100ms)).oi_command,
+            OiCommand::none);
+  EXPECT_EQ(rig.update(frame_at(at(260ms), OiMode::passive), at(260ms)).oi_command,
+            OiCommand::safe);
+}
+
+TEST(ModeManager, FullModeByConfigIsWhatItSteersTo) {
+  ModePolicy policy;
+  policy.drive_mode = OiMode::full;
+  ModeManager modes(policy, DaemonMode::automatic);
+  EventList events;
+  EXPECT_EQ(modes.update(frame_at(at(0ms), OiMode::safe), true, ModeRequest::none, at(0ms), events)
+                .oi_command,
+            OiCommand::full);
+}
+
+TEST(ModeManager, AfterACliffDropItReentersSafeAtOnce) {
+  Rig rig;
+  auto f = frame_at(at(0ms), OiMode::passive);
+  f.cliff_front_left = true;
+  const auto d = rig.update(f, at(0ms));
+  EXPECT_EQ(d.oi_command, OiCommand::safe);
+  EXPECT_TRUE(d.behaviours_run);
+}
+
+TEST(ModeManager, AfterAWheelDropItHoldsUntilTheWheelsAreDown) {
+  Rig rig;
+  auto dropped = frame_at(at(0ms), OiMode::passive);
+  dropped.wheel_drop_left = true;
+  auto d = rig.update(dropped, at(0ms));
+  EXPECT_EQ(d.oi_command, OiCommand::none);
+  EXPECT_FALSE(d.may_drive);
+  EXPECT_TRUE(rig.events.contains(EventKind::safety_hold));
+  d = rig.update(dropped, at(500ms));
+  EXPECT_EQ(d.oi_command, OiCommand::none);
+  EXPECT_EQ(rig.update(frame_at(at(600ms), OiMode::passive), at(600ms)).oi_command,
+            OiCommand::safe);
+}
+
+TEST(ModeManager, PoweredContactsStopAtOnceAndReportDocked) {
+  Rig rig;
+  const auto d = rig.update(on_dock(at(0ms)), at(0ms));
+  EXPECT_EQ(d.mode, DaemonMode::docked);
+  EXPECT_FALSE(d.may_drive);
+  EXPECT_FALSE(d.behaviours_run);
+  EXPECT_EQ(d.oi_command, OiCommand::none);  // already Passive: nothing to send
+  EXPECT_TRUE(rig.events.contains(EventKind::docked));
+}
+
+TEST(ModeManager, ContactsInFullModeAreAnsweredWithStartSoTheRobotCharges) {
+  Rig rig;
+  EXPECT_EQ(rig.update(on_dock(at(0ms), OiMode::full), at(0ms)).oi_command, OiCommand::start);
+}
+
+TEST(ModeManager, NeverSafeOrFullWhileChargingWithoutAnUndock) {
+  Rig rig;
+  for (int t = 0; t < 5000; t += 15) {
+    auto f = on_dock(at(std::chrono::milliseconds(t)));
+    f.charging_state = ChargingState::trickle;
+    const auto request = t == 1500   ? ModeRequest::automatic
+                         : t == 3000 ? ModeRequest::manual
+                                     : ModeRequest::none;
+    const auto d = rig.update(f, at(std::chrono::milliseconds(t)), request);
+    EXPECT_NE(d.oi_command, OiCommand::safe) << t;
+    EXPECT_NE(d.oi_command, OiCommand::full) << t;
+    EXPECT_EQ(d.mode, DaemonMode::docked);
+  }
+}
+
+TEST(ModeManager, LosingContactUnaskedResumesDocking) {
+  Rig rig;
+  rig.update(on_dock(at(0ms)), at(0ms));
+  const auto d = rig.update(frame_at(at(15ms), OiMode::passive), at(15ms));
+  EXPECT_TRUE(rig.events.contains(EventKind::contact_lost));
+  EXPECT_EQ(d.mode, DaemonMode::automatic);
+  EXPECT_EQ(d.oi_command, OiCommand::safe);
+}
+
+TEST(ModeManager, UndockEntersSafeBacksOffThenGoesIdle) {
+  Rig rig;
+  rig.update(on_dock(at(0ms)), at(0ms));
+  auto d = rig.update(on_dock(at(15ms)), at(15ms), ModeRequest::undock);
+  EXPECT_EQ(d.mode, DaemonMode::undocking);
+  EXPECT_EQ(d.oi_command, OiCommand::safe);
+  EXPECT_TRUE(d.undock_drive);
+  EXPECT_LT(d.undock.forward_mm_s(), 0);
+  d = rig.update(frame_at(at(500ms)), at(500ms));  // in Safe, off the contacts
+  EXPECT_TRUE(d.may_drive);
+  EXPECT_TRUE(d.undock_drive);
+  d = rig.update(frame_at(at(1600ms)), at(1600ms));
+  EXPECT_EQ(d.mode, DaemonMode::idle);
+  EXPECT_TRUE(rig.events.contains(EventKind::undocked));
+  EXPECT_FALSE(rig.events.contains(EventKind::contact_lost));
+}
+
+TEST(ModeManager, IdleSendsTheRobotToPassiveAndDoesNotDrive) {
+  Rig rig;
+  const auto d = rig.update(frame_at(at(0ms)), at(0ms), ModeRequest::idle);
+  EXPECT_EQ(d.mode, DaemonMode::idle);
+  EXPECT_EQ(d.oi_command, OiCommand::start);
+  EXPECT_FALSE(d.may_drive);
+  EXPECT_FALSE(d.behaviours_run);
+  EXPECT_TRUE(rig.events.contains(EventKind::mode_changed));
+}
+
+TEST(ModeManager, StaleSensorsDriveNothingAndCommandNothing) {
+  Rig rig;
+  const auto d =
+      rig.update(frame_at(at(0ms), OiMode::passive), at(500ms), ModeRequest::none, false);
+  EXPECT_FALSE(d.may_drive);
+  EXPECT_EQ(d.oi_command, OiCommand::none);
+}
+
+TEST(ModeManager, ManualAndDockRequestsChangeTheMode) {
+  Rig rig;
+  EXPECT_EQ(rig.update(frame_at(at(0ms)), at(0ms), ModeRequest::manual).mode, DaemonMode::manual);
+  EXPECT_EQ(rig.update(frame_at(at(15ms)), at(15ms), ModeRequest::dock).mode,
+            DaemonMode::automatic);
+}
+
+}  // namespace
+}  // namespace behave::core

@@ -1,0 +1,159 @@
+// The plugin host: the real loader on real .so files, and the guard around every call.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "behave/core/guarded_behaviour.hpp"
+#include "support/core_fixtures.hpp"
+
+namespace behave::core {
+namespace {
+
+using test::scripted;
+using ::testing::HasSubstr;
+using namespace std::chrono_literals;
+
+std::optional<Proposal> step_once(GuardedBehaviour& b, NowFn clock = test::fake_now) {
+  static SensorFrame frame;
+  std::mt19937_64 rng(1);
+  return b.step(Context{frame, TimePoint{}, 15ms, false, rng}, clock);
+}
+
+std::chrono::nanoseconds steady_now() {
+  return std::chrono::steady_clock::now().time_since_epoch();
+}
+
+TEST(PluginLoader, LoadsARealPluginAndReadsItsDescriptor) {
+  auto plugin = load_plugin(test::test_plugin("test_scripted"), "");
+  ASSERT_TRUE(plugin) << plugin.error();
+  EXPECT_STREQ(plugin->descriptor().name, "scripted");
+  EXPECT_EQ(plugin->descriptor().abi_version, sdk_abi_version);
+}
+
+TEST(PluginLoader, FindsAPluginByNameInThePluginDirectory) {
+  auto plugin = load_plugin("test_scripted", BEHAVE_TEST_PLUGIN_DIR);
+  ASSERT_TRUE(plugin) << plugin.error();
+  EXPECT_THAT(plugin->path(), HasSubstr("test-plugins/test_scripted.so"));
+}
+
+TEST(PluginLoader, RefusesAWrongAbiWithAClearMessage) {
+  auto plugin = load_plugin(test::test_plugin("test_wrong_abi"), "");
+  ASSERT_FALSE(plugin);
+  EXPECT_THAT(plugin.error(),
+              HasSubstr("was built for behave SDK ABI " + std::to_string(sdk_abi_version + 1)));
+  EXPECT_THAT(plugin.error(), HasSubstr("rebuild the plugin"));
+}
+
+TEST(PluginLoader, RefusesASharedObjectWithoutTheEntryPoint) {
+  auto plugin = load_plugin(test::test_plugin("test_no_entry"), "");
+  ASSERT_FALSE(plugin);
+  EXPECT_THAT(plugin.error(), HasSubstr("exports no behave_plugin_descriptor()"));
+}
+
+TEST(PluginLoader, AMissingFileNamesThePathItLookedFor) {
+  auto plugin = load_plugin("nonexistent", "/opt/plugins");
+  ASSERT_FALSE(plugin);
+  EXPECT_THAT(plugin.error(), HasSubstr("/opt/plugins/nonexistent.so"));
+}
+
+TEST(PluginLoader, ANonElfFileIsAnError) {
+  auto plugin = load_plugin(std::string(BEHAVE_SOURCE_DIR) + "/README.md", "");
+  ASSERT_FALSE(plugin);
+  EXPECT_THAT(plugin.error(), HasSubstr("cannot load"));
+}
+
+TEST(Guard, PassesAGoodProposalThrough) {
+  auto b = scripted("ok",
+                    {{"left_mm_s", 120.0}, {"right_mm_s", -80.0}, {"action", std::string("turn")}});
+  const auto p = step_once(b);
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->drive, (DriveCommand{120, -80}));
+  EXPECT_EQ(p->action.view(), "turn");
+  EXPECT_EQ(b.stats().steps, 1U);
+}
+
+TEST(Guard, ConfigureErrorsAreReported) {
+  auto plugin = load_plugin(test::test_plugin("test_scripted"), "");
+  GuardedBehaviour refuses("r", std::move(*plugin), {}, true, false);
+  const auto status = refuses.configure(test::make_params({{"fault", std::string("refuse")}}));
+  ASSERT_FALSE(status);
+  EXPECT_THAT(status.error(), HasSubstr("behaviour 'r': refusing"));
+}
+
+TEST(Guard, AThrowingConfigureIsCaught) {
+  auto plugin = load_plugin(test::test_plugin("test_scripted"), "");
+  GuardedBehaviour b("t", std::move(*plugin), {}, true, false);
+  const auto status = b.configure(test::make_params({{"fault", std::string("throw_configure")}}));
+  ASSERT_FALSE(status);
+  EXPECT_THAT(status.error(), HasSubstr("configure threw: configure exploded"));
+}
+
+TEST(Guard, AnUnknownParamIsAnError) {
+  auto plugin = load_plugin(test::test_plugin("test_scripted"), "");
+  GuardedBehaviour b("u", std::move(*plugin), {}, true, false);
+  Params p;
+  p.set("lfet_mm_s", 1.0, "behaved.toml:12:1");
+  const auto status = b.configure(p);
+  ASSERT_FALSE(status);
+  EXPECT_THAT(status.error(),
+              HasSubstr("behaved.toml:12:1: behaviour 'u': params.lfet_mm_s: unknown parameter"));
+}
+
+TEST(Guard, AMistypedParamIsAnError) {
+  auto plugin = load_plugin(test::test_plugin("test_scripted"), "");
+  GuardedBehaviour b("m", std::move(*plugin), {}, true, false);
+  const auto status = b.configure(test::make_params({{"left_mm_s", std::string("fast")}}));
+  ASSERT_FALSE(status);
+  EXPECT_THAT(status.error(), HasSubstr("params.left_mm_s: expected a number"));
+}
+
+TEST(Guard, AThrowingStepIsCaughtAndQuarantinedAfterThreeStrikes) {
+  auto b = scripted("thrower", {{"fault", std::string("throw")}});
+  EXPECT_FALSE(step_once(b));
+  EXPECT_FALSE(step_once(b));
+  EXPECT_FALSE(b.quarantined());
+  EXPECT_FALSE(step_once(b));
+  EXPECT_TRUE(b.quarantined());
+  EXPECT_THAT(std::string(b.quarantine_reason()), HasSubstr("step threw an exception (3 times)"));
+  const auto steps = b.stats().steps;
+  step_once(b);
+  EXPECT_EQ(b.stats().steps, steps);  // a quarantined behaviour is not called again
+}
+
+TEST(Guard, ANanDriveIsRejectedAndQuarantined) {
+  auto b = scripted("nan", {{"fault", std::string("nan")}});
+  for (int i = 0; i < 3; ++i)
+    EXPECT_FALSE(step_once(b));
+  EXPECT_TRUE(b.quarantined());
+  EXPECT_THAT(std::string(b.quarantine_reason()), HasSubstr("non-finite or out-of-range"));
+}
+
+TEST(Guard, AnOutOfRangeDriveIsRejected) {
+  auto b = scripted("fast", {{"fault", std::string("too_fast")}});
+  EXPECT_FALSE(step_once(b));
+  EXPECT_EQ(b.strikes(), 1);
+}
+
+TEST(Guard, ARealOverrunPastTheBudgetIsQuarantined) {
+  GuardPolicy policy;
+  policy.step_budget = 1ms;
+  auto b = scripted("slow", {{"fault", std::string("overrun")}, {"overrun_us", std::int64_t{3000}}},
+                    false, policy);
+  EXPECT_TRUE(step_once(b, steady_now));  // late answers are still used until quarantine
+  EXPECT_TRUE(step_once(b, steady_now));
+  EXPECT_FALSE(step_once(b, steady_now));
+  EXPECT_TRUE(b.quarantined());
+  EXPECT_THAT(std::string(b.quarantine_reason()), HasSubstr("exceeded its time budget"));
+  EXPECT_GE(b.stats().max, 3ms);
+}
+
+TEST(Guard, ADisabledBehaviourIsNotStepped) {
+  auto b = scripted("off");
+  b.set_enabled(false);
+  EXPECT_FALSE(step_once(b));
+  EXPECT_EQ(b.stats().steps, 0U);
+}
+
+}  // namespace
+}  // namespace behave::core
