@@ -1,1 +1,33 @@
 add_subdirectory(core)
+
+find_package(Boost 1.74 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+include(GNUInstallDirs)
+
+set(BEHAVE_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/behave/plugins CACHE PATH
+    "where behaved looks for plugins by name")
+
+# The daemon's I/O side: serial link, control thread, signals, notify. Only main.cpp and the
+# tests include it.
+add_library(behave_io STATIC
+  io/src/control_loop.cpp
+  io/src/daemon.cpp
+  io/src/fatal_signals.cpp
+  io/src/log.cpp
+  io/src/notify.cpp
+  io/src/serial_link.cpp)
+target_include_directories(behave_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io/include)
+target_link_libraries(behave_io PUBLIC behave::core Boost::headers spdlog::spdlog Threads::Threads)
+target_compile_definitions(behave_io PRIVATE BEHAVE_VERSION="${PROJECT_VERSION}")
+behave_warnings(behave_io)
+
+add_executable(behaved main.cpp)
+target_link_libraries(behaved PRIVATE behave_io CLI11::CLI11)
+target_compile_definitions(behaved PRIVATE
+  BEHAVE_VERSION="${PROJECT_VERSION}"
+  BEHAVE_PLUGIN_DIR="${BEHAVE_PLUGIN_INSTALL_DIR}"
+  BEHAVE_BUILD_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins"
+  BEHAVE_BUILD_DAEMON_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+behave_warnings(behaved)

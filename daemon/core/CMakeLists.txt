@@ -9,6 +9,7 @@ behave_warnings(behave_core_config)
 
 # The control core: pure, clock injected. No threads, sockets or serial ports in here.
 add_library(behave_core STATIC
+  src/behaviour_set.cpp
   src/config.cpp
   src/controller.cpp
   src/guarded_behaviour.cpp

@@ -74,6 +74,8 @@ int main(int argc, char** argv) {
   serve->add_option("--duration", serve_options.duration_s,
                     "stop after this many simulated seconds");
   serve->add_flag("--no-pacing", no_pacing, "send bytes at once, not at the 115200 wire rate");
+  serve->add_flag("--echo", serve_options.echo,
+                  "print each command received and each event on stdout");
   add_fault_options(*serve, sim_options.faults);
 
   try {

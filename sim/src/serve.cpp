@@ -99,12 +99,51 @@ void write_svg(const Simulation& sim, const std::string& path) {
   if (!out) std::cerr << "behave-sim: cannot write " << path << '\n';
 }
 
+const char* mode_name(OiMode mode) {
+  switch (mode) {
+    case OiMode::off:
+      return "off";
+    case OiMode::passive:
+      return "passive";
+    case OiMode::safe:
+      return "safe";
+    case OiMode::full:
+      return "full";
+  }
+  return "?";
+}
+
+// One line per command: "rx t=SECONDS op=OPCODE data=B,B,... mode=MODE".
+void echo_commands(Simulation& sim) {
+  sim.observe_commands([](SimDuration at, const oi::RobotCommand& c, OiMode mode) {
+    std::printf("rx t=%.3f op=%u data=", std::chrono::duration<double>(at).count(), c.opcode);
+    for (std::size_t i = 0; i < c.data.size(); ++i)
+      std::printf(i ? ",%u" : "%u", c.data[i]);
+    std::printf(" mode=%s\n", mode_name(mode));
+    std::fflush(stdout);
+  });
+}
+
+// One line per event: "event t=SECONDS NAME".
+std::size_t echo_events(const Simulation& sim, std::size_t from) {
+  const auto& events = sim.events();
+  for (std::size_t i = from; i < events.size(); ++i) {
+    if (events[i].kind == EventKind::unknown_opcode) continue;
+    std::printf("event t=%.3f %s\n", std::chrono::duration<double>(events[i].at).count(),
+                std::string(name(events[i].kind)).c_str());
+  }
+  if (events.size() > from) std::fflush(stdout);
+  return events.size();
+}
+
 }  // namespace
 
 int serve(Simulation& sim, const ServeOptions& options, const std::atomic<bool>& stop) {
   Cable cable(options);
   if (!cable.plug()) return 1;
   std::cout << "device: " << options.link_path << std::endl;
+  if (options.echo) echo_commands(sim);
+  std::size_t events_echoed = 0;
   const auto start = WallClock::now();
   const auto& faults = sim.faults();
   while (!stop.load()) {
@@ -119,6 +158,7 @@ int serve(Simulation& sim, const ServeOptions& options, const std::atomic<bool>&
     cable.read_into(sim);
     if (sim_target > sim.now()) sim.step(sim_target - sim.now());
     cable.queue(sim.take_output());
+    if (options.echo) events_echoed = echo_events(sim, events_echoed);
     cable.release(now);
     // Wake at the next physics step, or sooner while bytes are on their way out.
     const auto next_step = start + std::chrono::duration_cast<WallClock::duration>(

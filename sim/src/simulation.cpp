@@ -26,6 +26,32 @@ double seconds(SimDuration d) {
 
 }  // namespace
 
+std::string_view name(EventKind kind) {
+  switch (kind) {
+    case EventKind::bump:
+      return "bump";
+    case EventKind::cliff:
+      return "cliff";
+    case EventKind::fell:
+      return "fell";
+    case EventKind::wheel_drop:
+      return "wheel_drop";
+    case EventKind::dock_contact:
+      return "dock_contact";
+    case EventKind::dock_left:
+      return "dock_left";
+    case EventKind::charging:
+      return "charging";
+    case EventKind::safety_trip:
+      return "safety_trip";
+    case EventKind::reset:
+      return "reset";
+    case EventKind::unknown_opcode:
+      return "unknown_opcode";
+  }
+  return "?";
+}
+
 std::string_view reset_banner() {
   return "bl-start\r\nSTR730\r\nbootloader id: #x47186549 82ECCFFF\r\n"
          "bootloader info rev: #xF000\r\nbootloader rev: #x0001\r\n2007-05-14-1715-L   \r\n"
@@ -114,6 +140,7 @@ void Simulation::receive(std::span<const std::uint8_t> bytes) {
   for (const auto& command : reader_.feed(bytes)) {
     const bool was_streaming = oi_.streaming();
     const OiEffect effect = oi_.apply(command);
+    if (observer_) observer_(now_, command, oi_.mode());
     if (!command.known) {
       ++counters_.unknown_opcodes;
       record(EventKind::unknown_opcode);

@@ -53,8 +53,8 @@ std::vector<SteadyClock::time_point> frame_times(SerialClient& port, oi::StreamP
   while (SteadyClock::now() < end) {
     const auto bytes = port.read(20ms);
     const auto now = SteadyClock::now();
-    for (std::size_t i = 0; i < parser.feed(bytes).size(); ++i)
-      times.push_back(now);
+    const auto frames = parser.feed(bytes).size();  // feed once: it consumes the bytes
+    times.insert(times.end(), frames, now);
   }
   return times;
 }

@@ -13,6 +13,7 @@ struct ServeOptions {
   bool pace_bytes = true;   // release bytes at the 115200 8N1 wire rate (× speed)
   std::string svg_path;     // written at exit when set
   double duration_s = 0.0;  // stop after this much simulated time; 0 = until a signal
+  bool echo = false;        // print every command received and every event on stdout
 };
 
 // Wire rate of 115200 8N1: ten bits per byte.

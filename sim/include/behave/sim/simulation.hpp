@@ -4,6 +4,7 @@
 // the lockstep API; `behave-sim serve` runs it against the wall clock on a pty.
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <random>
 #include <span>
 #include <string>
@@ -68,6 +69,9 @@ class Simulation {
 
   // Host → robot bytes, taking effect at now().
   void receive(std::span<const std::uint8_t> bytes);
+  // Called with every command received and the OI mode after it (serve's --echo).
+  using CommandObserver = std::function<void(SimDuration, const oi::RobotCommand&, OiMode)>;
+  void observe_commands(CommandObserver observer) { observer_ = std::move(observer); }
   // Advances the world by dt (in whole physics steps); stream frames fall due on the way.
   void step(SimDuration dt);
   // Robot → host bytes produced since the last call.
@@ -136,7 +140,10 @@ class Simulation {
   std::vector<std::string> labels_;
   int label_ = -1;
   SimCounters counters_;
+  CommandObserver observer_;
 };
+
+std::string_view name(EventKind kind);
 
 // The pose a trial starts from: a [[start]] entry, spread by the seed.
 Pose pick_start(const World& world, int start_index, std::mt19937_64& rng);

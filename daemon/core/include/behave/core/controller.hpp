@@ -71,7 +71,7 @@ class Controller {
   std::mt19937_64 rng_;
   TimePoint last_tick_{};
   bool ticked_ = false;
-  bool was_fresh_ = true;
+  bool was_fresh_ = false;
   bool running_ = false;
   std::vector<bool> quarantine_reported_;
   DriveCommand manual_drive_;

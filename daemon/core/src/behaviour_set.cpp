@@ -1,0 +1,46 @@
+#include "behave/core/behaviour_set.hpp"
+
+namespace behave::core {
+
+Result<std::vector<GuardedBehaviour>> build_behaviours(const Config& config,
+                                                       const std::string& plugin_dir,
+                                                       bool step_budgets) {
+  const std::string dir = config.plugin_dir.empty() ? plugin_dir : config.plugin_dir;
+  std::vector<GuardedBehaviour> out;
+  out.reserve(config.behaviours.size());
+  for (const auto& b : config.behaviours) {
+    auto plugin = load_plugin(b.plugin, dir);
+    if (!plugin) return Error{b.where + ": behaviour '" + b.name + "': " + plugin.error()};
+    GuardPolicy policy;
+    policy.step_budget = step_budgets
+                             ? std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                   std::chrono::duration<double, std::milli>(b.step_budget_ms))
+                             : std::chrono::nanoseconds(0);
+    policy.strikes_to_quarantine = config.quarantine_after;
+    GuardedBehaviour guarded(b.name, std::move(*plugin), policy, b.enabled, b.preempts_manual);
+    const auto status = guarded.configure(b.params);
+    if (!status) {
+      const bool positioned = status.error().find(config.source) == 0;
+      return Error{positioned ? status.error() : b.where + ": " + status.error()};
+    }
+    out.push_back(std::move(guarded));
+  }
+  return out;
+}
+
+ControllerConfig controller_config(const Config& c, std::uint64_t seed) {
+  ControllerConfig out;
+  out.modes.drive_mode = c.oi_mode == "full" ? OiMode::full : OiMode::safe;
+  out.modes.undock_speed_mm_s = c.undock_speed_mm_s;
+  out.modes.undock_time = std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double>(c.undock_time_s));
+  out.modes.after_undock = parse_start_mode(c.after_undock).value_or(DaemonMode::idle);
+  out.start_mode = parse_start_mode(c.start_mode).value_or(DaemonMode::automatic);
+  out.max_wheel_speed_mm_s = c.max_wheel_speed_mm_s;
+  out.stale_after = std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double, std::milli>(c.stale_after_ms));
+  out.seed = seed;
+  return out;
+}
+
+}  // namespace behave::core

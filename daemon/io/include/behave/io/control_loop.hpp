@@ -1,0 +1,93 @@
+#pragma once
+// The control thread: wakes at absolute deadlines of a fixed period, takes the newest frame
+// and requests without blocking, steps the Controller, and hands the result to the I/O
+// thread. It never allocates, locks, logs or throws in steady state.
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <vector>
+
+#include "behave/core/controller.hpp"
+#include "behave/core/histogram.hpp"
+#include "behave/io/mailbox.hpp"
+
+namespace behave::io {
+
+inline constexpr std::size_t max_reported_behaviours = 16;
+
+struct BehaviourStatus {
+  bool enabled = false;
+  bool quarantined = false;
+  bool won = false;
+  bool proposed = false;
+  Label action;
+  std::array<char, 128> quarantine_reason{};
+  std::uint64_t steps = 0;
+  std::chrono::nanoseconds last_step{0};
+  std::chrono::nanoseconds max_step{0};
+  std::chrono::nanoseconds mean_step{0};
+};
+
+struct LoopStats {
+  std::uint64_t ticks = 0;
+  std::uint64_t missed_cycles = 0;
+  core::Histogram wake_lateness;  // how late each wake-up was against its deadline
+  core::Histogram tick_time;      // Controller::step
+  core::Histogram sensor_age;     // frame age when the decision was taken
+};
+
+// What the API and the notify STATUS line show; values, no strings.
+struct StatusSnapshot {
+  TimePoint at{};
+  core::ControlOutput output;
+  SensorFrame frame;
+  std::size_t behaviour_count = 0;
+  std::array<BehaviourStatus, max_reported_behaviours> behaviours{};
+  LoopStats stats;
+};
+
+struct LoopChannels {
+  LatestValue<SensorFrame> frames;                                         // I/O → control
+  SpscQueue<core::ControlRequest, 64> requests;                            // I/O → control
+  SpscQueue<core::ControlOutput, 64> outputs;                              // control → I/O
+  LatestValue<StatusSnapshot> status;                                      // control → I/O
+  std::atomic<std::vector<core::GuardedBehaviour>*> next_set{nullptr};     // I/O → control
+  std::atomic<std::vector<core::GuardedBehaviour>*> retired_set{nullptr};  // control → I/O
+  int wake_io_fd = -1;  // eventfd the control thread writes after pushing outputs
+};
+
+class ControlLoop {
+ public:
+  ControlLoop(core::Controller& controller, std::chrono::nanoseconds period,
+              LoopChannels& channels);
+  ~ControlLoop();
+
+  // Starts the thread; asks for SCHED_FIFO at `priority` (0: don't) and mlockall. What it
+  // could not get is returned as warnings (the loop runs anyway).
+  std::vector<std::string> start(int priority, bool lock_memory);
+  void stop();
+
+  // Monotonic time of the last completed tick, for the watchdog.
+  std::chrono::nanoseconds heartbeat() const {
+    return std::chrono::nanoseconds(heartbeat_ns_.load());
+  }
+
+ private:
+  void run();
+  void tick(TimePoint now);
+  void swap_in_new_set();
+  void publish_status(TimePoint now, const core::ControlOutput& out);
+
+  core::Controller& controller_;
+  std::chrono::nanoseconds period_;
+  LoopChannels& channels_;
+  std::thread thread_;
+  std::atomic<bool> running_{false};
+  std::atomic<std::int64_t> heartbeat_ns_{0};
+  SensorFrame frame_;
+  std::array<core::ControlRequest, 64> requests_{};
+  LoopStats stats_;
+  StatusSnapshot snapshot_;
+};
+
+}  // namespace behave::io

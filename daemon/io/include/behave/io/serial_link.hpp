@@ -1,0 +1,90 @@
+#pragma once
+// The serial link to the robot's OI (Asio serial_port, 115200 8N1 raw): the start-up
+// sequence, the stream and its watchdog, link loss and reopening with backoff. Lives on the
+// I/O thread; everything it writes is one whole command.
+#include <chrono>
+#include <deque>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "behave/io/asio.hpp"
+#include "behave/oi/commands.hpp"
+#include "behave/oi/stream_parser.hpp"
+#include "behave/sensor_frame.hpp"
+
+namespace behave::io {
+
+struct LinkSettings {
+  std::string device;
+  unsigned baud = 115200;
+  std::vector<std::uint8_t> stream_packets{100};
+  bool set_latency_timer = true;
+  std::chrono::milliseconds stream_timeout{100};
+  int stream_retries = 3;
+  std::chrono::milliseconds reconnect_max{5000};
+};
+
+enum class LinkState { closed, opening, streaming, stalled };
+
+struct LinkCounters {
+  std::uint64_t reconnects = 0;
+  std::uint64_t stream_requests = 0;
+  std::uint64_t bytes_read = 0;
+  std::uint64_t commands_written = 0;
+  oi::StreamStats parser;
+};
+
+class SerialLink {
+ public:
+  using FrameHandler = std::function<void(const SensorFrame&)>;
+  using StateHandler = std::function<void(LinkState, const std::string& why)>;
+
+  SerialLink(asio::io_context& io, LinkSettings settings, FrameHandler on_frame,
+             StateHandler on_state);
+
+  void start();
+  // Queues one whole command; dropped while the port is closed.
+  void send(oi::Bytes command);
+  // Writes these at once, blocking, bypassing the queue (shutdown and fatal paths).
+  void write_now(const std::vector<oi::Bytes>& commands);
+  void close();
+  // Pulses BRC low through RTS to keep a Passive robot awake; false if the port cannot.
+  bool pulse_brc();
+
+  LinkState state() const { return state_; }
+  const LinkCounters& counters() const { return counters_; }
+  int native_handle();
+
+ private:
+  void open();
+  void schedule_reopen(const std::string& why);
+  void lost(const std::string& why);
+  void request_stream();
+  void read();
+  void write_next();
+  void arm_watchdog();
+  void set_latency_timer();
+  void set_state(LinkState state, const std::string& why);
+
+  asio::io_context& io_;
+  LinkSettings settings_;
+  FrameHandler on_frame_;
+  StateHandler on_state_;
+  asio::serial_port port_;
+  asio::steady_timer reopen_timer_;
+  asio::steady_timer watchdog_;
+  asio::steady_timer brc_timer_;
+  std::array<std::uint8_t, 1024> buffer_{};
+  std::deque<oi::Bytes> writes_;
+  bool writing_ = false;
+  oi::StreamParser parser_;
+  LinkState state_ = LinkState::closed;
+  Clock::time_point last_frame_{};
+  int retries_ = 0;
+  std::chrono::milliseconds backoff_{100};
+  LinkCounters counters_;
+  std::uint64_t generation_ = 0;  // bumps on every close: stale callbacks see a new value
+};
+
+}  // namespace behave::io

@@ -1,0 +1,133 @@
+#include "behave/io/control_loop.hpp"
+
+#include <pthread.h>
+#include <sched.h>
+#include <sys/mman.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <cstring>
+
+namespace behave::io {
+namespace {
+
+timespec to_timespec(TimePoint t) {
+  const auto ns = t.time_since_epoch().count();
+  return {static_cast<time_t>(ns / 1'000'000'000), static_cast<long>(ns % 1'000'000'000)};
+}
+
+// steady_clock is CLOCK_MONOTONIC on Linux; the same clock stamps the frames.
+std::chrono::nanoseconds monotonic_now() {
+  return Clock::now().time_since_epoch();
+}
+
+}  // namespace
+
+ControlLoop::ControlLoop(core::Controller& controller, std::chrono::nanoseconds period,
+                         LoopChannels& channels)
+    : controller_(controller), period_(period), channels_(channels) {}
+
+ControlLoop::~ControlLoop() {
+  stop();
+}
+
+std::vector<std::string> ControlLoop::start(int priority, bool lock_memory) {
+  std::vector<std::string> warnings;
+  if (lock_memory && ::mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
+    warnings.push_back(std::string("mlockall refused (") + std::strerror(errno) +
+                       "): the control thread may page-fault");
+  }
+  running_ = true;
+  thread_ = std::thread([this] { run(); });
+  if (priority > 0) {
+    sched_param param{};
+    param.sched_priority = priority;
+    const int rc = ::pthread_setschedparam(thread_.native_handle(), SCHED_FIFO, &param);
+    if (rc != 0) {
+      warnings.push_back("SCHED_FIFO " + std::to_string(priority) + " refused (" +
+                         std::strerror(rc) + "): the control thread runs at normal priority");
+    }
+  }
+  ::pthread_setname_np(thread_.native_handle(), "behaved-control");
+  return warnings;
+}
+
+void ControlLoop::stop() {
+  running_ = false;
+  if (thread_.joinable()) thread_.join();
+}
+
+void ControlLoop::run() {
+  TimePoint deadline = Clock::now() + period_;
+  while (running_.load(std::memory_order_relaxed)) {
+    const timespec wake = to_timespec(deadline);
+    while (::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &wake, nullptr) == EINTR) {
+    }
+    const TimePoint now = Clock::now();
+    const auto late = now - deadline;
+    stats_.wake_lateness.record(late);
+    if (late >= period_) {  // missed whole cycles are skipped, not run in a burst
+      const auto missed = late / period_;
+      stats_.missed_cycles += static_cast<std::uint64_t>(missed);
+      deadline += missed * period_;
+    }
+    tick(now);
+    deadline += period_;
+    heartbeat_ns_.store(monotonic_now().count(), std::memory_order_relaxed);
+  }
+}
+
+void ControlLoop::swap_in_new_set() {
+  auto* next = channels_.next_set.exchange(nullptr);
+  if (!next) return;
+  // Moving vectors swaps pointers; the old set goes back to the I/O thread to be destroyed.
+  *next = controller_.replace_behaviours(std::move(*next));
+  channels_.retired_set.store(next);
+}
+
+void ControlLoop::tick(TimePoint now) {
+  swap_in_new_set();
+  channels_.frames.take(frame_);
+  std::size_t count = 0;
+  while (count < requests_.size() && channels_.requests.pop(requests_[count]))
+    ++count;
+  const auto started = Clock::now();
+  const core::ControlOutput out = controller_.step(frame_, now, std::span(requests_.data(), count));
+  stats_.tick_time.record(Clock::now() - started);
+  if (out.fresh) stats_.sensor_age.record(now - frame_.stamp);
+  ++stats_.ticks;
+  publish_status(now, out);  // before the output, so the I/O thread sees both together
+  channels_.outputs.push(out);
+  const std::uint64_t one = 1;
+  [[maybe_unused]] const auto written = ::write(channels_.wake_io_fd, &one, sizeof one);
+}
+
+void ControlLoop::publish_status(TimePoint now, const core::ControlOutput& out) {
+  snapshot_.at = now;
+  snapshot_.output = out;
+  snapshot_.frame = frame_;
+  const auto behaviours = controller_.behaviours();
+  snapshot_.behaviour_count = std::min(behaviours.size(), max_reported_behaviours);
+  for (std::size_t i = 0; i < snapshot_.behaviour_count; ++i) {
+    const auto& b = behaviours[i];
+    auto& s = snapshot_.behaviours[i];
+    s.enabled = b.enabled();
+    s.quarantined = b.quarantined();
+    s.won = b.won_last_tick();
+    s.proposed = b.last_proposal().has_value();
+    s.action = s.proposed ? b.last_proposal()->action : Label{};
+    const auto reason = b.quarantine_reason();
+    const auto n = std::min(reason.size(), s.quarantine_reason.size() - 1);
+    std::memcpy(s.quarantine_reason.data(), reason.data(), n);
+    s.quarantine_reason[n] = '\0';
+    s.steps = b.stats().steps;
+    s.last_step = b.stats().last;
+    s.max_step = b.stats().max;
+    s.mean_step = b.stats().steps ? b.stats().total / static_cast<std::int64_t>(b.stats().steps)
+                                  : std::chrono::nanoseconds(0);
+  }
+  snapshot_.stats = stats_;
+  channels_.status.publish(snapshot_);
+}
+
+}  // namespace behave::io

@@ -1,0 +1,285 @@
+#include "behave/io/daemon.hpp"
+
+#include <sys/eventfd.h>
+
+#include <random>
+
+#include "behave/core/behaviour_set.hpp"
+#include "behave/io/fatal_signals.hpp"
+#include "behave/io/log.hpp"
+
+namespace behave::io {
+namespace {
+
+using namespace std::chrono_literals;
+
+std::chrono::nanoseconds monotonic_now() {
+  return Clock::now().time_since_epoch();
+}
+
+template <class Rep, class Period>
+std::chrono::milliseconds ms(std::chrono::duration<Rep, Period> d) {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(d);
+}
+
+std::chrono::milliseconds ms_from(double value) {
+  return std::chrono::milliseconds(static_cast<std::int64_t>(value));
+}
+
+std::uint64_t seed_from(std::int64_t configured) {
+  if (configured != 0) return static_cast<std::uint64_t>(configured);
+  return std::random_device{}();
+}
+
+// Zero drive, Start (Passive), Stop (Off): what the robot is left with.
+std::vector<oi::Bytes> stop_sequence() {
+  return {oi::encode_drive_direct(DriveCommand::stop()), oi::encode_start(), oi::encode_stop()};
+}
+
+}  // namespace
+
+Daemon::Daemon(core::Config config, DaemonOptions options)
+    : config_(std::move(config)), options_(std::move(options)), wake_(io_) {}
+
+Daemon::~Daemon() {
+  if (loop_) loop_->stop();
+  delete channels_.next_set.exchange(nullptr);
+  delete channels_.retired_set.exchange(nullptr);
+}
+
+Status Daemon::init() {
+  auto behaviours = core::build_behaviours(config_, options_.plugin_dir);
+  if (!behaviours) return Error{behaviours.error()};
+  for (const auto& b : config_.behaviours)
+    names_.push_back(b.name);
+  const auto seed = seed_from(config_.seed);
+  controller_ = std::make_unique<core::Controller>(core::controller_config(config_, seed),
+                                                   std::move(*behaviours), monotonic_now);
+  spdlog::info("{} behaviours loaded from {}; seed {}", names_.size(),
+               config_.plugin_dir.empty() ? options_.plugin_dir : config_.plugin_dir, seed);
+  return {};
+}
+
+std::string Daemon::behaviour_name(int index) const {
+  return index >= 0 && static_cast<std::size_t>(index) < names_.size()
+             ? names_[static_cast<std::size_t>(index)]
+             : "none";
+}
+
+int Daemon::run() {
+  const int wake_fd = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
+  channels_.wake_io_fd = wake_fd;
+  wake_.assign(wake_fd);
+
+  LinkSettings link;
+  link.device = config_.device;
+  link.baud = static_cast<unsigned>(config_.baud);
+  link.stream_packets = config_.stream_packets;
+  link.set_latency_timer = config_.set_latency_timer;
+  link.stream_timeout = ms_from(config_.stream_timeout_ms);
+  link.stream_retries = config_.stream_retries;
+  link.reconnect_max = ms_from(config_.reconnect_max_s * 1000);
+  link_ = std::make_unique<SerialLink>(
+      io_, link, [this](const SensorFrame& f) { on_frame(f); },
+      [this](LinkState s, const std::string& why) { on_link(s, why); });
+
+  loop_ = std::make_unique<ControlLoop>(*controller_, ms_from(config_.period_ms), channels_);
+  for (const auto& warning : loop_->start(config_.realtime_priority, config_.lock_memory)) {
+    spdlog::warn("{}", warning);
+  }
+  install_fatal_signal_handlers();
+  stop_signals_.async_wait([this](const boost::system::error_code& ec, int signo) {
+    if (ec) return;
+    spdlog::info("signal {}: stopping the robot and exiting", signo);
+    shutdown();
+  });
+  reload();  // arms the SIGHUP wait; the first call only waits
+  wait_for_outputs();
+  arm_housekeeping();
+  link_->start();
+  spdlog::info("behaved {} on {}, control period {} ms", BEHAVE_VERSION, config_.device,
+               config_.period_ms);
+  io_.run();
+  return 0;
+}
+
+void Daemon::on_frame(const SensorFrame& frame) {
+  channels_.frames.publish(frame);
+  if (!ready_sent_) {
+    ready_sent_ = true;
+    notifier_.ready();
+    spdlog::info("the robot is streaming");
+  }
+}
+
+void Daemon::on_link(LinkState state, const std::string& why) {
+  switch (state) {
+    case LinkState::streaming:
+      last_link_error_.clear();
+      arm_fatal_stop(link_->native_handle());
+      spdlog::info("link up: {}", why);
+      break;
+    case LinkState::stalled:
+      spdlog::warn("stream stalled: {}; requesting it again", why);
+      break;
+    case LinkState::closed:
+      arm_fatal_stop(-1);
+      // Each retry fails the same way while the robot is away: say it once.
+      if (why != last_link_error_) spdlog::error("link down: {}; reopening with backoff", why);
+      last_link_error_ = why;
+      break;
+    case LinkState::opening:
+      spdlog::debug("{}", why);
+      break;
+  }
+  notifier_.status(std::string("link ") + (state == LinkState::streaming ? "up" : "down") + ": " +
+                   why);
+}
+
+void Daemon::wait_for_outputs() {
+  wake_.async_read_some(asio::buffer(&wake_count_, sizeof wake_count_),
+                        [this](const boost::system::error_code& ec, std::size_t) {
+                          if (ec) return;
+                          drain_outputs();
+                          wait_for_outputs();
+                        });
+}
+
+void Daemon::drain_outputs() {
+  channels_.status.take(status_);
+  core::ControlOutput out;
+  while (channels_.outputs.pop(out))
+    act(out);
+  delete channels_.retired_set.exchange(nullptr);  // destroyed here, off the control thread
+}
+
+void Daemon::act(const core::ControlOutput& out) {
+  mode_ = out.mode;
+  log_events(out);
+  switch (out.oi_command) {
+    case core::OiCommand::start:
+      link_->send(oi::encode_start());
+      break;
+    case core::OiCommand::safe:
+      link_->send(oi::encode_safe());
+      break;
+    case core::OiCommand::full:
+      link_->send(oi::encode_full());
+      break;
+    case core::OiCommand::none:
+      break;
+  }
+  if (out.send_drive) {
+    link_->send(oi::encode_drive_direct(out.drive));
+    drove_ = !out.drive.is_stop();
+    idle_ticks_ = 0;
+    return;
+  }
+  // Not driving: make sure the wheels are stopped, and say so again now and then in case a
+  // byte was lost. The robot is never left driving uncommanded.
+  if (drove_ || ++idle_ticks_ % 16 == 0) link_->send(oi::encode_drive_direct(DriveCommand::stop()));
+  drove_ = false;
+}
+
+void Daemon::log_events(const core::ControlOutput& out) {
+  for (const auto& e : out.events) {
+    switch (e.kind) {
+      case core::EventKind::mode_changed:
+        spdlog::info("mode: {}", core::name(out.mode));
+        notifier_.status(std::string("mode ") + std::string(core::name(out.mode)));
+        break;
+      case core::EventKind::docked:
+        spdlog::info("docked: on powered contacts, Passive, charging");
+        break;
+      case core::EventKind::undocked:
+        spdlog::info("undocked");
+        break;
+      case core::EventKind::contact_lost:
+        spdlog::warn("dock contact lost without an undock request: resuming docking");
+        break;
+      case core::EventKind::quarantined: {
+        std::string reason = "see status";
+        if (e.index >= 0 && static_cast<std::size_t>(e.index) < status_.behaviour_count) {
+          reason = status_.behaviours[static_cast<std::size_t>(e.index)].quarantine_reason.data();
+        }
+        spdlog::error("behaviour '{}' quarantined: {}", behaviour_name(e.index), reason);
+        break;
+      }
+      case core::EventKind::stale_sensors:
+        spdlog::warn("no fresh sensor frame: the robot is stopped");
+        break;
+      case core::EventKind::sensors_fresh:
+        spdlog::info("sensor frames are fresh again");
+        break;
+      case core::EventKind::safety_hold:
+        spdlog::warn("a wheel is dropped: holding in Passive until it is down");
+        break;
+    }
+  }
+}
+
+void Daemon::reload() {
+  reload_signal_.async_wait([this](const boost::system::error_code& ec, int) {
+    if (ec) return;
+    notifier_.reloading();
+    spdlog::info("SIGHUP: reloading {}", options_.config_path);
+    auto config = core::load_config(options_.config_path);
+    std::string error;
+    if (!config) {
+      error = config.error();
+    } else if (auto behaviours = core::build_behaviours(*config, options_.plugin_dir);
+               !behaviours) {
+      error = behaviours.error();
+    } else {
+      // Swapped in by the control thread at its next tick boundary.
+      delete channels_.next_set.exchange(
+          new std::vector<core::GuardedBehaviour>(std::move(*behaviours)));
+      names_.clear();
+      for (const auto& b : config->behaviours)
+        names_.push_back(b.name);
+      spdlog::info("reload: {} behaviours swapped in (other settings take effect at restart)",
+                   names_.size());
+    }
+    if (!error.empty()) spdlog::error("reload refused, the running behaviours stay: {}", error);
+    notifier_.ready();
+    reload();
+  });
+}
+
+void Daemon::arm_housekeeping() {
+  housekeeping_.expires_after(100ms);
+  housekeeping_.async_wait([this](const boost::system::error_code& ec) {
+    if (ec) return;
+    const auto now = Clock::now();
+    // WATCHDOG=1 only while the control loop keeps ticking.
+    if (auto interval = notifier_.watchdog_interval()) {
+      const auto age = monotonic_now() - loop_->heartbeat();
+      if (age < 4 * ms_from(config_.period_ms) + 50ms && now - last_watchdog_ >= *interval / 2) {
+        notifier_.watchdog();
+        last_watchdog_ = now;
+      }
+    }
+    if (mode_ == core::DaemonMode::docked && config_.keep_awake_s > 0 &&
+        now - last_brc_ >= std::chrono::duration<double>(config_.keep_awake_s)) {
+      last_brc_ = now;
+      if (!link_->pulse_brc() && !brc_warned_) {
+        brc_warned_ = true;
+        spdlog::warn("cannot pulse BRC through RTS on {}: a docked robot may fall asleep",
+                     config_.device);
+      }
+    }
+    arm_housekeeping();
+  });
+}
+
+void Daemon::shutdown() {
+  notifier_.stopping();
+  loop_->stop();
+  drain_outputs();
+  link_->write_now(stop_sequence());
+  link_->close();
+  arm_fatal_stop(-1);
+  io_.stop();
+}
+
+}  // namespace behave::io

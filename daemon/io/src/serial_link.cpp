@@ -1,0 +1,209 @@
+#include "behave/io/serial_link.hpp"
+
+#include <sys/ioctl.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "behave/io/log.hpp"
+#include "behave/oi/decode.hpp"
+
+namespace behave::io {
+
+SerialLink::SerialLink(asio::io_context& io, LinkSettings settings, FrameHandler on_frame,
+                       StateHandler on_state)
+    : io_(io),
+      settings_(std::move(settings)),
+      on_frame_(std::move(on_frame)),
+      on_state_(std::move(on_state)),
+      port_(io),
+      reopen_timer_(io),
+      watchdog_(io),
+      brc_timer_(io) {
+  parser_.expect(settings_.stream_packets);
+}
+
+void SerialLink::set_state(LinkState state, const std::string& why) {
+  if (state == state_) return;
+  state_ = state;
+  on_state_(state, why);
+}
+
+void SerialLink::start() {
+  open();
+}
+
+void SerialLink::open() {
+  set_state(LinkState::opening, "opening " + settings_.device);
+  boost::system::error_code ec;
+  port_.open(settings_.device, ec);
+  if (ec) {
+    schedule_reopen("cannot open " + settings_.device + ": " + ec.message());
+    return;
+  }
+  using base = asio::serial_port_base;
+  port_.set_option(base::baud_rate(settings_.baud), ec);
+  if (!ec) port_.set_option(base::character_size(8), ec);
+  if (!ec) port_.set_option(base::parity(base::parity::none), ec);
+  if (!ec) port_.set_option(base::stop_bits(base::stop_bits::one), ec);
+  if (!ec) port_.set_option(base::flow_control(base::flow_control::none), ec);
+  if (ec) {
+    lost("cannot configure " + settings_.device + ": " + ec.message());
+    return;
+  }
+  if (settings_.set_latency_timer) set_latency_timer();
+  backoff_ = std::chrono::milliseconds(100);
+  retries_ = 0;
+  parser_.expect(settings_.stream_packets);
+  last_frame_ = Clock::now();
+  request_stream();
+  read();
+  arm_watchdog();
+}
+
+// Start puts the OI in Passive from any mode, Off included; the stream follows. The mode
+// manager then asks for Safe or Full once frames show the robot's mode.
+void SerialLink::request_stream() {
+  ++counters_.stream_requests;
+  send(oi::encode_start());
+  send(oi::encode_stream(settings_.stream_packets));
+}
+
+void SerialLink::schedule_reopen(const std::string& why) {
+  set_state(LinkState::closed, why);
+  ++counters_.reconnects;
+  reopen_timer_.expires_after(backoff_);
+  backoff_ = std::min(backoff_ * 2, settings_.reconnect_max);
+  reopen_timer_.async_wait([this](const boost::system::error_code& ec) {
+    if (!ec) open();
+  });
+}
+
+void SerialLink::lost(const std::string& why) {
+  close();
+  schedule_reopen(why);
+}
+
+void SerialLink::close() {
+  ++generation_;
+  boost::system::error_code ignored;
+  watchdog_.cancel();
+  brc_timer_.cancel();
+  if (port_.is_open()) port_.close(ignored);
+  writes_.clear();
+  writing_ = false;
+}
+
+void SerialLink::read() {
+  port_.async_read_some(
+      asio::buffer(buffer_),
+      [this, generation = generation_](const boost::system::error_code& ec, std::size_t n) {
+        if (generation != generation_) return;
+        if (ec) {
+          lost("link lost: " + ec.message());
+          return;
+        }
+        counters_.bytes_read += n;
+        const auto frames = parser_.feed(std::span(buffer_.data(), n));
+        if (!frames.empty()) {
+          last_frame_ = Clock::now();
+          retries_ = 0;
+          set_state(LinkState::streaming, "streaming");
+        }
+        for (const auto& frame : frames) {
+          SensorFrame decoded;
+          decoded.stamp = last_frame_;
+          if (oi::decode_stream_payload(frame.payload(), decoded)) on_frame_(decoded);
+        }
+        counters_.parser = parser_.stats();
+        read();
+      });
+}
+
+void SerialLink::arm_watchdog() {
+  watchdog_.expires_after(settings_.stream_timeout);
+  watchdog_.async_wait([this, generation = generation_](const boost::system::error_code& ec) {
+    if (ec || generation != generation_) return;
+    if (Clock::now() - last_frame_ >= settings_.stream_timeout) {
+      set_state(LinkState::stalled,
+                "no stream frame for " + std::to_string(settings_.stream_timeout.count()) + " ms");
+      if (++retries_ > settings_.stream_retries) {
+        lost("the stream did not resume after " + std::to_string(settings_.stream_retries) +
+             " requests");
+        return;
+      }
+      request_stream();  // a robot reset (Off, no stream) needs Start and the stream again
+    }
+    arm_watchdog();
+  });
+}
+
+void SerialLink::send(oi::Bytes command) {
+  if (!port_.is_open()) return;
+  writes_.push_back(std::move(command));
+  if (!writing_) write_next();
+}
+
+void SerialLink::write_next() {
+  if (writes_.empty()) {
+    writing_ = false;
+    return;
+  }
+  writing_ = true;
+  asio::async_write(
+      port_, asio::buffer(writes_.front()),
+      [this, generation = generation_](const boost::system::error_code& ec, std::size_t) {
+        if (generation != generation_) return;
+        if (ec) {
+          lost("write failed: " + ec.message());
+          return;
+        }
+        ++counters_.commands_written;
+        writes_.pop_front();
+        write_next();
+      });
+}
+
+void SerialLink::write_now(const std::vector<oi::Bytes>& commands) {
+  if (!port_.is_open()) return;
+  boost::system::error_code ec;
+  for (const auto& c : commands) {
+    asio::write(port_, asio::buffer(c), ec);
+    if (ec) return;
+  }
+}
+
+int SerialLink::native_handle() {
+  return port_.is_open() ? port_.native_handle() : -1;
+}
+
+bool SerialLink::pulse_brc() {
+  const int fd = native_handle();
+  int rts = TIOCM_RTS;
+  if (fd < 0 || ::ioctl(fd, TIOCMBIS, &rts) != 0) return false;  // RTS asserted = BRC low
+  brc_timer_.expires_after(std::chrono::seconds(1));
+  brc_timer_.async_wait([this](const boost::system::error_code& ec) {
+    int line = TIOCM_RTS;
+    if (!ec && native_handle() >= 0) ::ioctl(native_handle(), TIOCMBIC, &line);
+  });
+  return true;
+}
+
+// USB serial adapters buffer up to 16 ms by default; the Create 2 cable's FTDI chip can be
+// told 1 ms through sysfs.
+void SerialLink::set_latency_timer() {
+  std::error_code ec;
+  const auto real = std::filesystem::canonical(settings_.device, ec);
+  if (ec) return;
+  const auto file =
+      std::filesystem::path("/sys/bus/usb-serial/devices") / real.filename() / "latency_timer";
+  if (!std::filesystem::exists(file, ec)) {
+    spdlog::debug("{} has no FTDI latency timer ({}); leaving it", settings_.device, file.string());
+    return;
+  }
+  std::ofstream out(file);
+  out << "1\n";
+  if (!out) spdlog::warn("cannot set {} to 1 ms: the stream may arrive in bursts", file.string());
+}
+
+}  // namespace behave::io

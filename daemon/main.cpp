@@ -1,0 +1,100 @@
+// behaved: the behaviour-based control daemon for the iRobot Create 2.
+#include <fcntl.h>
+#include <termios.h>
+#include <unistd.h>
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <iostream>
+
+#include "behave/core/behaviour_set.hpp"
+#include "behave/core/config.hpp"
+#include "behave/io/daemon.hpp"
+#include "behave/io/log.hpp"
+#include "behave/oi/commands.hpp"
+
+namespace {
+
+// Run from the build tree, the daemon finds the plugins built beside it.
+std::string default_plugin_dir() {
+  std::error_code ec;
+  const auto exe = std::filesystem::canonical("/proc/self/exe", ec);
+  if (!ec && exe.parent_path() == std::filesystem::path(BEHAVE_BUILD_DAEMON_DIR))
+    return BEHAVE_BUILD_PLUGIN_DIR;
+  return BEHAVE_PLUGIN_DIR;
+}
+
+// --safe-stop: zero drive, Start, Stop, written to the device directly (ExecStopPost).
+int safe_stop(const std::string& device) {
+  const int fd = ::open(device.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    std::cerr << "behaved: --safe-stop: cannot open " << device << ": " << std::strerror(errno)
+              << '\n';
+    return 1;
+  }
+  termios raw{};
+  if (::tcgetattr(fd, &raw) == 0) {
+    ::cfmakeraw(&raw);
+    ::cfsetspeed(&raw, B115200);
+    ::tcsetattr(fd, TCSANOW, &raw);
+  }
+  int failures = 0;
+  for (const auto& command : {behave::oi::encode_drive_direct(behave::DriveCommand::stop()),
+                              behave::oi::encode_start(), behave::oi::encode_stop()}) {
+    failures += ::write(fd, command.data(), command.size()) != static_cast<ssize_t>(command.size());
+  }
+  ::tcdrain(fd);
+  ::close(fd);
+  return failures == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"behaved: behaviour-based control daemon for the iRobot Create 2"};
+  std::string config_path = "/etc/behaved/behaved.toml", device, socket, plugin_dir,
+              safe_stop_device;
+  bool check_only = false, version = false, debug = false;
+  app.add_option("--config", config_path, "configuration file")->capture_default_str();
+  app.add_option("--device", device, "serial device (overrides robot.device)");
+  app.add_option("--socket", socket, "API socket path (overrides socket.path)");
+  app.add_option("--plugin-dir", plugin_dir,
+                 "where plugins are found by name (overrides plugins.dir)");
+  app.add_flag("--check-config", check_only,
+               "validate the configuration and its plugins, then exit");
+  app.add_option("--safe-stop", safe_stop_device, "write the stop sequence to DEVICE and exit");
+  app.add_flag("--version", version, "print the version and exit");
+  app.add_flag("--debug", debug, "log debug messages");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;  // CLI11's own codes start at 100; usage errors are 2
+  }
+  if (version) {
+    std::cout << "behaved " << BEHAVE_VERSION << " (plugin SDK ABI " << behave::sdk_abi_version
+              << ")\n";
+    return 0;
+  }
+  if (!safe_stop_device.empty()) return safe_stop(safe_stop_device);
+
+  behave::io::init_logging(debug);
+  auto config = behave::core::load_config(config_path);
+  if (!config) {
+    spdlog::error("{}", config.error());
+    return 1;
+  }
+  if (!device.empty()) config->device = device;
+  if (!socket.empty()) config->socket_path = socket;
+  if (!plugin_dir.empty()) config->plugin_dir = plugin_dir;
+  behave::io::Daemon daemon(std::move(*config), {config_path, default_plugin_dir()});
+  if (const auto status = daemon.init(); !status) {
+    spdlog::error("{}", status.error());
+    return 1;
+  }
+  if (check_only) {
+    spdlog::info("{}: configuration and plugins are valid", config_path);
+    return 0;
+  }
+  return daemon.run();
+}

@@ -1,0 +1,201 @@
+// The real behaved against the real behave-sim on a real pty, read off the wire.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include "support/daemon_rig.hpp"
+
+namespace behave {
+namespace {
+
+using test::DaemonRig;
+using test::Rx;
+using test::scripted_behaviour;
+using test::shipped_world;
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+using namespace std::chrono_literals;
+
+constexpr int op_start = 128, op_safe = 131, op_full = 132, op_stream = 148, op_drive_direct = 145,
+              op_stop = 173;
+
+bool drives(const Rx& rx, std::vector<int> data) {
+  return rx.op == op_drive_direct && rx.data == data;
+}
+bool is_zero_drive(const Rx& rx) {
+  return drives(rx, {0, 0, 0, 0});
+}
+
+TEST(Daemon, StartsTheRobotWithStartStreamThenSafeBeforeAnyDrive) {
+  DaemonRig rig(shipped_world("seed-arena"));
+  ASSERT_TRUE(rig.ready());
+  rig.start_daemon(rig.write_config(scripted_behaviour("drive", 100, 120)));
+  const auto first = rig.wait_for([](const Rx& rx) { return rx.op >= 0; });
+  ASSERT_TRUE(first);
+  EXPECT_EQ(first->op, op_start);
+  const auto stream = rig.wait_for_op(op_stream);
+  ASSERT_TRUE(stream);
+  EXPECT_THAT(stream->data, ElementsAre(1, 100));
+  const auto next =
+      rig.wait_for([](const Rx& rx) { return rx.op == op_safe || rx.op == op_drive_direct; });
+  ASSERT_TRUE(next);
+  EXPECT_EQ(next->op, op_safe);
+  EXPECT_EQ(next->mode, "safe");
+}
+
+TEST(Daemon, DrivesWhatTheWinningBehaviourProposesRightWheelFirst) {
+  DaemonRig rig(shipped_world("seed-arena"));
+  rig.start_daemon(rig.write_config(scripted_behaviour("drive", 100, 120)));
+  const auto drive = rig.wait_for([](const Rx& rx) { return drives(rx, {0, 120, 0, 100}); });
+  ASSERT_TRUE(drive);
+  EXPECT_EQ(drive->mode, "safe");
+}
+
+TEST(Daemon, AStalledStreamStopsTheRobotWithinOneHundredMilliseconds) {
+  DaemonRig rig(shipped_world("seed-arena"), {"--stall-at", "3", "--stall-for", "2"});
+  rig.start_daemon(rig.write_config(scripted_behaviour("drive", 100, 100), "behaved.toml",
+                                    "stale_after_ms = 30\n"));
+  ASSERT_TRUE(rig.wait_for([](const Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
+  const auto stop = rig.wait_for([](const Rx& rx) { return rx.t >= 3.0 && is_zero_drive(rx); });
+  ASSERT_TRUE(stop);
+  EXPECT_LE(stop->t - 3.0, 0.100);
+  // Once the stream is back the robot is re-initialised and driven again.
+  EXPECT_TRUE(rig.wait_for([](const Rx& rx) {
+    return rx.t >= 5.0 && drives(rx, {0, 100, 0, 100});
+  }));
+}
+
+TEST(Daemon, UnplugAndReplugReconnectsAndReinitialises) {
+  DaemonRig rig(shipped_world("seed-arena"), {"--unplug-at", "2", "--unplug-for", "1"});
+  rig.start_daemon(rig.write_config(scripted_behaviour("drive", 100, 100)));
+  ASSERT_TRUE(rig.wait_for([](const Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
+  const auto start =
+      rig.wait_for([](const Rx& rx) { return rx.t >= 3.0 && rx.op == op_start; }, 20s);
+  ASSERT_TRUE(start);
+  ASSERT_TRUE(rig.wait_for_op(op_stream));
+  ASSERT_TRUE(rig.wait_for_op(op_safe));
+  EXPECT_TRUE(rig.wait_for([](const Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
+  EXPECT_THAT(rig.daemon().stderr_text(), HasSubstr("link down"));
+}
+
+TEST(Daemon, SigtermWritesZeroDriveStartStopAndExitsZero) {
+  DaemonRig rig(shipped_world("seed-arena"));
+  rig.start_daemon(rig.write_config(scripted_behaviour("drive", 100, 100)));
+  ASSERT_TRUE(rig.wait_for([](const Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
+  rig.daemon().signal(SIGTERM);
+  EXPECT_EQ(rig.daemon().wait_exit(10s), 0);
+  ASSERT_TRUE(rig.wait_for_op(op_stop, 5s));
+  const auto& seen = rig.seen();
+  ASSERT_GE(seen.size(), 3U);
+  const auto n = seen.size();
+  EXPECT_TRUE(is_zero_drive(seen[n - 3]));
+  EXPECT_EQ(seen[n - 2].op, op_start);
+  EXPECT_EQ(seen[n - 1].op, op_stop);
+  EXPECT_EQ(seen[n - 1].mode, "off");
+}
+
+// A box with the dock on its south wall and the robot 250 mm out, facing it squarely.
+std::string dock_ahead_world(DaemonRig& rig) {
+  const auto path = rig.dir() + "/dock-ahead.toml";
+  std::ofstream(path) << "name = \"dock-ahead\"\n[[wall]]\npoints = [[0, 0], [3000, 0], [3000, "
+                         "3000], [0, 3000], [0, 0]]\n"
+                         "[dock]\nx_mm = 1500\ny_mm = 0\nheading_deg = 90\n"
+                         "[[start]]\nx_mm = 1500\ny_mm = 520\nheading_deg = -90\n";
+  return path;
+}
+
+TEST(Daemon, OnPoweredDockContactsItStopsAndNeverSendsSafeOrFullWhileCharging) {
+  DaemonRig probe(shipped_world("seed-arena"));  // only for its scratch directory
+  const auto world = dock_ahead_world(probe);
+  DaemonRig rig(world);
+  rig.start_daemon(rig.write_config(scripted_behaviour("drive", 80, 80)));
+  ASSERT_TRUE(rig.wait_for_event("dock_contact", 20s));
+  ASSERT_TRUE(rig.wait_for_event("charging", 10s));
+  // For the next few seconds on the charger: no Safe, no Full, no motion.
+  const auto offending = rig.wait_for(
+      [](const Rx& rx) {
+        return rx.op == op_safe || rx.op == op_full ||
+               (rx.op == op_drive_direct && !is_zero_drive(rx));
+      },
+      4s);
+  EXPECT_FALSE(offending) << "op " << offending->op << " at t=" << offending->t;
+  EXPECT_THAT(rig.daemon().stderr_text(), HasSubstr("docked"));
+}
+
+TEST(Daemon, SighupSwapsInTheNewBehavioursAndABadConfigLeavesThemRunning) {
+  DaemonRig rig(shipped_world("seed-arena"));
+  const auto config = rig.write_config(scripted_behaviour("drive", 100, 100));
+  rig.start_daemon(config);
+  ASSERT_TRUE(rig.wait_for([](const Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
+  rig.write_config(scripted_behaviour("drive", 50, 60));
+  rig.daemon().signal(SIGHUP);
+  ASSERT_TRUE(rig.wait_for([](const Rx& rx) { return drives(rx, {0, 60, 0, 50}); }));
+  rig.write_config(scripted_behaviour("drive", 70, 70, "nonsense = true\n"));
+  rig.daemon().signal(SIGHUP);
+  // The refused reload is logged; the running set keeps driving 50/60.
+  for (int i = 0; i < 40; ++i) {
+    const auto drive = rig.wait_for_op(op_drive_direct);
+    ASSERT_TRUE(drive);
+    EXPECT_FALSE(drives(*drive, {0, 70, 0, 70}));
+  }
+  EXPECT_THAT(rig.daemon().stderr_text(), HasSubstr("reload refused"));
+  EXPECT_THAT(rig.daemon().stderr_text(), HasSubstr("behaviour[0].nonsense: unknown key"));
+}
+
+TEST(Daemon, ABehaviourThatThrowsIsQuarantinedAndTheNextOneDrives) {
+  DaemonRig rig(shipped_world("seed-arena"));
+  rig.start_daemon(
+      rig.write_config("[[behaviour]]\nname = \"bad\"\nplugin = "
+                       "\"test_scripted\"\n[behaviour.params]\nfault = \"throw\"\n\n" +
+                       scripted_behaviour("good", 90, 90)));
+  EXPECT_TRUE(rig.wait_for([](const Rx& rx) { return drives(rx, {0, 90, 0, 90}); }));
+  EXPECT_TRUE(rig.daemon().wait_exit(300ms) == std::nullopt);  // still running
+  EXPECT_THAT(rig.daemon().stderr_text(),
+              HasSubstr("behaviour 'bad' quarantined: step threw an exception"));
+}
+
+TEST(Daemon, CheckConfigAcceptsAGoodConfigAndNamesTheErrorOfABadOne) {
+  DaemonRig rig(shipped_world("seed-arena"));
+  test::Process good({BEHAVE_DAEMON_BIN, "--check-config", "--config",
+                      rig.write_config(scripted_behaviour("drive", 1, 1), "good.toml")});
+  EXPECT_EQ(good.wait_exit(10s), 0);
+  const auto bad_path = rig.write_config("", "bad.toml", "period_ms = \"fast\"\n");
+  test::Process bad({BEHAVE_DAEMON_BIN, "--check-config", "--config", bad_path});
+  EXPECT_EQ(bad.wait_exit(10s), 1);
+  EXPECT_THAT(bad.stderr_text(),
+              HasSubstr(bad_path + ":8:13: control.period_ms: expected a number"));
+  const auto missing = rig.write_config("[[behaviour]]\nname = \"ghost\"\n", "missing.toml");
+  test::Process ghost({BEHAVE_DAEMON_BIN, "--check-config", "--config", missing});
+  EXPECT_EQ(ghost.wait_exit(10s), 1);
+  EXPECT_THAT(ghost.stderr_text(), HasSubstr("behaviour 'ghost': plugin 'ghost': no such file"));
+}
+
+TEST(Daemon, ABadConfigStopsStartUpBeforeTheRobotIsTouched) {
+  DaemonRig rig(shipped_world("seed-arena"));
+  rig.start_daemon(rig.write_config("[[behaviour]]\nname = \"x\"\nplugin = \"test_wrong_abi\"\n"));
+  EXPECT_EQ(rig.daemon().wait_exit(10s), 1);
+  EXPECT_THAT(rig.daemon().stderr_text(), HasSubstr("was built for behave SDK ABI"));
+  EXPECT_FALSE(rig.wait_for([](const Rx& rx) { return rx.op >= 0; }, 500ms));
+}
+
+TEST(Daemon, SafeStopWritesTheStopSequence) {
+  DaemonRig rig(shipped_world("seed-arena"));
+  test::Process stop({BEHAVE_DAEMON_BIN, "--safe-stop", rig.dir() + "/create2"});
+  EXPECT_EQ(stop.wait_exit(10s), 0);
+  const auto z = rig.wait_for_op(op_drive_direct);
+  ASSERT_TRUE(z);
+  EXPECT_TRUE(is_zero_drive(*z));
+  EXPECT_TRUE(rig.wait_for_op(op_start));
+  EXPECT_TRUE(rig.wait_for_op(op_stop));
+}
+
+TEST(Daemon, UsageErrorsExitTwoAndVersionExitsZero) {
+  test::Process usage({BEHAVE_DAEMON_BIN, "--no-such-flag"});
+  EXPECT_EQ(usage.wait_exit(10s), 2);
+  test::Process version({BEHAVE_DAEMON_BIN, "--version"});
+  EXPECT_THAT(version.read_line(10s).value_or(""), HasSubstr("behaved 0.1.0"));
+  EXPECT_EQ(version.wait_exit(10s), 0);
+}
+
+}  // namespace
+}  // namespace behave
