@@ -20,6 +20,9 @@ option(BEHAVE_SANITIZE "Build everything with address and undefined sanitizers" 
 include(cmake/Warnings.cmake)
 include(cmake/Sanitizers.cmake)
 
+# Where the test plugins (.so files the tests and benchmarks load) are built.
+set(BEHAVE_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test-plugins)
+
 add_subdirectory(api)
 add_subdirectory(oi)
 add_subdirectory(daemon)

@@ -8,3 +8,17 @@ add_executable(bench_sim_lockstep sim_lockstep_bench.cpp)
 target_link_libraries(bench_sim_lockstep PRIVATE behave::sim benchmark::benchmark)
 target_compile_definitions(bench_sim_lockstep PRIVATE BEHAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 behave_warnings(bench_sim_lockstep)
+
+if(BEHAVE_BUILD_TESTS)  # these load the scripted test plugin
+  add_executable(bench_control_step control_step_bench.cpp)
+  target_link_libraries(bench_control_step PRIVATE behave::core benchmark::benchmark)
+  target_compile_definitions(bench_control_step PRIVATE BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")
+  add_dependencies(bench_control_step test_scripted)
+  behave_warnings(bench_control_step)
+
+  add_executable(bench_loop_jitter loop_jitter.cpp)
+  target_link_libraries(bench_loop_jitter PRIVATE behave_io)
+  target_compile_definitions(bench_loop_jitter PRIVATE BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")
+  add_dependencies(bench_loop_jitter test_scripted)
+  behave_warnings(bench_loop_jitter)
+endif()

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 
 add_subdirectory(plugins)
-set(BEHAVE_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test-plugins)
+
 include(GoogleTest)
 
 # One executable per part; every TEST is its own ctest entry.

@@ -1,6 +1,7 @@
 // The real behaved against the real behave-sim on a real pty, read off the wire.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <poll.h>
 #include <signal.h>
 
 #include "support/daemon_rig.hpp"
@@ -57,7 +58,7 @@ TEST(Daemon, AStalledStreamStopsTheRobotWithinOneHundredMilliseconds) {
                                     "stale_after_ms = 30\n"));
   ASSERT_TRUE(rig.wait_for([](const Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
   const auto stop = rig.wait_for([](const Rx& rx) { return rx.t >= 3.0 && is_zero_drive(rx); });
-  ASSERT_TRUE(stop);
+  ASSERT_TRUE(stop) << rig.sim().last_error() << "\n" << rig.daemon().stderr_text();
   EXPECT_LE(stop->t - 3.0, 0.100);
   // Once the stream is back the robot is re-initialised and driven again.
   EXPECT_TRUE(rig.wait_for([](const Rx& rx) {
@@ -195,6 +196,73 @@ TEST(Daemon, UsageErrorsExitTwoAndVersionExitsZero) {
   test::Process version({BEHAVE_DAEMON_BIN, "--version"});
   EXPECT_THAT(version.read_line(10s).value_or(""), HasSubstr("behaved 0.1.0"));
   EXPECT_EQ(version.wait_exit(10s), 0);
+}
+
+}  // namespace
+}  // namespace behave
+
+#include <sys/socket.h>
+#include <sys/un.h>
+
+namespace behave {
+namespace {
+
+// A stand-in for systemd's notify socket: a datagram socket the test reads.
+class NotifySocket {
+ public:
+  explicit NotifySocket(const std::string& path) : path_(path) {
+    fd_ = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+    sockaddr_un address{};
+    address.sun_family = AF_UNIX;
+    std::snprintf(address.sun_path, sizeof address.sun_path, "%s", path.c_str());
+    ::bind(fd_, reinterpret_cast<sockaddr*>(&address), sizeof address);
+  }
+  ~NotifySocket() { ::close(fd_); }
+  // Datagrams until one contains `text`, within the timeout.
+  bool wait_for(const std::string& text, std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+      pollfd fds{fd_, POLLIN, 0};
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      if (::poll(&fds, 1, static_cast<int>(std::max<long>(0, left.count()))) <= 0) return false;
+      char buffer[512];
+      const auto n = ::recv(fd_, buffer, sizeof buffer, 0);
+      if (n > 0) {
+        messages.emplace_back(buffer, static_cast<std::size_t>(n));
+        if (messages.back().find(text) != std::string::npos) return true;
+      }
+    }
+    return false;
+  }
+  std::vector<std::string> messages;
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
+
+TEST(Daemon, NotifiesReadyOnceStreamingAndFeedsTheWatchdog) {
+  test::DaemonRig rig(test::shipped_world("seed-arena"));
+  NotifySocket notify(rig.dir() + "/notify");
+  rig.start_daemon(rig.write_config(test::scripted_behaviour("drive", 100, 100)), {},
+                   {"NOTIFY_SOCKET=" + rig.dir() + "/notify", "WATCHDOG_USEC=400000"});
+  EXPECT_TRUE(notify.wait_for("READY=1", 10s));
+  EXPECT_TRUE(notify.wait_for("WATCHDOG=1", 10s));
+  EXPECT_TRUE(notify.wait_for("WATCHDOG=1", 10s));
+  rig.daemon().signal(SIGTERM);
+  EXPECT_TRUE(notify.wait_for("STOPPING=1", 10s));
+}
+
+TEST(Daemon, AFatalSignalStillStopsTheWheels) {
+  test::DaemonRig rig(test::shipped_world("seed-arena"));
+  rig.start_daemon(rig.write_config(test::scripted_behaviour("drive", 100, 100)));
+  ASSERT_TRUE(rig.wait_for([](const test::Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
+  rig.daemon().signal(SIGSEGV);
+  EXPECT_EQ(rig.daemon().wait_exit(10s), 128 + SIGSEGV);
+  EXPECT_TRUE(rig.wait_for([](const test::Rx& rx) { return is_zero_drive(rx); }, 5s));
+  const auto start = rig.wait_for_op(op_start, 5s);
+  ASSERT_TRUE(start);
+  EXPECT_EQ(start->mode, "passive");
 }
 
 }  // namespace

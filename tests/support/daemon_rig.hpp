@@ -75,10 +75,11 @@ class DaemonRig {
     return path;
   }
 
-  void start_daemon(const std::string& config_path, std::vector<std::string> extra = {}) {
+  void start_daemon(const std::string& config_path, std::vector<std::string> extra = {},
+                    std::vector<std::string> env = {}) {
     std::vector<std::string> argv{BEHAVE_DAEMON_BIN, "--config", config_path};
     argv.insert(argv.end(), extra.begin(), extra.end());
-    daemon_ = std::make_unique<Process>(argv);
+    daemon_ = std::make_unique<Process>(argv, std::move(env));
   }
 
   // The next echo line that satisfies `match`, within `timeout`.

@@ -10,7 +10,9 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 
 namespace behave::test {
@@ -28,6 +30,7 @@ int remaining_ms(SteadyClock::time_point deadline) {
 bool drain(int fd, std::string& buffer) {
   char chunk[4096];
   const ssize_t n = ::read(fd, chunk, sizeof chunk);
+  if (n == 0) errno = 0;
   if (n <= 0) return n < 0 && errno == EAGAIN;
   buffer.append(chunk, static_cast<std::size_t>(n));
   return true;
@@ -35,7 +38,7 @@ bool drain(int fd, std::string& buffer) {
 
 }  // namespace
 
-Process::Process(std::vector<std::string> argv) {
+Process::Process(std::vector<std::string> argv, std::vector<std::string> extra_env) {
   int out[2], err[2];
   if (::pipe2(out, O_CLOEXEC) != 0 || ::pipe2(err, O_CLOEXEC) != 0)
     throw std::runtime_error("pipe");
@@ -43,6 +46,7 @@ Process::Process(std::vector<std::string> argv) {
   if (pid_ == 0) {
     ::dup2(out[1], STDOUT_FILENO);
     ::dup2(err[1], STDERR_FILENO);
+    for (auto& assignment : extra_env) ::putenv(assignment.data());
     std::vector<char*> args;
     for (auto& a : argv)
       args.push_back(a.data());
@@ -77,8 +81,17 @@ std::optional<std::string> Process::read_line(std::chrono::milliseconds timeout)
       return line;
     }
     pollfd fds{stdout_fd_, POLLIN, 0};
-    if (::poll(&fds, 1, remaining_ms(deadline)) <= 0) return std::nullopt;
-    if (!drain(stdout_fd_, stdout_buffer_)) return std::nullopt;
+    const int ready = ::poll(&fds, 1, remaining_ms(deadline));
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready <= 0) {
+      if (ready < 0) last_error_ = "poll: " + std::string(std::strerror(errno));
+      return std::nullopt;
+    }
+    if (!drain(stdout_fd_, stdout_buffer_)) {
+      if (errno == EINTR) continue;
+      last_error_ = "stdout closed";
+      return std::nullopt;
+    }
   }
 }
 

@@ -13,7 +13,7 @@ using namespace std::chrono_literals;
 class Process {
  public:
   // Starts `argv[0]` with the arguments; stdout (and stderr, if asked) come back through pipes.
-  explicit Process(std::vector<std::string> argv);
+  explicit Process(std::vector<std::string> argv, std::vector<std::string> extra_env = {});
   Process(const Process&) = delete;
   Process& operator=(const Process&) = delete;
   ~Process();  // kills the child if it is still running
@@ -29,6 +29,8 @@ class Process {
   // Everything the child wrote to stderr so far (read without blocking).
   std::string stderr_text();
   int pid() const { return pid_; }
+  // Why the last read_line gave nothing, when it was not a timeout.
+  const std::string& last_error() const { return last_error_; }
 
  private:
   int pid_ = -1;
@@ -37,6 +39,7 @@ class Process {
   std::string stdout_buffer_;
   std::string stderr_buffer_;
   std::optional<int> status_;
+  std::string last_error_;
 };
 
 // A host's end of the serial link: opens the device in raw mode.

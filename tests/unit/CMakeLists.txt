@@ -27,7 +27,9 @@ behave_unit_test(unit_core
   core/plugin_host_test.cpp
   core/arbiter_test.cpp
   core/mode_manager_test.cpp
-  core/controller_test.cpp)
+  core/controller_test.cpp
+  core/histogram_test.cpp
+  core/phase_align_test.cpp)
 target_link_libraries(unit_core PRIVATE behave::core)
 target_compile_definitions(unit_core PRIVATE
   BEHAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -54,6 +54,7 @@ void read_robot(TomlFields& f, Config& c) {
 void read_control(TomlFields& f, Config& c) {
   std::int64_t priority = c.realtime_priority, strikes = c.quarantine_after;
   f.read_in("period_ms", c.period_ms, 5, 100)
+      .read_in("align_after_ms", c.align_after_ms, 0, 10)
       .read("realtime_priority", priority)
       .read("lock_memory", c.lock_memory)
       .read_in("stale_after_ms", c.stale_after_ms, 15, 2000)

@@ -72,6 +72,7 @@ ControlOutput Controller::step(const SensorFrame& frame, TimePoint now,
     out.events.push({out.fresh ? EventKind::sensors_fresh : EventKind::stale_sensors});
   }
   was_fresh_ = out.fresh;
+  out.frame_stamp = frame.stamp;
 
   const ModeRequest request = take(requests);
   const ModeDecision decision = modes_.update(frame, out.fresh, request, now, out.events);

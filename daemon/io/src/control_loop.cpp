@@ -1,11 +1,14 @@
 #include "behave/io/control_loop.hpp"
 
+#include "behave/core/phase_align.hpp"
+
 #include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
 
 namespace behave::io {
@@ -24,8 +27,8 @@ std::chrono::nanoseconds monotonic_now() {
 }  // namespace
 
 ControlLoop::ControlLoop(core::Controller& controller, std::chrono::nanoseconds period,
-                         LoopChannels& channels)
-    : controller_(controller), period_(period), channels_(channels) {}
+                         LoopChannels& channels, std::chrono::nanoseconds align_after)
+    : controller_(controller), period_(period), channels_(channels), align_after_(align_after) {}
 
 ControlLoop::~ControlLoop() {
   stop();
@@ -72,9 +75,14 @@ void ControlLoop::run() {
       deadline += missed * period_;
     }
     tick(now);
-    deadline += period_;
+    deadline = aligned(deadline + period_);
     heartbeat_ns_.store(monotonic_now().count(), std::memory_order_relaxed);
   }
+}
+
+TimePoint ControlLoop::aligned(TimePoint deadline) const {
+  if (frame_.present.bits == 0) return deadline;
+  return core::align_deadline(deadline, frame_.stamp, period_, align_after_);
 }
 
 void ControlLoop::swap_in_new_set() {

@@ -83,7 +83,9 @@ int Daemon::run() {
       io_, link, [this](const SensorFrame& f) { on_frame(f); },
       [this](LinkState s, const std::string& why) { on_link(s, why); });
 
-  loop_ = std::make_unique<ControlLoop>(*controller_, ms_from(config_.period_ms), channels_);
+  loop_ = std::make_unique<ControlLoop>(
+      *controller_, ms_from(config_.period_ms), channels_,
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double, std::milli>(config_.align_after_ms)));
   for (const auto& warning : loop_->start(config_.realtime_priority, config_.lock_memory)) {
     spdlog::warn("{}", warning);
   }
@@ -171,6 +173,7 @@ void Daemon::act(const core::ControlOutput& out) {
   }
   if (out.send_drive) {
     link_->send(oi::encode_drive_direct(out.drive));
+    if (out.fresh) sense_to_act_.record(Clock::now() - out.frame_stamp);
     drove_ = !out.drive.is_stop();
     idle_ticks_ = 0;
     return;
@@ -272,10 +275,25 @@ void Daemon::arm_housekeeping() {
   });
 }
 
+void Daemon::log_statistics() {
+  const auto& s = status_.stats;
+  const auto& link = link_->counters();
+  spdlog::info(
+      "statistics: {} ticks, {} missed cycles; wake lateness p50 {:.0f} us, p99 {:.0f} us, max {} us; "
+      "tick p50 {:.1f} us, max {} us; sensor age p50 {:.0f} us, p99 {:.0f} us; sense-to-act p50 {:.0f} us, "
+      "p99 {:.0f} us, max {} us; {} frames, {} checksum errors, {} bytes skipped, {} reconnects",
+      s.ticks, s.missed_cycles, s.wake_lateness.quantile_us(0.5), s.wake_lateness.quantile_us(0.99),
+      s.wake_lateness.max().count() / 1000, s.tick_time.quantile_us(0.5), s.tick_time.max().count() / 1000,
+      s.sensor_age.quantile_us(0.5), s.sensor_age.quantile_us(0.99), sense_to_act_.quantile_us(0.5),
+      sense_to_act_.quantile_us(0.99), sense_to_act_.max().count() / 1000, link.parser.frames,
+      link.parser.checksum_errors, link.parser.bytes_skipped, link.reconnects);
+}
+
 void Daemon::shutdown() {
   notifier_.stopping();
   loop_->stop();
   drain_outputs();
+  log_statistics();
   link_->write_now(stop_sequence());
   link_->close();
   arm_fatal_stop(-1);

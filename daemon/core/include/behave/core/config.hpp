@@ -33,6 +33,7 @@ struct Config {
   double keep_awake_s = 60.0;                     // robot.keep_awake_s: BRC pulse when docked
 
   double period_ms = 15.0;              // control.period_ms
+  double align_after_ms = 1.0;          // control.align_after_ms: tick this long after a frame; 0 = off
   int realtime_priority = 50;           // control.realtime_priority: SCHED_FIFO, 0 = off
   bool lock_memory = true;              // control.lock_memory: mlockall
   double stale_after_ms = 60.0;         // control.stale_after_ms: no motion on older frames

@@ -41,6 +41,7 @@ struct ControlOutput {
   int winner = -1;     // the behaviour in control, -1 if none
   Label action;        // its action, or "manual", "undock", "stop"
   bool fresh = false;  // the frame was fresh enough to act on
+  TimePoint frame_stamp{};  // when the frame it acted on arrived (sense-to-act latency)
   EventList events;
 };
 

@@ -58,8 +58,11 @@ struct LoopChannels {
 
 class ControlLoop {
  public:
-  ControlLoop(core::Controller& controller, std::chrono::nanoseconds period,
-              LoopChannels& channels);
+  // With `align_after` > 0 the deadlines drift (at most 1 ms per tick) until each tick comes
+  // that long after a frame arrives, so decisions use frames that are fresh, not up to a
+  // period old. The loop stays fixed-rate; only its phase moves.
+  ControlLoop(core::Controller& controller, std::chrono::nanoseconds period, LoopChannels& channels,
+              std::chrono::nanoseconds align_after = std::chrono::nanoseconds(0));
   ~ControlLoop();
 
   // Starts the thread; asks for SCHED_FIFO at `priority` (0: don't) and mlockall. What it
@@ -77,10 +80,12 @@ class ControlLoop {
   void tick(TimePoint now);
   void swap_in_new_set();
   void publish_status(TimePoint now, const core::ControlOutput& out);
+  TimePoint aligned(TimePoint deadline) const;
 
   core::Controller& controller_;
   std::chrono::nanoseconds period_;
   LoopChannels& channels_;
+  std::chrono::nanoseconds align_after_;
   std::thread thread_;
   std::atomic<bool> running_{false};
   std::atomic<std::int64_t> heartbeat_ns_{0};

@@ -37,6 +37,7 @@ class Daemon {
   void log_events(const core::ControlOutput& out);
   void reload();
   void shutdown();
+  void log_statistics();
   void arm_housekeeping();
   std::string behaviour_name(int index) const;
 
@@ -54,6 +55,7 @@ class Daemon {
   Notifier notifier_;
   std::uint64_t wake_count_ = 0;
   std::vector<std::string> names_;
+  core::Histogram sense_to_act_;  // frame arrival to its drive command being written
   StatusSnapshot status_;  // the newest the control thread published
   core::DaemonMode mode_ = core::DaemonMode::idle;
   bool ready_sent_ = false;
