@@ -3,31 +3,15 @@
 #include <benchmark/benchmark.h>
 
 #include "behave/core/controller.hpp"
-#include "behave/core/plugin_loader.hpp"
+#include "three_behaviours.hpp"
 
 namespace {
 
 using namespace behave;
 using namespace std::chrono_literals;
 
-std::chrono::nanoseconds steady_now() { return Clock::now().time_since_epoch(); }
-
-core::GuardedBehaviour scripted(const std::string& name, const std::string& propose) {
-  auto plugin = core::load_plugin(std::string(BEHAVE_TEST_PLUGIN_DIR) + "/test_scripted.so", "");
-  if (!plugin) throw std::runtime_error(plugin.error());
-  core::GuardedBehaviour b(name, std::move(*plugin), {}, true, false);
-  Params p;
-  p.set("propose", propose);
-  if (!b.configure(p)) throw std::runtime_error("configure");
-  return b;
-}
-
 void BM_ControllerStepThreeBehaviours(benchmark::State& state) {
-  std::vector<core::GuardedBehaviour> v;
-  v.push_back(scripted("docking", "never"));
-  v.push_back(scripted("obstacle_avoidance", "on_bump"));
-  v.push_back(scripted("wall_following", "always"));
-  core::Controller controller({}, std::move(v), steady_now);
+  core::Controller controller({}, bench::three_behaviours(), bench::steady_now);
   SensorFrame frame;
   frame.oi_mode = OiMode::safe;
   frame.present.bits = ~std::uint64_t{0};

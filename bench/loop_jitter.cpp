@@ -12,28 +12,13 @@
 #include <thread>
 
 #include "behave/core/controller.hpp"
-#include "behave/core/plugin_loader.hpp"
+#include "three_behaviours.hpp"
 #include "behave/io/control_loop.hpp"
 
 namespace {
 
 using namespace behave;
 using namespace std::chrono_literals;
-
-std::chrono::nanoseconds steady_now() { return Clock::now().time_since_epoch(); }
-
-core::GuardedBehaviour scripted(const std::string& name, const std::string& propose) {
-  auto plugin = core::load_plugin(std::string(BEHAVE_TEST_PLUGIN_DIR) + "/test_scripted.so", "");
-  if (!plugin) {
-    std::fprintf(stderr, "%s\n", plugin.error().c_str());
-    std::exit(1);
-  }
-  core::GuardedBehaviour b(name, std::move(*plugin), {}, true, false);
-  Params p;
-  p.set("propose", propose);
-  (void)b.configure(p);
-  return b;
-}
 
 timespec to_timespec(TimePoint t) {
   const auto ns = t.time_since_epoch().count();
@@ -65,11 +50,7 @@ void print(const char* name, const core::Histogram& h) {
 int main(int argc, char** argv) {
   const auto seconds = std::chrono::seconds(argc > 1 ? std::atoi(argv[1]) : 30);
   const auto period = 15ms;
-  std::vector<core::GuardedBehaviour> v;
-  v.push_back(scripted("docking", "never"));
-  v.push_back(scripted("obstacle_avoidance", "on_bump"));
-  v.push_back(scripted("wall_following", "always"));
-  core::Controller controller({}, std::move(v), steady_now);
+  core::Controller controller({}, bench::three_behaviours(), bench::steady_now);
   io::LoopChannels channels;
   channels.wake_io_fd = ::eventfd(0, EFD_NONBLOCK);
   io::ControlLoop loop(controller, period, channels, 1ms);
