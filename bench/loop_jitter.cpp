@@ -12,8 +12,8 @@
 #include <thread>
 
 #include "behave/core/controller.hpp"
-#include "three_behaviours.hpp"
 #include "behave/io/control_loop.hpp"
+#include "three_behaviours.hpp"
 
 namespace {
 
@@ -54,7 +54,8 @@ int main(int argc, char** argv) {
   io::LoopChannels channels;
   channels.wake_io_fd = ::eventfd(0, EFD_NONBLOCK);
   io::ControlLoop loop(controller, period, channels, 1ms);
-  for (const auto& w : loop.start(50, true)) std::printf("note: %s\n", w.c_str());
+  for (const auto& w : loop.start(50, true))
+    std::printf("note: %s\n", w.c_str());
 
   std::atomic<bool> feeding{true};
   std::thread feeder([&] {  // the I/O thread's part: a frame every 15 ms, outputs drained

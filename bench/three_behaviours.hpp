@@ -5,8 +5,8 @@
 #include <cstdlib>
 #include <vector>
 
-#include "behave/core/plugin_loader.hpp"
 #include "behave/core/guarded_behaviour.hpp"
+#include "behave/core/plugin_loader.hpp"
 
 namespace behave::bench {
 
@@ -31,6 +31,8 @@ inline std::vector<core::GuardedBehaviour> three_behaviours() {
   return v;
 }
 
-inline std::chrono::nanoseconds steady_now() { return Clock::now().time_since_epoch(); }
+inline std::chrono::nanoseconds steady_now() {
+  return Clock::now().time_since_epoch();
+}
 
 }  // namespace behave::bench

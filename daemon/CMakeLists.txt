@@ -12,12 +12,14 @@ set(BEHAVE_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/behave/plugins CACHE 
 # The daemon's I/O side: serial link, control thread, signals, notify. Only main.cpp and the
 # tests include it.
 add_library(behave_io STATIC
+  io/src/api_server.cpp
   io/src/control_loop.cpp
   io/src/daemon.cpp
   io/src/fatal_signals.cpp
   io/src/log.cpp
   io/src/notify.cpp
-  io/src/serial_link.cpp)
+  io/src/serial_link.cpp
+  io/src/status_json.cpp)
 target_include_directories(behave_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io/include)
 target_link_libraries(behave_io PUBLIC behave::core Boost::headers spdlog::spdlog Threads::Threads)
 target_compile_definitions(behave_io PRIVATE BEHAVE_VERSION="${PROJECT_VERSION}")

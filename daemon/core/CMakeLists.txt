@@ -1,4 +1,5 @@
 find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
 
 # TOML reading with file:line:column errors, shared by the daemon's config and the worlds.
 add_library(behave_core_config STATIC src/toml_fields.cpp)
@@ -9,6 +10,7 @@ behave_warnings(behave_core_config)
 
 # The control core: pure, clock injected. No threads, sockets or serial ports in here.
 add_library(behave_core STATIC
+  src/api_request.cpp
   src/behaviour_set.cpp
   src/config.cpp
   src/controller.cpp
@@ -16,5 +18,6 @@ add_library(behave_core STATIC
   src/mode_manager.cpp
   src/plugin_loader.cpp)
 add_library(behave::core ALIAS behave_core)
-target_link_libraries(behave_core PUBLIC behave_core_config behave::oi ${CMAKE_DL_LIBS})
+target_link_libraries(behave_core PUBLIC behave_core_config behave::oi nlohmann_json::nlohmann_json
+                                          ${CMAKE_DL_LIBS})
 behave_warnings(behave_core)

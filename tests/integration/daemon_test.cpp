@@ -223,7 +223,8 @@ class NotifySocket {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     while (std::chrono::steady_clock::now() < deadline) {
       pollfd fds{fd_, POLLIN, 0};
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+          deadline - std::chrono::steady_clock::now());
       if (::poll(&fds, 1, static_cast<int>(std::max<long>(0, left.count()))) <= 0) return false;
       char buffer[512];
       const auto n = ::recv(fd_, buffer, sizeof buffer, 0);

@@ -71,6 +71,7 @@ class DaemonRig {
                         << "\"\n\n[control]\nrealtime_priority = 0\n"
                         << "lock_memory = false\nseed = 7\n"
                         << control << "\n[plugins]\ndir = \"" << BEHAVE_TEST_PLUGIN_DIR << "\"\n\n"
+                        << "[socket]\npath = \"" << socket_path() << "\"\n\n"
                         << extra;
     return path;
   }
@@ -106,6 +107,7 @@ class DaemonRig {
     return wait_for([event](const Rx& rx) { return rx.event == event; }, timeout);
   }
 
+  std::string socket_path() const { return dir_ + "/behaved.sock"; }
   bool ready() const { return ready_; }
   Process& sim() { return *sim_; }
   Process& daemon() { return *daemon_; }

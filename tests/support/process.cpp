@@ -46,7 +46,8 @@ Process::Process(std::vector<std::string> argv, std::vector<std::string> extra_e
   if (pid_ == 0) {
     ::dup2(out[1], STDOUT_FILENO);
     ::dup2(err[1], STDERR_FILENO);
-    for (auto& assignment : extra_env) ::putenv(assignment.data());
+    for (auto& assignment : extra_env)
+      ::putenv(assignment.data());
     std::vector<char*> args;
     for (auto& a : argv)
       args.push_back(a.data());

@@ -7,6 +7,8 @@
 #include "behave/core/behaviour_set.hpp"
 #include "behave/io/fatal_signals.hpp"
 #include "behave/io/log.hpp"
+#include "behave/io/status_json.hpp"
+#include "behave/socket_path.hpp"
 
 namespace behave::io {
 namespace {
@@ -83,9 +85,24 @@ int Daemon::run() {
       io_, link, [this](const SensorFrame& f) { on_frame(f); },
       [this](LinkState s, const std::string& why) { on_link(s, why); });
 
+  ApiSettings api;
+  api.path = config_.socket_path.empty() ? default_socket_path_to_create() : config_.socket_path;
+  api.mode = static_cast<unsigned>(std::stoul(config_.socket_mode, nullptr, 8));
+  api.group = config_.socket_group;
+  api.control_group = config_.control_group;
+  api.max_clients = config_.max_clients;
+  api.max_watch_rate_hz = 1000.0 / config_.period_ms;
+  api_ = std::make_unique<ApiServer>(io_, *this, api);
+  if (const auto opened = api_->open(); !opened) {
+    spdlog::error("{}", opened.error());
+    return 1;
+  }
+  spdlog::info("api on {}", api.path);
+
   loop_ = std::make_unique<ControlLoop>(
       *controller_, ms_from(config_.period_ms), channels_,
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double, std::milli>(config_.align_after_ms)));
+      std::chrono::duration_cast<std::chrono::nanoseconds>(
+          std::chrono::duration<double, std::milli>(config_.align_after_ms)));
   for (const auto& warning : loop_->start(config_.realtime_priority, config_.lock_memory)) {
     spdlog::warn("{}", warning);
   }
@@ -95,7 +112,7 @@ int Daemon::run() {
     spdlog::info("signal {}: stopping the robot and exiting", signo);
     shutdown();
   });
-  reload();  // arms the SIGHUP wait; the first call only waits
+  wait_for_reload_signal();
   wait_for_outputs();
   arm_housekeeping();
   link_->start();
@@ -115,6 +132,13 @@ void Daemon::on_frame(const SensorFrame& frame) {
 }
 
 void Daemon::on_link(LinkState state, const std::string& why) {
+  const bool was_up = link_state_ == LinkState::streaming;
+  link_state_ = state;
+  if (api_ && (state == LinkState::streaming) != was_up) {
+    api_->broadcast({{"class", "EVENT"},
+                     {"event", state == LinkState::streaming ? "link_up" : "link_down"},
+                     {"message", why}});
+  }
   switch (state) {
     case LinkState::streaming:
       last_link_error_.clear();
@@ -184,8 +208,39 @@ void Daemon::act(const core::ControlOutput& out) {
   drove_ = false;
 }
 
+namespace {
+
+std::string_view event_name(core::EventKind kind) {
+  switch (kind) {
+    case core::EventKind::mode_changed:
+      return "mode_changed";
+    case core::EventKind::docked:
+      return "docked";
+    case core::EventKind::undocked:
+      return "undocked";
+    case core::EventKind::contact_lost:
+      return "contact_lost";
+    case core::EventKind::quarantined:
+      return "quarantined";
+    case core::EventKind::stale_sensors:
+      return "stale_sensors";
+    case core::EventKind::sensors_fresh:
+      return "sensors_fresh";
+    case core::EventKind::safety_hold:
+      return "safety_hold";
+  }
+  return "?";
+}
+
+}  // namespace
+
 void Daemon::log_events(const core::ControlOutput& out) {
   for (const auto& e : out.events) {
+    nlohmann::json event{{"class", "EVENT"},
+                         {"event", std::string(event_name(e.kind))},
+                         {"mode", std::string(core::name(out.mode))}};
+    if (e.index >= 0) event["behaviour"] = behaviour_name(e.index);
+    api_->broadcast(event);
     switch (e.kind) {
       case core::EventKind::mode_changed:
         spdlog::info("mode: {}", core::name(out.mode));
@@ -221,32 +276,89 @@ void Daemon::log_events(const core::ControlOutput& out) {
   }
 }
 
-void Daemon::reload() {
+void Daemon::wait_for_reload_signal() {
   reload_signal_.async_wait([this](const boost::system::error_code& ec, int) {
     if (ec) return;
-    notifier_.reloading();
     spdlog::info("SIGHUP: reloading {}", options_.config_path);
-    auto config = core::load_config(options_.config_path);
-    std::string error;
-    if (!config) {
-      error = config.error();
-    } else if (auto behaviours = core::build_behaviours(*config, options_.plugin_dir);
-               !behaviours) {
-      error = behaviours.error();
-    } else {
-      // Swapped in by the control thread at its next tick boundary.
-      delete channels_.next_set.exchange(
-          new std::vector<core::GuardedBehaviour>(std::move(*behaviours)));
-      names_.clear();
-      for (const auto& b : config->behaviours)
-        names_.push_back(b.name);
-      spdlog::info("reload: {} behaviours swapped in (other settings take effect at restart)",
-                   names_.size());
-    }
-    if (!error.empty()) spdlog::error("reload refused, the running behaviours stay: {}", error);
-    notifier_.ready();
     reload();
+    wait_for_reload_signal();
   });
+}
+
+// Parses and loads off the control thread; the control thread swaps the set in at its next
+// tick boundary. A config that fails leaves the running set as it is.
+std::string Daemon::reload() {
+  notifier_.reloading();
+  auto config = core::load_config(options_.config_path);
+  std::string error;
+  if (!config) {
+    error = config.error();
+  } else if (auto behaviours = core::build_behaviours(*config, options_.plugin_dir); !behaviours) {
+    error = behaviours.error();
+  } else {
+    delete channels_.next_set.exchange(
+        new std::vector<core::GuardedBehaviour>(std::move(*behaviours)));
+    names_.clear();
+    for (const auto& b : config->behaviours)
+      names_.push_back(b.name);
+    spdlog::info("reload: {} behaviours swapped in (other settings take effect at restart)",
+                 names_.size());
+    api_->broadcast({{"class", "EVENT"}, {"event", "reload"}, {"ok", true}});
+  }
+  if (!error.empty()) {
+    spdlog::error("reload refused, the running behaviours stay: {}", error);
+    api_->broadcast({{"class", "EVENT"}, {"event", "reload"}, {"ok", false}, {"message", error}});
+  }
+  notifier_.ready();
+  return error;
+}
+
+std::string Daemon::push(const core::ControlRequest& request) {
+  return channels_.requests.push(request) ? "" : "the control thread is busy; try again";
+}
+
+std::string Daemon::change_mode(core::ModeRequest mode) {
+  const bool docked = mode_ == core::DaemonMode::docked;
+  if (docked && mode != core::ModeRequest::undock) {
+    return "the robot is docked and charging: only undock is taken";
+  }
+  if (!docked && mode == core::ModeRequest::undock) return "the robot is not docked";
+  return push({core::ControlRequest::Kind::mode, mode, -1, {}, {}});
+}
+
+std::string Daemon::set_enabled(const std::string& behaviour, bool enabled) {
+  for (std::size_t i = 0; i < names_.size(); ++i) {
+    if (names_[i] == behaviour) {
+      const auto kind =
+          enabled ? core::ControlRequest::Kind::enable : core::ControlRequest::Kind::disable;
+      return push({kind, core::ModeRequest::none, static_cast<int>(i), {}, {}});
+    }
+  }
+  std::string known;
+  for (const auto& n : names_)
+    known += (known.empty() ? "" : ", ") + n;
+  return "no behaviour '" + behaviour + "' (" + known + ")";
+}
+
+std::string Daemon::drive(DriveCommand command, std::optional<double> for_s) {
+  if (mode_ != core::DaemonMode::manual) {
+    return "not in manual mode (mode is " + std::string(core::name(mode_)) +
+           "); ask for mode manual first";
+  }
+  // The dead-man: a drive lapses after manual_timeout_ms unless renewed, however long asked.
+  const double timeout_s = config_.manual_timeout_ms / 1000.0;
+  const double lasts_s = std::min(for_s.value_or(timeout_s), timeout_s);
+  const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                        std::chrono::duration<double>(lasts_s));
+  return push({core::ControlRequest::Kind::drive, core::ModeRequest::none, -1, command, until});
+}
+
+nlohmann::json Daemon::status() {
+  return status_json(status_, names_, link_state_);
+}
+
+nlohmann::json Daemon::stats() {
+  return stats_json(status_, names_, link_->counters(), api_->counters(), sense_to_act_);
 }
 
 void Daemon::arm_housekeeping() {
@@ -279,12 +391,15 @@ void Daemon::log_statistics() {
   const auto& s = status_.stats;
   const auto& link = link_->counters();
   spdlog::info(
-      "statistics: {} ticks, {} missed cycles; wake lateness p50 {:.0f} us, p99 {:.0f} us, max {} us; "
-      "tick p50 {:.1f} us, max {} us; sensor age p50 {:.0f} us, p99 {:.0f} us; sense-to-act p50 {:.0f} us, "
+      "statistics: {} ticks, {} missed cycles; wake lateness p50 {:.0f} us, p99 {:.0f} us, max {} "
+      "us; "
+      "tick p50 {:.1f} us, max {} us; sensor age p50 {:.0f} us, p99 {:.0f} us; sense-to-act p50 "
+      "{:.0f} us, "
       "p99 {:.0f} us, max {} us; {} frames, {} checksum errors, {} bytes skipped, {} reconnects",
       s.ticks, s.missed_cycles, s.wake_lateness.quantile_us(0.5), s.wake_lateness.quantile_us(0.99),
-      s.wake_lateness.max().count() / 1000, s.tick_time.quantile_us(0.5), s.tick_time.max().count() / 1000,
-      s.sensor_age.quantile_us(0.5), s.sensor_age.quantile_us(0.99), sense_to_act_.quantile_us(0.5),
+      s.wake_lateness.max().count() / 1000, s.tick_time.quantile_us(0.5),
+      s.tick_time.max().count() / 1000, s.sensor_age.quantile_us(0.5),
+      s.sensor_age.quantile_us(0.99), sense_to_act_.quantile_us(0.5),
       sense_to_act_.quantile_us(0.99), sense_to_act_.max().count() / 1000, link.parser.frames,
       link.parser.checksum_errors, link.parser.bytes_skipped, link.reconnects);
 }
@@ -296,6 +411,7 @@ void Daemon::shutdown() {
   log_statistics();
   link_->write_now(stop_sequence());
   link_->close();
+  api_->close();
   arm_fatal_stop(-1);
   io_.stop();
 }

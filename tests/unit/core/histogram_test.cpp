@@ -9,7 +9,8 @@ using namespace std::chrono_literals;
 
 TEST(Histogram, QuantilesAreWithinABucketOfTheTruth) {
   Histogram h;
-  for (int us = 1; us <= 1000; ++us) h.record(std::chrono::microseconds(us));
+  for (int us = 1; us <= 1000; ++us)
+    h.record(std::chrono::microseconds(us));
   EXPECT_NEAR(h.quantile_us(0.5), 500, 500 * 0.25);
   EXPECT_NEAR(h.quantile_us(0.99), 990, 990 * 0.25);
   EXPECT_EQ(h.max(), 1000us);

@@ -11,7 +11,8 @@ TEST(PhaseAlign, ConvergesToTickJustAfterEachFrame) {
   // Frames arrive at 15 ms multiples + 4 ms; the loop starts 10 ms out of phase.
   TimePoint deadline(10ms);
   for (int tick = 0; tick < 40; ++tick) {
-    const TimePoint last_frame(std::chrono::milliseconds(4 + 15 * ((deadline.time_since_epoch() - 4ms) / 15ms)));
+    const TimePoint last_frame(
+        std::chrono::milliseconds(4 + 15 * ((deadline.time_since_epoch() - 4ms) / 15ms)));
     deadline = align_deadline(deadline + 15ms, last_frame, 15ms, 1ms);
   }
   const auto phase = (deadline.time_since_epoch() - 4ms) % 15ms;

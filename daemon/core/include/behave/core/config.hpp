@@ -32,12 +32,12 @@ struct Config {
   double reconnect_max_s = 5.0;                   // robot.reconnect_max_s: backoff ceiling
   double keep_awake_s = 60.0;                     // robot.keep_awake_s: BRC pulse when docked
 
-  double period_ms = 15.0;              // control.period_ms
-  double align_after_ms = 1.0;          // control.align_after_ms: tick this long after a frame; 0 = off
-  int realtime_priority = 50;           // control.realtime_priority: SCHED_FIFO, 0 = off
-  bool lock_memory = true;              // control.lock_memory: mlockall
-  double stale_after_ms = 60.0;         // control.stale_after_ms: no motion on older frames
-  std::string start_mode = "auto";      // control.start_mode: idle, auto or manual
+  double period_ms = 15.0;          // control.period_ms
+  double align_after_ms = 1.0;      // control.align_after_ms: tick this long after a frame; 0 = off
+  int realtime_priority = 50;       // control.realtime_priority: SCHED_FIFO, 0 = off
+  bool lock_memory = true;          // control.lock_memory: mlockall
+  double stale_after_ms = 60.0;     // control.stale_after_ms: no motion on older frames
+  std::string start_mode = "auto";  // control.start_mode: idle, auto or manual
   double max_wheel_speed_mm_s = 350.0;  // control.max_wheel_speed_mm_s
   double manual_timeout_ms = 500.0;     // control.manual_timeout_ms: dead-man for drive
   int quarantine_after = 3;             // control.quarantine_after: strikes
@@ -46,11 +46,11 @@ struct Config {
   double undock_time_s = 1.5;           // control.undock_time_s
   std::string after_undock = "idle";    // control.after_undock: idle, auto or manual
 
-  std::string socket_path = "/run/behaved/behaved.sock";  // socket.path
-  std::string socket_mode = "0660";                       // socket.mode (octal)
-  std::string socket_group;                               // socket.group: owner group
-  std::string control_group;                              // socket.control_group: may change
-  int max_clients = 64;                                   // socket.max_clients
+  std::string socket_path;  // socket.path ("" = /run/behaved under systemd, else a user path)
+  std::string socket_mode = "0660";  // socket.mode (octal)
+  std::string socket_group;          // socket.group: owner group
+  std::string control_group;         // socket.control_group: may change
+  int max_clients = 64;              // socket.max_clients
 
   std::string plugin_dir;                   // plugins.dir (empty: the built-in default)
   std::vector<BehaviourConfig> behaviours;  // [[behaviour]], highest priority first

@@ -38,9 +38,9 @@ struct ControlOutput {
   OiCommand oi_command = OiCommand::none;
   bool send_drive = false;  // the robot is in Safe/Full and should get `drive`
   DriveCommand drive;
-  int winner = -1;     // the behaviour in control, -1 if none
-  Label action;        // its action, or "manual", "undock", "stop"
-  bool fresh = false;  // the frame was fresh enough to act on
+  int winner = -1;          // the behaviour in control, -1 if none
+  Label action;             // its action, or "manual", "undock", "stop"
+  bool fresh = false;       // the frame was fresh enough to act on
   TimePoint frame_stamp{};  // when the frame it acted on arrived (sense-to-act latency)
   EventList events;
 };

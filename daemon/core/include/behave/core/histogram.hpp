@@ -42,7 +42,8 @@ class Histogram {
     std::uint64_t seen = 0;
     for (std::size_t i = 0; i < counts_.size(); ++i) {
       seen += counts_[i];
-      if (seen > target) return std::min(bucket_bound_us(i), static_cast<double>(max_.count()) / 1000.0);
+      if (seen > target)
+        return std::min(bucket_bound_us(i), static_cast<double>(max_.count()) / 1000.0);
     }
     return static_cast<double>(max_.count()) / 1000.0;
   }

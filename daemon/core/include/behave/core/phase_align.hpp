@@ -9,9 +9,10 @@
 
 namespace behave::core {
 
-constexpr TimePoint align_deadline(TimePoint deadline, TimePoint frame_stamp,
-                                   std::chrono::nanoseconds period, std::chrono::nanoseconds align_after,
-                                   std::chrono::nanoseconds max_step = std::chrono::milliseconds(1)) {
+constexpr TimePoint align_deadline(
+    TimePoint deadline, TimePoint frame_stamp, std::chrono::nanoseconds period,
+    std::chrono::nanoseconds align_after,
+    std::chrono::nanoseconds max_step = std::chrono::milliseconds(1)) {
   if (align_after.count() <= 0 || period.count() <= 0) return deadline;
   auto phase = (deadline - frame_stamp) % period;  // where the deadline falls after a frame
   if (phase.count() < 0) phase += period;

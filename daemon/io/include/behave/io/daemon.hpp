@@ -6,6 +6,7 @@
 
 #include "behave/core/config.hpp"
 #include "behave/core/controller.hpp"
+#include "behave/io/api_server.hpp"
 #include "behave/io/asio.hpp"
 #include "behave/io/control_loop.hpp"
 #include "behave/io/notify.hpp"
@@ -18,10 +19,10 @@ struct DaemonOptions {
   std::string plugin_dir;  // the command line's or the built-in default
 };
 
-class Daemon {
+class Daemon : public ApiBackend {
  public:
   Daemon(core::Config config, DaemonOptions options);
-  ~Daemon();
+  ~Daemon() override;
 
   // Loads and configures the behaviours; nothing touches the robot before this succeeds.
   Status init();
@@ -29,13 +30,21 @@ class Daemon {
   int run();
 
  private:
+  // ApiBackend: answers built here, on the I/O thread.
+  nlohmann::json status() override;
+  nlohmann::json stats() override;
+  std::string change_mode(core::ModeRequest mode) override;
+  std::string set_enabled(const std::string& behaviour, bool enabled) override;
+  std::string drive(DriveCommand drive, std::optional<double> for_s) override;
+  std::string reload() override;
+  std::string push(const core::ControlRequest& request);
+  void wait_for_reload_signal();
   void on_frame(const SensorFrame& frame);
   void on_link(LinkState state, const std::string& why);
   void wait_for_outputs();
   void drain_outputs();
   void act(const core::ControlOutput& out);
   void log_events(const core::ControlOutput& out);
-  void reload();
   void shutdown();
   void log_statistics();
   void arm_housekeeping();
@@ -52,11 +61,13 @@ class Daemon {
   LoopChannels channels_;
   std::unique_ptr<ControlLoop> loop_;
   std::unique_ptr<SerialLink> link_;
+  std::unique_ptr<ApiServer> api_;
+  LinkState link_state_ = LinkState::closed;
   Notifier notifier_;
   std::uint64_t wake_count_ = 0;
   std::vector<std::string> names_;
   core::Histogram sense_to_act_;  // frame arrival to its drive command being written
-  StatusSnapshot status_;  // the newest the control thread published
+  StatusSnapshot status_;         // the newest the control thread published
   core::DaemonMode mode_ = core::DaemonMode::idle;
   bool ready_sent_ = false;
   std::string last_link_error_;

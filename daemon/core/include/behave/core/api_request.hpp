@@ -1,0 +1,40 @@
+#pragma once
+// One request line of the socket API (api/PROTOCOL.md), parsed and checked. Pure, so it is
+// unit-tested and fuzzed on its own.
+#include <chrono>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "behave/core/modes.hpp"
+#include "behave/result.hpp"
+
+namespace behave::core {
+
+inline constexpr int protocol_major = 1;
+inline constexpr int protocol_minor = 0;
+
+struct ApiRequest {
+  enum class Kind { status, watch, mode, enable, disable, drive, reload, stats };
+  Kind kind = Kind::status;
+  ModeRequest mode = ModeRequest::none;  // mode
+  std::string name;                      // enable, disable
+  double left_mm_s = 0, right_mm_s = 0;  // drive
+  std::optional<double> for_s;           // drive: how long (capped by the dead-man timeout)
+  bool watch_on = true;                  // watch
+  double rate_hz = 1.0;                  // watch
+  std::string id;                        // echoed back when given, to match replies
+
+  // Whether the request changes something (and so needs a permitted peer).
+  bool changes() const {
+    return kind == Kind::mode || kind == Kind::enable || kind == Kind::disable ||
+           kind == Kind::drive || kind == Kind::reload;
+  }
+};
+
+std::string_view name(ApiRequest::Kind kind);
+
+// Errors say what was wrong with the line, for the ERROR reply.
+Result<ApiRequest> parse_api_request(std::string_view line);
+
+}  // namespace behave::core

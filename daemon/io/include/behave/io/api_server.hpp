@@ -1,0 +1,82 @@
+#pragma once
+// The local socket API (api/PROTOCOL.md): newline-delimited JSON on a Unix stream socket,
+// served on the I/O thread from snapshots. Bounded lines and clients; a watcher that does
+// not read is dropped, never waited for; changes only from permitted peers (SO_PEERCRED).
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+#include "behave/core/api_request.hpp"
+#include "behave/drive_command.hpp"
+#include "behave/io/asio.hpp"
+
+namespace behave::io {
+
+struct ApiSettings {
+  std::string path;
+  unsigned mode = 0660;
+  std::string group;          // owner group of the socket file ("" = the daemon's)
+  std::string control_group;  // its members may change things
+  int max_clients = 64;
+  std::size_t max_line_bytes = 4096;
+  std::size_t max_queued_bytes = 256 * 1024;  // a client further behind than this is dropped
+  double max_watch_rate_hz = 66.7;            // the tick rate
+};
+
+struct ApiCounters {
+  std::uint64_t accepted = 0;
+  std::uint64_t refused_full = 0;
+  std::uint64_t requests = 0;
+  std::uint64_t errors = 0;
+  std::uint64_t denied = 0;
+  std::uint64_t dropped_slow = 0;
+  std::uint64_t clients = 0;
+};
+
+// What the server asks of the daemon; each change returns "" or why it was refused.
+class ApiBackend {
+ public:
+  virtual ~ApiBackend() = default;
+  virtual nlohmann::json status() = 0;
+  virtual nlohmann::json stats() = 0;
+  virtual std::string change_mode(core::ModeRequest mode) = 0;
+  virtual std::string set_enabled(const std::string& behaviour, bool enabled) = 0;
+  virtual std::string drive(DriveCommand drive, std::optional<double> for_s) = 0;
+  virtual std::string reload() = 0;
+};
+
+class ApiSession;
+
+class ApiServer {
+ public:
+  ApiServer(asio::io_context& io, ApiBackend& backend, ApiSettings settings);
+  ~ApiServer();
+
+  // Creates the socket file with its mode and group; errors say what failed.
+  Status open();
+  void close();
+  void broadcast(const nlohmann::json& event);  // to every watching client
+
+  const ApiCounters& counters() const { return counters_; }
+  const ApiSettings& settings() const { return settings_; }
+
+ private:
+  friend class ApiSession;
+  void accept();
+  bool may_change(unsigned uid, unsigned gid) const;
+  void forget(ApiSession* session);
+
+  asio::io_context& io_;
+  ApiBackend& backend_;
+  ApiSettings settings_;
+  asio::local::stream_protocol::acceptor acceptor_;
+  std::set<std::shared_ptr<ApiSession>> sessions_;
+  ApiCounters counters_;
+  unsigned control_gid_ = 0;
+  bool has_control_group_ = false;
+};
+
+}  // namespace behave::io

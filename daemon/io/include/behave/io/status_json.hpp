@@ -1,0 +1,24 @@
+#pragma once
+// The API's STATUS and STATS objects, built on the I/O thread from the control thread's
+// snapshot (values only cross threads; strings are made here).
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "behave/io/api_server.hpp"
+#include "behave/io/control_loop.hpp"
+#include "behave/io/serial_link.hpp"
+
+namespace behave::io {
+
+nlohmann::json sensors_json(const SensorFrame& frame);
+nlohmann::json status_json(const StatusSnapshot& status, const std::vector<std::string>& names,
+                           LinkState link);
+nlohmann::json stats_json(const StatusSnapshot& status, const std::vector<std::string>& names,
+                          const LinkCounters& link, const ApiCounters& api,
+                          const core::Histogram& sense_to_act);
+nlohmann::json histogram_json(const core::Histogram& h);
+std::string_view name(OiMode mode);
+std::string_view name(LinkState state);
+
+}  // namespace behave::io
