@@ -27,6 +27,7 @@ add_subdirectory(api)
 add_subdirectory(oi)
 add_subdirectory(daemon)
 add_subdirectory(sim)
+add_subdirectory(cli)
 
 if(BEHAVE_BUILD_TESTS)
   enable_testing()

@@ -181,6 +181,8 @@ void Daemon::drain_outputs() {
 
 void Daemon::act(const core::ControlOutput& out) {
   mode_ = out.mode;
+  // The asked-for mode stands until the outputs have had time to show it (a few ticks).
+  if (asked_mode_ != core::ModeRequest::none && ++outputs_since_ask_ > 8) asked_mode_ = core::ModeRequest::none;
   log_events(out);
   switch (out.oi_command) {
     case core::OiCommand::start:
@@ -323,7 +325,14 @@ std::string Daemon::change_mode(core::ModeRequest mode) {
     return "the robot is docked and charging: only undock is taken";
   }
   if (!docked && mode == core::ModeRequest::undock) return "the robot is not docked";
-  return push({core::ControlRequest::Kind::mode, mode, -1, {}, {}});
+  auto refused = push({core::ControlRequest::Kind::mode, mode, -1, {}, {}});
+  // Until the control thread's next output shows it, the mode asked for is the one that
+  // counts for the requests that follow (a drive right after "mode manual").
+  if (refused.empty()) {
+    asked_mode_ = mode;
+    outputs_since_ask_ = 0;
+  }
+  return refused;
 }
 
 std::string Daemon::set_enabled(const std::string& behaviour, bool enabled) {
@@ -341,7 +350,8 @@ std::string Daemon::set_enabled(const std::string& behaviour, bool enabled) {
 }
 
 std::string Daemon::drive(DriveCommand command, std::optional<double> for_s) {
-  if (mode_ != core::DaemonMode::manual) {
+  const bool manual = mode_ == core::DaemonMode::manual || asked_mode_ == core::ModeRequest::manual;
+  if (!manual) {
     return "not in manual mode (mode is " + std::string(core::name(mode_)) +
            "); ask for mode manual first";
   }

@@ -69,6 +69,8 @@ class Daemon : public ApiBackend {
   core::Histogram sense_to_act_;  // frame arrival to its drive command being written
   StatusSnapshot status_;         // the newest the control thread published
   core::DaemonMode mode_ = core::DaemonMode::idle;
+  core::ModeRequest asked_mode_ = core::ModeRequest::none;  // accepted, not yet ticked
+  int outputs_since_ask_ = 0;
   bool ready_sent_ = false;
   std::string last_link_error_;
   bool drove_ = false;  // the last drive sent was not a stop
