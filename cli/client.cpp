@@ -21,14 +21,16 @@ std::optional<std::string> Client::connect(const std::string& path) {
   std::memcpy(address.sun_path, path.data(), path.size());
   fd_ = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
   if (fd_ < 0 || ::connect(fd_, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
-    return "cannot connect to " + path + ": " + std::strerror(errno) + " (is behaved running? --socket)";
+    return "cannot connect to " + path + ": " + std::strerror(errno) +
+           " (is behaved running? --socket)";
   }
   auto greeting = receive(std::chrono::seconds(5));
   if (!greeting) return "no greeting from " + path + (error_.empty() ? "" : ": " + error_);
   if (greeting->value("class", "") == "ERROR") return greeting->value("message", "refused");
   if (greeting->value("class", "") != "VERSION") return "unexpected greeting: " + greeting->dump();
   if (greeting->value("proto_major", 0) != 1) {
-    return "the daemon speaks protocol " + std::to_string(greeting->value("proto_major", 0)) + ", behavectl 1";
+    return "the daemon speaks protocol " + std::to_string(greeting->value("proto_major", 0)) +
+           ", behavectl 1";
   }
   version_ = *greeting;
   return std::nullopt;
@@ -62,7 +64,8 @@ std::optional<nlohmann::json> Client::receive(std::chrono::milliseconds timeout)
       }
       return message;
     }
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
     pollfd fds{fd_, POLLIN, 0};
     const int ready = ::poll(&fds, 1, static_cast<int>(std::max<long>(0, left.count())));
     if (ready < 0 && errno == EINTR) {

@@ -21,8 +21,9 @@ std::string fixed(double value, int decimals) {
 
 std::string battery(const json& s) {
   const auto& b = s.value("battery", json::object());
-  return fixed(b.value("percent", 0.0), 0) + "%  " + fixed(b.value("voltage_mv", 0) / 1000.0, 2) + " V  " +
-         std::to_string(b.value("current_ma", 0)) + " mA  " + std::to_string(b.value("temperature_c", 0)) + " °C";
+  return fixed(b.value("percent", 0.0), 0) + "%  " + fixed(b.value("voltage_mv", 0) / 1000.0, 2) +
+         " V  " + std::to_string(b.value("current_ma", 0)) + " mA  " +
+         std::to_string(b.value("temperature_c", 0)) + " °C";
 }
 
 std::string dock(const json& s) {
@@ -37,8 +38,8 @@ std::string in_control(const json& s) {
 }
 
 std::string timing(const json& h) {
-  return "p50 " + fixed(h.value("p50_us", 0.0), 0) + " us  p99 " + fixed(h.value("p99_us", 0.0), 0) +
-         " us  max " + fixed(h.value("max_us", 0.0), 0) + " us";
+  return "p50 " + fixed(h.value("p50_us", 0.0), 0) + " us  p99 " +
+         fixed(h.value("p99_us", 0.0), 0) + " us  max " + fixed(h.value("max_us", 0.0), 0) + " us";
 }
 
 }  // namespace
@@ -52,16 +53,20 @@ std::string format_status(const json& s) {
   row(out, "dock", dock(s));
   row(out, "in control", in_control(s));
   const auto& d = s.value("drive", json::object());
-  row(out, "drive", "left " + fixed(d.value("left_mm_s", 0.0), 0) + " mm/s  right " +
-                        fixed(d.value("right_mm_s", 0.0), 0) + " mm/s");
-  out << '\n' << std::left << std::setw(22) << "behaviour" << std::setw(9) << "enabled" << std::setw(13)
-      << "state" << "action\n";
+  row(out, "drive",
+      "left " + fixed(d.value("left_mm_s", 0.0), 0) + " mm/s  right " +
+          fixed(d.value("right_mm_s", 0.0), 0) + " mm/s");
+  out << '\n'
+      << std::left << std::setw(22) << "behaviour" << std::setw(9) << "enabled" << std::setw(13)
+      << "state"
+      << "action\n";
   for (const auto& b : s.value("behaviours", json::array())) {
-    std::string state = b.value("quarantined", false) ? "quarantined"
+    std::string state = b.value("quarantined", false)  ? "quarantined"
                         : b.value("in_control", false) ? "in control"
                         : b.value("proposing", false)  ? "outranked"
                                                        : "idle";
-    std::string action = b.value("quarantined", false) ? b.value("reason", "") : b.value("action", "");
+    std::string action =
+        b.value("quarantined", false) ? b.value("reason", "") : b.value("action", "");
     out << std::left << std::setw(22) << b.value("name", "?") << std::setw(9)
         << (b.value("enabled", false) ? "yes" : "no") << std::setw(13) << state << action << '\n';
   }
@@ -69,34 +74,42 @@ std::string format_status(const json& s) {
 }
 
 std::string format_status_line(const json& s) {
-  return "mode " + s.value("mode", "?") + " | oi " + s.value("oi_mode", "?") + " | link " + s.value("link", "?") +
-         " | battery " + battery(s) + " | dock " + dock(s) + " | " + in_control(s);
+  return "mode " + s.value("mode", "?") + " | oi " + s.value("oi_mode", "?") + " | link " +
+         s.value("link", "?") + " | battery " + battery(s) + " | dock " + dock(s) + " | " +
+         in_control(s);
 }
 
 std::string format_stats(const json& s) {
   std::ostringstream out;
   const auto& loop = s.value("loop", json::object());
-  row(out, "ticks", std::to_string(loop.value("ticks", 0)) + " (" + std::to_string(loop.value("missed_cycles", 0)) +
-                        " missed cycles)");
+  row(out, "ticks",
+      std::to_string(loop.value("ticks", 0)) + " (" +
+          std::to_string(loop.value("missed_cycles", 0)) + " missed cycles)");
   row(out, "wake jitter", timing(loop.value("wake_lateness", json::object())));
   row(out, "step time", timing(loop.value("step_time", json::object())));
   row(out, "sensor age", timing(loop.value("sensor_age", json::object())));
   row(out, "sense-to-act", timing(loop.value("sense_to_act", json::object())));
   const auto& link = s.value("link", json::object());
-  row(out, "link", std::to_string(link.value("frames", 0)) + " frames, " +
-                       std::to_string(link.value("checksum_errors", 0)) + " checksum errors, " +
-                       std::to_string(link.value("bytes_skipped", 0)) + " bytes skipped, " +
-                       std::to_string(link.value("reconnects", 0)) + " reconnects");
+  row(out, "link",
+      std::to_string(link.value("frames", 0)) + " frames, " +
+          std::to_string(link.value("checksum_errors", 0)) + " checksum errors, " +
+          std::to_string(link.value("bytes_skipped", 0)) + " bytes skipped, " +
+          std::to_string(link.value("reconnects", 0)) + " reconnects");
   const auto& api = s.value("api", json::object());
-  row(out, "api", std::to_string(api.value("clients", 0)) + " clients, " + std::to_string(api.value("requests", 0)) +
-                      " requests, " + std::to_string(api.value("errors", 0)) + " errors, " +
-                      std::to_string(api.value("denied", 0)) + " denied, " +
-                      std::to_string(api.value("dropped_slow", 0)) + " dropped");
-  out << '\n' << std::left << std::setw(22) << "behaviour" << std::setw(12) << "steps" << std::setw(12)
-      << "mean us" << "max us\n";
+  row(out, "api",
+      std::to_string(api.value("clients", 0)) + " clients, " +
+          std::to_string(api.value("requests", 0)) + " requests, " +
+          std::to_string(api.value("errors", 0)) + " errors, " +
+          std::to_string(api.value("denied", 0)) + " denied, " +
+          std::to_string(api.value("dropped_slow", 0)) + " dropped");
+  out << '\n'
+      << std::left << std::setw(22) << "behaviour" << std::setw(12) << "steps" << std::setw(12)
+      << "mean us"
+      << "max us\n";
   for (const auto& b : s.value("behaviours", json::array())) {
-    out << std::left << std::setw(22) << b.value("name", "?") << std::setw(12) << b.value("steps", 0)
-        << std::setw(12) << fixed(b.value("mean_step_us", 0.0), 1) << fixed(b.value("max_step_us", 0.0), 1) << '\n';
+    out << std::left << std::setw(22) << b.value("name", "?") << std::setw(12)
+        << b.value("steps", 0) << std::setw(12) << fixed(b.value("mean_step_us", 0.0), 1)
+        << fixed(b.value("max_step_us", 0.0), 1) << '\n';
   }
   return out.str();
 }

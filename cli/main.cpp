@@ -1,8 +1,8 @@
 // behavectl: the command-line client of behaved's socket API (api/PROTOCOL.md).
 // Exit codes: 0 done, 1 refused or failed, 2 usage, 3 daemon unreachable.
-#include <CLI/CLI.hpp>
 #include <signal.h>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <atomic>
 #include <iostream>
@@ -19,7 +19,9 @@ using namespace std::chrono_literals;
 constexpr int exit_done = 0, exit_failed = 1, exit_usage = 2, exit_unreachable = 3;
 
 std::atomic<bool> interrupted{false};
-void on_interrupt(int) { interrupted = true; }
+void on_interrupt(int) {
+  interrupted = true;
+}
 
 struct Options {
   std::string socket;
@@ -59,7 +61,8 @@ int print_reply(const std::optional<json>& message, const Options& o, behave::cl
   return exit_done;
 }
 
-int simple(behave::cli::Client& client, const Options& o, json request, std::string (*human)(const json&)) {
+int simple(behave::cli::Client& client, const Options& o, json request,
+           std::string (*human)(const json&)) {
   if (!client.send(request)) return exit_unreachable;
   return print_reply(reply(client), o, client, human);
 }
@@ -103,10 +106,12 @@ int drive(behave::cli::Client& client, const Options& o) {
   int status = exit_done;
   while (!interrupted && std::chrono::steady_clock::now() < end) {
     auto renewed = request;
-    renewed["for_s"] = std::min(0.5, std::chrono::duration<double>(end - std::chrono::steady_clock::now()).count());
+    renewed["for_s"] = std::min(
+        0.5, std::chrono::duration<double>(end - std::chrono::steady_clock::now()).count());
     if (!client.send(renewed)) return exit_unreachable;
     auto answer = reply(client);
-    if (!answer || answer->value("class", "") == "ERROR") return print_reply(answer, o, client, nullptr);
+    if (!answer || answer->value("class", "") == "ERROR")
+      return print_reply(answer, o, client, nullptr);
     // Wait out the renewal interval on the socket, so events are still read.
     client.receive(200ms);
   }
@@ -127,20 +132,26 @@ int main(int argc, char** argv) {
   auto* status = app.add_subcommand("status", "show the mode, the robot and the behaviours");
   auto* watch_cmd = app.add_subcommand("watch", "show status live, and events, until interrupted");
   watch_cmd->add_option("--rate", o.rate_hz, "status updates per second (up to the tick rate)")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   auto* mode = app.add_subcommand("mode", "change the daemon's mode");
   mode->add_option("MODE", o.argument, "idle, auto, manual, dock or undock")
-      ->required()->check(CLI::IsMember({"idle", "auto", "manual", "dock", "undock"}));
+      ->required()
+      ->check(CLI::IsMember({"idle", "auto", "manual", "dock", "undock"}));
   auto* enable = app.add_subcommand("enable", "enable a behaviour");
   enable->add_option("NAME", o.argument, "the behaviour's name")->required();
   auto* disable = app.add_subcommand("disable", "disable a behaviour");
   disable->add_option("NAME", o.argument, "the behaviour's name")->required();
-  auto* drive_cmd = app.add_subcommand("drive", "drive the wheels (manual mode), renewed for --for seconds");
+  auto* drive_cmd =
+      app.add_subcommand("drive", "drive the wheels (manual mode), renewed for --for seconds");
   drive_cmd->add_option("LEFT", o.left_mm_s, "left wheel, mm/s")->required();
   drive_cmd->add_option("RIGHT", o.right_mm_s, "right wheel, mm/s")->required();
-  drive_cmd->add_option("--for", o.for_s, "seconds to keep driving, then stop")->check(CLI::PositiveNumber);
-  auto* reload = app.add_subcommand("reload", "re-read the config (like SIGHUP); fails if it was refused");
-  auto* stats = app.add_subcommand("stats", "loop timing, behaviour step times, link and API counters");
+  drive_cmd->add_option("--for", o.for_s, "seconds to keep driving, then stop")
+      ->check(CLI::PositiveNumber);
+  auto* reload =
+      app.add_subcommand("reload", "re-read the config (like SIGHUP); fails if it was refused");
+  auto* stats =
+      app.add_subcommand("stats", "loop timing, behaviour step times, link and API counters");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -28,6 +28,7 @@ behave_unit_test(unit_core
   core/arbiter_test.cpp
   core/mode_manager_test.cpp
   core/controller_test.cpp
+  core/api_request_test.cpp
   core/histogram_test.cpp
   core/phase_align_test.cpp)
 target_link_libraries(unit_core PRIVATE behave::core)

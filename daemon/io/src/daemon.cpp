@@ -182,7 +182,8 @@ void Daemon::drain_outputs() {
 void Daemon::act(const core::ControlOutput& out) {
   mode_ = out.mode;
   // The asked-for mode stands until the outputs have had time to show it (a few ticks).
-  if (asked_mode_ != core::ModeRequest::none && ++outputs_since_ask_ > 8) asked_mode_ = core::ModeRequest::none;
+  if (asked_mode_ != core::ModeRequest::none && ++outputs_since_ask_ > 8)
+    asked_mode_ = core::ModeRequest::none;
   log_events(out);
   switch (out.oi_command) {
     case core::OiCommand::start:

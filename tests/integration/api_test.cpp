@@ -1,0 +1,252 @@
+// The socket API against the real daemon, the real socket and behave-sim on a pty.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <memory>
+
+#include "support/api_client.hpp"
+#include "support/daemon_rig.hpp"
+
+namespace behave {
+namespace {
+
+using nlohmann::json;
+using test::ApiClient;
+using test::DaemonRig;
+using test::Rx;
+using ::testing::HasSubstr;
+using namespace std::chrono_literals;
+
+bool drives(const Rx& rx, std::vector<int> data) {
+  return rx.op == 145 && rx.data == data;
+}
+
+// The daemon up on its socket with the scripted "drive" behaviour (100, 100).
+struct ApiRig {
+  explicit ApiRig(const std::string& control = "", const std::string& extra = "")
+      : rig(test::shipped_world("seed-arena")) {
+    config = rig.write_config(extra + test::scripted_behaviour("drive", 100, 100), "behaved.toml",
+                              control);
+    rig.start_daemon(config);
+    up = test::wait_for_path(rig.socket_path(), true, 10s);
+  }
+  std::unique_ptr<ApiClient> client() {
+    auto c = std::make_unique<ApiClient>(rig.socket_path());
+    auto version = c->receive();
+    EXPECT_TRUE(version && version->value("class", "") == "VERSION");
+    return c;
+  }
+  // A status once the robot streams.
+  json streaming_status(ApiClient& c) {
+    c.send({{"class", "watch"}, {"rate_hz", 20}});
+    while (auto m = c.receive_class("STATUS")) {
+      if (m->value("link", "") == "up" && m->value("fresh", false) &&
+          m->value("oi_mode", "") == "safe") {
+        c.request({{"class", "watch"}, {"enable", false}});
+        return *m;
+      }
+    }
+    return {};
+  }
+  DaemonRig rig;
+  std::string config;
+  bool up = false;
+};
+
+TEST(Api, GreetsEveryClientWithTheProtocolVersion) {
+  ApiRig api;
+  ASSERT_TRUE(api.up);
+  ApiClient c(api.rig.socket_path());
+  const auto version = c.receive();
+  ASSERT_TRUE(version);
+  EXPECT_EQ((*version)["class"], "VERSION");
+  EXPECT_EQ((*version)["proto_major"], 1);
+  EXPECT_EQ((*version)["proto_minor"], 0);
+  EXPECT_EQ((*version)["release"], "0.1.0");
+}
+
+TEST(Api, StatusShowsModesLinkBatteryAndTheBehaviourInControl) {
+  ApiRig api;
+  auto c = api.client();
+  const auto s = api.streaming_status(*c);
+  EXPECT_EQ(s["mode"], "auto");
+  EXPECT_EQ(s["oi_mode"], "safe");
+  EXPECT_EQ(s["in_control"]["behaviour"], "drive");
+  EXPECT_EQ(s["behaviours"][0]["name"], "drive");
+  EXPECT_TRUE(s["behaviours"][0]["enabled"]);
+  EXPECT_GT(s["battery"]["voltage_mv"], 10000);
+  EXPECT_TRUE(s["sensors"].contains("light_bump_signals"));
+  const auto again = c->request({{"class", "status"}, {"id", "q1"}});
+  EXPECT_EQ((*again)["id"], "q1");
+}
+
+TEST(Api, ModeChangesAreTakenAndWatchersSeeTheEvent) {
+  ApiRig api;
+  auto watcher = api.client();
+  api.streaming_status(*watcher);
+  watcher->request({{"class", "watch"}, {"rate_hz", 5}});
+  auto c = api.client();
+  EXPECT_EQ((*c->request({{"class", "mode"}, {"mode", "idle"}}))["class"], "OK");
+  const auto event = watcher->receive_class("EVENT");
+  ASSERT_TRUE(event);
+  EXPECT_EQ((*event)["event"], "mode_changed");
+  EXPECT_EQ((*event)["mode"], "idle");
+  EXPECT_TRUE(api.rig.wait_for([](const Rx& rx) { return rx.op == 128 && rx.mode == "passive"; }));
+  EXPECT_EQ((*c->request({{"class", "status"}}))["mode"], "idle");
+  const auto undock = c->request({{"class", "mode"}, {"mode", "undock"}});
+  EXPECT_EQ((*undock)["class"], "ERROR");
+  EXPECT_THAT((*undock)["message"].get<std::string>(), HasSubstr("not docked"));
+}
+
+TEST(Api, DisableStopsABehaviourAndEnableBringsItBack) {
+  ApiRig api;
+  auto c = api.client();
+  api.streaming_status(*c);
+  EXPECT_EQ((*c->request({{"class", "disable"}, {"name", "drive"}}))["class"], "OK");
+  EXPECT_TRUE(api.rig.wait_for([](const Rx& rx) { return drives(rx, {0, 0, 0, 0}); }));
+  EXPECT_EQ((*c->request({{"class", "enable"}, {"name", "drive"}}))["class"], "OK");
+  EXPECT_TRUE(api.rig.wait_for([](const Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
+  const auto unknown = c->request({{"class", "enable"}, {"name", "ghost"}});
+  EXPECT_EQ((*unknown)["class"], "ERROR");
+  EXPECT_THAT((*unknown)["message"].get<std::string>(), HasSubstr("no behaviour 'ghost' (drive)"));
+}
+
+TEST(Api, AManualDriveRunsAndLapsesWhenTheClientGoesSilent) {
+  ApiRig api;
+  auto c = api.client();
+  api.streaming_status(*c);
+  const auto refused = c->request({{"class", "drive"}, {"left_mm_s", 50}, {"right_mm_s", 60}});
+  EXPECT_EQ((*refused)["class"], "ERROR");
+  EXPECT_THAT((*refused)["message"].get<std::string>(), HasSubstr("not in manual mode"));
+  ASSERT_EQ((*c->request({{"class", "mode"}, {"mode", "manual"}}))["class"], "OK");
+  ASSERT_EQ((*c->request({{"class", "drive"}, {"left_mm_s", 50}, {"right_mm_s", 60}}))["class"],
+            "OK");
+  const auto driving = api.rig.wait_for([](const Rx& rx) { return drives(rx, {0, 60, 0, 50}); });
+  ASSERT_TRUE(driving);
+  // Silence: the dead-man timeout (500 ms) stops the wheels.
+  const auto stopped = api.rig.wait_for([](const Rx& rx) { return drives(rx, {0, 0, 0, 0}); });
+  ASSERT_TRUE(stopped);
+  EXPECT_LT(stopped->t - driving->t, 0.5 + 0.1);
+}
+
+TEST(Api, ReloadSaysWhetherTheNewConfigWasTaken) {
+  ApiRig api;
+  auto c = api.client();
+  EXPECT_EQ((*c->request({{"class", "reload"}}))["class"], "OK");
+  api.rig.write_config("[[behaviour]]\nname = \"x\"\nplugin = \"nonexistent\"\n");
+  const auto refused = c->request({{"class", "reload"}});
+  EXPECT_EQ((*refused)["class"], "ERROR");
+  EXPECT_THAT((*refused)["message"].get<std::string>(),
+              HasSubstr("plugin 'nonexistent': no such file"));
+  EXPECT_TRUE(api.rig.wait_for([](const Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
+}
+
+TEST(Api, StatsCarryLoopLinkBehaviourAndApiCounters) {
+  ApiRig api;
+  auto c = api.client();
+  api.streaming_status(*c);
+  const auto s = c->request({{"class", "stats"}});
+  ASSERT_TRUE(s);
+  EXPECT_EQ((*s)["class"], "STATS");
+  EXPECT_GT((*s)["loop"]["ticks"], 0);
+  EXPECT_TRUE((*s)["loop"]["wake_lateness"].contains("p99_us"));
+  EXPECT_GT((*s)["link"]["frames"], 0);
+  EXPECT_EQ((*s)["behaviours"][0]["name"], "drive");
+  EXPECT_GE((*s)["api"]["requests"], 1);
+}
+
+TEST(Api, MalformedRequestsAreAnsweredAndTheConnectionStays) {
+  ApiRig api;
+  auto c = api.client();
+  for (const std::string bad : {"{\"class\":", "\x01\x02\xfe\xff", "[1]", "{\"class\":\"explode\"}",
+                                "{\"class\":\"mode\",\"mode\":\"warp\"}", "{\"nope\":1}"}) {
+    ASSERT_TRUE(c->send_raw(bad + "\n"));
+    const auto reply = c->receive();
+    ASSERT_TRUE(reply) << bad;
+    EXPECT_EQ((*reply)["class"], "ERROR") << bad;
+    EXPECT_FALSE((*reply)["message"].get<std::string>().empty());
+  }
+  EXPECT_EQ((*c->request({{"class", "status"}}))["class"], "STATUS");
+}
+
+TEST(Api, AnOversizedLineIsRefusedClosedAndHarmsNobodyElse) {
+  ApiRig api;
+  auto other = api.client();
+  auto c = api.client();
+  ASSERT_TRUE(c->send_raw(std::string(5000, 'x')));
+  const auto reply = c->receive();
+  ASSERT_TRUE(reply);
+  EXPECT_THAT((*reply)["message"].get<std::string>(), HasSubstr("longer than 4096 bytes"));
+  EXPECT_FALSE(c->receive(5s));
+  EXPECT_TRUE(c->eof());
+  EXPECT_EQ((*other->request({{"class", "status"}}))["class"], "STATUS");
+}
+
+TEST(Api, TwoHundredConcurrentClientsAreAllServed) {
+  DaemonRig rig(test::shipped_world("seed-arena"));
+  auto config = rig.write_config(test::scripted_behaviour("drive", 100, 100));
+  {  // raise the client limit for this test
+    std::ifstream in(config);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    text.replace(text.find("[socket]\n"), 9, "[socket]\nmax_clients = 256\n");
+    std::ofstream(config) << text;
+  }
+  rig.start_daemon(config);
+  ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
+  std::vector<std::unique_ptr<ApiClient>> clients;
+  for (int i = 0; i < 200; ++i)
+    clients.push_back(std::make_unique<ApiClient>(rig.socket_path()));
+  for (auto& c : clients)
+    ASSERT_TRUE(c->send({{"class", "status"}}));
+  int served = 0;
+  for (auto& c : clients) {
+    if (c->receive_class("VERSION") && c->receive_class("STATUS")) ++served;
+  }
+  EXPECT_EQ(served, 200);
+}
+
+TEST(Api, ClientsBeyondTheLimitAreTurnedAway) {
+  DaemonRig rig(test::shipped_world("seed-arena"));
+  auto config = rig.write_config(test::scripted_behaviour("drive", 100, 100));
+  {
+    std::ifstream in(config);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    text.replace(text.find("[socket]\n"), 9, "[socket]\nmax_clients = 4\n");
+    std::ofstream(config) << text;
+  }
+  rig.start_daemon(config);
+  ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
+  std::vector<std::unique_ptr<ApiClient>> clients;
+  for (int i = 0; i < 4; ++i) {
+    clients.push_back(std::make_unique<ApiClient>(rig.socket_path()));
+    ASSERT_TRUE(clients.back()->receive_class("VERSION"));
+  }
+  ApiClient fifth(rig.socket_path());
+  const auto reply = fifth.receive();
+  ASSERT_TRUE(reply);
+  EXPECT_EQ((*reply)["class"], "ERROR");
+  EXPECT_THAT((*reply)["message"].get<std::string>(), HasSubstr("too many clients"));
+}
+
+TEST(Api, AWatcherThatNeverReadsIsDroppedAndTheLoopGoesOn) {
+  ApiRig api;
+  auto c = api.client();
+  api.streaming_status(*c);
+  ApiClient deaf(api.rig.socket_path(), 4096);
+  ASSERT_TRUE(deaf.send({{"class", "watch"}, {"rate_hz", 1000}}));
+  // Never read `deaf`. Poll the stats until the daemon has dropped it.
+  bool dropped = false;
+  for (int i = 0; i < 200 && !dropped; ++i) {
+    const auto s = c->request({{"class", "stats"}});
+    ASSERT_TRUE(s);
+    dropped = (*s)["api"]["dropped_slow"] >= 1;
+    if (!dropped) c->receive(50ms);  // bounded wait on the socket between polls
+  }
+  EXPECT_TRUE(dropped);
+  EXPECT_TRUE(api.rig.wait_for([](const Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
+  EXPECT_THAT(api.rig.daemon().stderr_text(), HasSubstr("it is not reading"));
+}
+
+}  // namespace
+}  // namespace behave

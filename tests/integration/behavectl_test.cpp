@@ -1,0 +1,121 @@
+// behavectl against the real daemon: output, exit codes, and a peer without permission.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/stat.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/daemon_rig.hpp"
+
+namespace behave {
+namespace {
+
+using test::DaemonRig;
+using test::Process;
+using ::testing::HasSubstr;
+using namespace std::chrono_literals;
+
+struct Ctl {
+  explicit Ctl(const std::string& socket_mode = "0660") : rig(test::shipped_world("seed-arena")) {
+    auto config = rig.write_config(test::scripted_behaviour("drive", 100, 100));
+    std::ifstream in(config);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    text.replace(text.find("[socket]\n"), 9, "[socket]\nmode = \"" + socket_mode + "\"\n");
+    std::ofstream(config) << text;
+    rig.start_daemon(config);
+    up = test::wait_for_path(rig.socket_path(), true, 10s);
+    // The robot streams before the tests look at it.
+    rig.wait_for([](const test::Rx& rx) { return rx.op == 145; });
+  }
+  // Runs behavectl (optionally as another user) and returns its exit status and stdout.
+  std::pair<int, std::string> run(std::vector<std::string> args, const std::string& as_user = "") {
+    std::vector<std::string> argv;
+    if (!as_user.empty())
+      argv = {"/usr/bin/setpriv", "--reuid=" + as_user, "--regid=" + as_user, "--clear-groups"};
+    argv.push_back(BEHAVE_CTL_BIN);
+    argv.push_back("--socket");
+    argv.push_back(rig.socket_path());
+    argv.insert(argv.end(), args.begin(), args.end());
+    last = std::make_unique<Process>(argv);
+    std::string out;
+    while (auto line = last->read_line(10s))
+      out += *line + "\n";
+    return {last->wait_exit(10s).value_or(-1), out};
+  }
+  DaemonRig rig;
+  bool up = false;
+  std::unique_ptr<Process> last;
+};
+
+TEST(Behavectl, StatusPrintsAnAlignedTable) {
+  Ctl ctl;
+  ASSERT_TRUE(ctl.up);
+  const auto [code, out] = ctl.run({"status"});
+  EXPECT_EQ(code, 0);
+  EXPECT_THAT(out, HasSubstr("mode          auto"));
+  EXPECT_THAT(out, HasSubstr("oi mode       safe"));
+  EXPECT_THAT(out, HasSubstr("behaviour             enabled  state"));
+  EXPECT_THAT(out, HasSubstr("drive                 yes      in control"));
+}
+
+TEST(Behavectl, JsonPrintsTheDaemonsObjectsOnePerLine) {
+  Ctl ctl;
+  const auto [code, out] = ctl.run({"--json", "stats"});
+  EXPECT_EQ(code, 0);
+  const auto stats = nlohmann::json::parse(out.substr(0, out.find('\n')));
+  EXPECT_EQ(stats["class"], "STATS");
+}
+
+TEST(Behavectl, WatchStreamsStatusLines) {
+  Ctl ctl;
+  Process watch(
+      {BEHAVE_CTL_BIN, "--socket", ctl.rig.socket_path(), "--json", "watch", "--rate", "20"});
+  EXPECT_THAT(watch.read_line(10s).value_or(""), HasSubstr("\"class\":\"WATCH\""));
+  for (int i = 0; i < 3; ++i)
+    EXPECT_THAT(watch.read_line(10s).value_or(""), HasSubstr("\"class\":\"STATUS\""));
+  watch.signal(SIGINT);
+  EXPECT_EQ(watch.wait_exit(10s), 0);
+}
+
+TEST(Behavectl, ModeDriveAndTheirRefusalsHaveTheirExitCodes) {
+  Ctl ctl;
+  EXPECT_EQ(ctl.run({"drive", "50", "50"}).first, 1);  // not in manual mode
+  EXPECT_THAT(ctl.last->stderr_text(), HasSubstr("not in manual mode"));
+  EXPECT_EQ(ctl.run({"mode", "manual"}).first, 0);
+  EXPECT_EQ(ctl.run({"drive", "60", "40", "--for", "0.5"}).first, 0);
+  EXPECT_TRUE(ctl.rig.wait_for([](const test::Rx& rx) {
+    return rx.op == 145 && rx.data == std::vector<int>{0, 40, 0, 60};
+  }));
+  EXPECT_EQ(ctl.run({"disable", "ghost"}).first, 1);
+  EXPECT_EQ(ctl.run({"enable", "drive"}).first, 0);
+  EXPECT_EQ(ctl.run({"reload"}).first, 0);
+}
+
+TEST(Behavectl, UsageErrorsExitTwoAndAnUnreachableDaemonThree) {
+  Ctl ctl;
+  EXPECT_EQ(ctl.run({"mode", "warp"}).first, 2);
+  EXPECT_EQ(ctl.run({}).first, 2);
+  Process gone({BEHAVE_CTL_BIN, "--socket", ctl.rig.dir() + "/nobody-here.sock", "status"});
+  EXPECT_EQ(gone.wait_exit(10s), 3);
+  EXPECT_THAT(gone.stderr_text(), HasSubstr("cannot connect"));
+  Process help({BEHAVE_CTL_BIN, "drive", "--help"});
+  EXPECT_THAT(help.read_line(10s).value_or(""), HasSubstr("drive the wheels"));
+  EXPECT_EQ(help.wait_exit(10s), 0);
+}
+
+TEST(Behavectl, APeerWithoutPermissionMayReadButNotChange) {
+  Ctl ctl("0666");
+  ::chmod(ctl.rig.dir().c_str(), 0755);  // let the other user reach the socket
+  const auto [read_code, out] = ctl.run({"status"}, "65534");
+  EXPECT_EQ(read_code, 0) << ctl.last->stderr_text();
+  EXPECT_THAT(out, HasSubstr("mode"));
+  EXPECT_EQ(ctl.run({"mode", "idle"}, "65534").first, 1);
+  EXPECT_THAT(ctl.last->stderr_text(), HasSubstr("permission denied: uid 65534"));
+  EXPECT_THAT(ctl.rig.daemon().stderr_text(), HasSubstr("refused 'mode' from uid 65534"));
+  EXPECT_EQ(ctl.run({"mode", "idle"}).first, 0);  // root may
+}
+
+}  // namespace
+}  // namespace behave

@@ -1,0 +1,74 @@
+#include "behave/core/api_request.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace behave::core {
+namespace {
+
+using ::testing::HasSubstr;
+using Kind = ApiRequest::Kind;
+
+TEST(ApiRequest, ParsesEveryClass) {
+  EXPECT_EQ(parse_api_request(R"({"class":"status"})")->kind, Kind::status);
+  EXPECT_EQ(parse_api_request(R"({"class":"stats"})")->kind, Kind::stats);
+  EXPECT_EQ(parse_api_request(R"({"class":"reload"})")->kind, Kind::reload);
+  auto mode = parse_api_request(R"({"class":"mode","mode":"undock"})");
+  ASSERT_TRUE(mode);
+  EXPECT_EQ(mode->mode, ModeRequest::undock);
+  auto enable = parse_api_request(R"({"class":"enable","name":"docking"})");
+  ASSERT_TRUE(enable);
+  EXPECT_EQ(enable->name, "docking");
+  EXPECT_EQ(parse_api_request(R"({"class":"disable","name":"x"})")->kind, Kind::disable);
+  auto drive =
+      parse_api_request(R"({"class":"drive","left_mm_s":-50,"right_mm_s":75.5,"for_s":0.2})");
+  ASSERT_TRUE(drive);
+  EXPECT_EQ(drive->left_mm_s, -50);
+  EXPECT_EQ(drive->right_mm_s, 75.5);
+  EXPECT_EQ(*drive->for_s, 0.2);
+  auto watch = parse_api_request(R"({"class":"watch","rate_hz":20,"id":"w1"})");
+  ASSERT_TRUE(watch);
+  EXPECT_TRUE(watch->watch_on);
+  EXPECT_EQ(watch->rate_hz, 20);
+  EXPECT_EQ(watch->id, "w1");
+  EXPECT_FALSE(parse_api_request(R"({"class":"watch","enable":false})")->watch_on);
+}
+
+TEST(ApiRequest, OnlyChangesNeedPermission) {
+  EXPECT_FALSE(parse_api_request(R"({"class":"status"})")->changes());
+  EXPECT_FALSE(parse_api_request(R"({"class":"watch"})")->changes());
+  EXPECT_TRUE(parse_api_request(R"({"class":"mode","mode":"idle"})")->changes());
+  EXPECT_TRUE(parse_api_request(R"({"class":"reload"})")->changes());
+}
+
+void expect_error(const char* line, const char* message) {
+  auto r = parse_api_request(line);
+  ASSERT_FALSE(r) << line;
+  EXPECT_THAT(r.error(), HasSubstr(message)) << line;
+}
+
+TEST(ApiRequest, EveryMalformedRequestSaysWhatIsWrong) {
+  expect_error("{\"class\":", "not valid JSON");
+  expect_error("\x01\x02\xff garbage", "not valid JSON");
+  expect_error("[1,2]", "a request is a JSON object");
+  expect_error("{}", "needs a \"class\" string");
+  expect_error(R"({"class":7})", "needs a \"class\" string");
+  expect_error(R"({"class":"launch"})", "unknown class 'launch'");
+  expect_error(R"({"class":"mode"})", "mode: needs \"mode\"");
+  expect_error(R"({"class":"mode","mode":"turbo"})", "unknown mode 'turbo'");
+  expect_error(R"({"class":"enable"})", "enable: needs \"name\"");
+  expect_error(R"({"class":"disable","name":""})", "disable: needs \"name\"");
+  expect_error(R"({"class":"drive","left_mm_s":1})", "finite numbers");
+  expect_error(R"({"class":"drive","left_mm_s":"1","right_mm_s":1})", "finite numbers");
+  expect_error(R"({"class":"drive","left_mm_s":1,"right_mm_s":1,"for_s":-1})", "\"for_s\" must be");
+  expect_error(R"({"class":"watch","rate_hz":0})", "\"rate_hz\" must be");
+  expect_error(R"({"class":"watch","enable":"yes"})", "\"enable\" must be true or false");
+  expect_error(R"({"class":"status","id":5})", "\"id\" must be a string");
+}
+
+TEST(ApiRequest, HugeNumbersAreNotFinite) {
+  EXPECT_FALSE(parse_api_request(R"({"class":"drive","left_mm_s":1e999,"right_mm_s":1})"));
+}
+
+}  // namespace
+}  // namespace behave::core
