@@ -22,3 +22,8 @@ if(BEHAVE_BUILD_TESTS)  # these load the scripted test plugin
   add_dependencies(bench_loop_jitter test_scripted)
   behave_warnings(bench_loop_jitter)
 endif()
+
+find_package(nlohmann_json 3.11 REQUIRED)
+add_executable(bench_api api_bench.cpp)
+target_link_libraries(bench_api PRIVATE nlohmann_json::nlohmann_json)
+behave_warnings(bench_api)

@@ -14,3 +14,4 @@ endfunction()
 
 behave_fuzzer(fuzz_stream_parser stream_parser_fuzz.cpp behave::oi)
 behave_fuzzer(fuzz_command_reader command_reader_fuzz.cpp behave::oi)
+behave_fuzzer(fuzz_api_request api_request_fuzz.cpp behave::core)

@@ -225,7 +225,7 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
 };
 
 ApiServer::ApiServer(asio::io_context& io, ApiBackend& backend, ApiSettings settings)
-    : io_(io), backend_(backend), settings_(std::move(settings)), acceptor_(io) {}
+    : backend_(backend), settings_(std::move(settings)), acceptor_(io) {}
 
 ApiServer::~ApiServer() {
   close();

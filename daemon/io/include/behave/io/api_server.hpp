@@ -69,7 +69,6 @@ class ApiServer {
   bool may_change(unsigned uid, unsigned gid) const;
   void forget(ApiSession* session);
 
-  asio::io_context& io_;
   ApiBackend& backend_;
   ApiSettings settings_;
   asio::local::stream_protocol::acceptor acceptor_;

@@ -1,0 +1,122 @@
+// The socket API under load, against a running behaved:
+//   1. status requests per second and their latency, one client, back to back;
+//   2. the control loop's wake lateness with no clients, then with 64 watchers at the
+//      tick rate (all read by this program), from the daemon's own histogram (STATS).
+//   bench_api SOCKET [SECONDS]
+#include <poll.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include "../tests/support/api_client.hpp"
+
+namespace {
+
+using behave::test::ApiClient;
+using nlohmann::json;
+using namespace std::chrono_literals;
+using SteadyClock = std::chrono::steady_clock;
+
+std::vector<std::uint64_t> buckets(ApiClient& c) {
+  const auto stats = c.request({{"class", "stats"}});
+  std::vector<std::uint64_t> counts(72, 0);
+  for (const auto& b : (*stats)["loop"]["wake_lateness_buckets"]) {
+    const double le = b["le_us"];
+    const auto i = static_cast<std::size_t>(std::lround(std::log(std::max(le, 1.0)) / std::log(1.25)));
+    counts[std::min<std::size_t>(i, 71)] = b["count"];
+  }
+  return counts;
+}
+
+// Quantile of the ticks between two snapshots, as a bucket bound in µs.
+double quantile(const std::vector<std::uint64_t>& before, const std::vector<std::uint64_t>& after, double q) {
+  std::uint64_t total = 0;
+  for (std::size_t i = 0; i < after.size(); ++i) total += after[i] - before[i];
+  const auto target = static_cast<std::uint64_t>(q * static_cast<double>(total - 1));
+  std::uint64_t seen = 0;
+  for (std::size_t i = 0; i < after.size(); ++i) {
+    seen += after[i] - before[i];
+    if (seen > target) return std::pow(1.25, static_cast<double>(i));
+  }
+  return 0;
+}
+
+void report(const char* what, const std::vector<std::uint64_t>& a, const std::vector<std::uint64_t>& b) {
+  std::uint64_t ticks = 0, top = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ticks += b[i] - a[i];
+    if (b[i] > a[i]) top = i;
+  }
+  std::printf("%-34s ticks %6llu  p50 <= %7.0f us  p99 <= %8.0f us  max <= %8.0f us\n", what,
+              static_cast<unsigned long long>(ticks), quantile(a, b, 0.5), quantile(a, b, 0.99),
+              std::pow(1.25, static_cast<double>(top)));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: bench_api SOCKET [SECONDS]\n");
+    return 2;
+  }
+  const std::string socket = argv[1];
+  const auto seconds = std::chrono::seconds(argc > 2 ? std::atoi(argv[2]) : 20);
+
+  ApiClient c(socket);
+  if (!c.receive_class("VERSION")) {
+    std::fprintf(stderr, "no daemon on %s\n", socket.c_str());
+    return 3;
+  }
+  std::vector<double> latency_us;
+  const auto end = SteadyClock::now() + seconds;
+  while (SteadyClock::now() < end) {
+    const auto start = SteadyClock::now();
+    if (!c.request({{"class", "status"}})) return 1;
+    latency_us.push_back(std::chrono::duration<double, std::micro>(SteadyClock::now() - start).count());
+  }
+  std::sort(latency_us.begin(), latency_us.end());
+  std::printf("status requests, one client back to back: %.0f /s; latency p50 %.0f us, p99 %.0f us, max %.0f us\n",
+              static_cast<double>(latency_us.size()) / static_cast<double>(seconds.count()),
+              latency_us[latency_us.size() / 2], latency_us[latency_us.size() * 99 / 100], latency_us.back());
+
+  const auto quiet_start = buckets(c);
+  std::this_thread::sleep_for(seconds);  // the measurement window itself
+  const auto quiet_end = buckets(c);
+  report("wake lateness, no clients", quiet_start, quiet_end);
+
+  std::vector<std::unique_ptr<ApiClient>> watchers;
+  for (int i = 0; i < 64; ++i) {
+    watchers.push_back(std::make_unique<ApiClient>(socket));
+    watchers.back()->send({{"class", "watch"}, {"rate_hz", 1000}});  // capped at the tick rate
+  }
+  std::atomic<bool> reading{true};
+  std::atomic<std::uint64_t> received{0};
+  std::thread reader([&] {
+    std::vector<pollfd> fds;
+    for (auto& w : watchers) fds.push_back({w->fd(), POLLIN, 0});
+    char chunk[65536];
+    while (reading) {
+      if (::poll(fds.data(), fds.size(), 100) <= 0) continue;
+      for (auto& f : fds) {
+        if (f.revents & POLLIN) {
+          const auto n = ::read(f.fd, chunk, sizeof chunk);
+          if (n > 0) received += static_cast<std::uint64_t>(std::count(chunk, chunk + n, '\n'));
+        }
+      }
+    }
+  });
+  std::this_thread::sleep_for(1s);  // let the watchers settle
+  const auto busy_start = buckets(c);
+  std::this_thread::sleep_for(seconds);
+  const auto busy_end = buckets(c);
+  reading = false;
+  reader.join();
+  report("wake lateness, 64 watchers", busy_start, busy_end);
+  std::printf("watch messages received: %llu (%.0f /s)\n", static_cast<unsigned long long>(received.load()),
+              static_cast<double>(received.load()) / static_cast<double>(seconds.count() + 1));
+  const auto stats = c.request({{"class", "stats"}});
+  std::printf("api counters: %s\n", (*stats)["api"].dump().c_str());
+}
