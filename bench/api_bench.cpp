@@ -25,16 +25,19 @@ std::vector<std::uint64_t> buckets(ApiClient& c) {
   std::vector<std::uint64_t> counts(72, 0);
   for (const auto& b : (*stats)["loop"]["wake_lateness_buckets"]) {
     const double le = b["le_us"];
-    const auto i = static_cast<std::size_t>(std::lround(std::log(std::max(le, 1.0)) / std::log(1.25)));
+    const auto i =
+        static_cast<std::size_t>(std::lround(std::log(std::max(le, 1.0)) / std::log(1.25)));
     counts[std::min<std::size_t>(i, 71)] = b["count"];
   }
   return counts;
 }
 
 // Quantile of the ticks between two snapshots, as a bucket bound in µs.
-double quantile(const std::vector<std::uint64_t>& before, const std::vector<std::uint64_t>& after, double q) {
+double quantile(const std::vector<std::uint64_t>& before, const std::vector<std::uint64_t>& after,
+                double q) {
   std::uint64_t total = 0;
-  for (std::size_t i = 0; i < after.size(); ++i) total += after[i] - before[i];
+  for (std::size_t i = 0; i < after.size(); ++i)
+    total += after[i] - before[i];
   const auto target = static_cast<std::uint64_t>(q * static_cast<double>(total - 1));
   std::uint64_t seen = 0;
   for (std::size_t i = 0; i < after.size(); ++i) {
@@ -44,7 +47,8 @@ double quantile(const std::vector<std::uint64_t>& before, const std::vector<std:
   return 0;
 }
 
-void report(const char* what, const std::vector<std::uint64_t>& a, const std::vector<std::uint64_t>& b) {
+void report(const char* what, const std::vector<std::uint64_t>& a,
+            const std::vector<std::uint64_t>& b) {
   std::uint64_t ticks = 0, top = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {
     ticks += b[i] - a[i];
@@ -75,12 +79,16 @@ int main(int argc, char** argv) {
   while (SteadyClock::now() < end) {
     const auto start = SteadyClock::now();
     if (!c.request({{"class", "status"}})) return 1;
-    latency_us.push_back(std::chrono::duration<double, std::micro>(SteadyClock::now() - start).count());
+    latency_us.push_back(
+        std::chrono::duration<double, std::micro>(SteadyClock::now() - start).count());
   }
   std::sort(latency_us.begin(), latency_us.end());
-  std::printf("status requests, one client back to back: %.0f /s; latency p50 %.0f us, p99 %.0f us, max %.0f us\n",
-              static_cast<double>(latency_us.size()) / static_cast<double>(seconds.count()),
-              latency_us[latency_us.size() / 2], latency_us[latency_us.size() * 99 / 100], latency_us.back());
+  std::printf(
+      "status requests, one client back to back: %.0f /s; latency p50 %.0f us, p99 %.0f us, max "
+      "%.0f us\n",
+      static_cast<double>(latency_us.size()) / static_cast<double>(seconds.count()),
+      latency_us[latency_us.size() / 2], latency_us[latency_us.size() * 99 / 100],
+      latency_us.back());
 
   const auto quiet_start = buckets(c);
   std::this_thread::sleep_for(seconds);  // the measurement window itself
@@ -96,7 +104,8 @@ int main(int argc, char** argv) {
   std::atomic<std::uint64_t> received{0};
   std::thread reader([&] {
     std::vector<pollfd> fds;
-    for (auto& w : watchers) fds.push_back({w->fd(), POLLIN, 0});
+    for (auto& w : watchers)
+      fds.push_back({w->fd(), POLLIN, 0});
     char chunk[65536];
     while (reading) {
       if (::poll(fds.data(), fds.size(), 100) <= 0) continue;
@@ -115,7 +124,8 @@ int main(int argc, char** argv) {
   reading = false;
   reader.join();
   report("wake lateness, 64 watchers", busy_start, busy_end);
-  std::printf("watch messages received: %llu (%.0f /s)\n", static_cast<unsigned long long>(received.load()),
+  std::printf("watch messages received: %llu (%.0f /s)\n",
+              static_cast<unsigned long long>(received.load()),
               static_cast<double>(received.load()) / static_cast<double>(seconds.count() + 1));
   const auto stats = c.request({{"class", "stats"}});
   std::printf("api counters: %s\n", (*stats)["api"].dump().c_str());

@@ -31,3 +31,8 @@ function(behave_integration_test name)
 endfunction()
 
 add_subdirectory(integration)
+
+# behavectl's man page and bash completion are installed with it.
+add_test(NAME Install.BehavectlManPageAndCompletion
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DPREFIX=${CMAKE_BINARY_DIR}/install-test
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)

@@ -105,12 +105,17 @@ std::string render_svg(const World& world, std::span<const TracePoint> trace,
   for (const auto& w : world.walls)
     polyline(out, w, false, "fill=\"none\" stroke=\"black\" stroke-width=\"20\"");
   if (world.has_dock) dock_beams(out, world.dock);
-  for (std::size_t i = 1; i < trace.size(); ++i) {
-    out << "<line x1=\"" << std::lround(trace[i - 1].pose.position_mm.x()) << "\" y1=\""
-        << std::lround(-trace[i - 1].pose.position_mm.y()) << "\" x2=\""
-        << std::lround(trace[i].pose.position_mm.x()) << "\" y2=\""
-        << std::lround(-trace[i].pose.position_mm.y()) << "\" stroke=\""
-        << label_colour(trace[i].label) << "\" stroke-width=\"12\" stroke-linecap=\"round\"/>\n";
+  // One polyline per run of the same behaviour in control.
+  for (std::size_t start = 0; start + 1 < trace.size();) {
+    std::size_t end = start + 1;
+    while (end + 1 < trace.size() && trace[end + 1].label == trace[start + 1].label)
+      ++end;
+    out << "<polyline points=\"";
+    for (std::size_t k = start; k <= end; ++k)
+      out << point(trace[k].pose.position_mm) << ' ';
+    out << "\" fill=\"none\" stroke=\"" << label_colour(trace[start + 1].label)
+        << "\" stroke-width=\"12\" stroke-linejoin=\"round\"/>\n";
+    start = end;
   }
   for (const auto& e : events) {
     const char* colour = event_colour(e.kind);

@@ -9,14 +9,18 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace behave::core;
-  const auto parsed = parse_api_request(std::string_view(reinterpret_cast<const char*>(data), size));
+  const auto parsed =
+      parse_api_request(std::string_view(reinterpret_cast<const char*>(data), size));
   if (!parsed) {
     if (parsed.error().empty()) std::abort();  // every refusal says why
     return 0;
   }
   const ApiRequest& r = *parsed;
-  if ((r.kind == ApiRequest::Kind::enable || r.kind == ApiRequest::Kind::disable) && r.name.empty()) std::abort();
-  if (r.kind == ApiRequest::Kind::drive && (!std::isfinite(r.left_mm_s) || !std::isfinite(r.right_mm_s))) std::abort();
+  if ((r.kind == ApiRequest::Kind::enable || r.kind == ApiRequest::Kind::disable) && r.name.empty())
+    std::abort();
+  if (r.kind == ApiRequest::Kind::drive &&
+      (!std::isfinite(r.left_mm_s) || !std::isfinite(r.right_mm_s)))
+    std::abort();
   if (r.kind == ApiRequest::Kind::mode && r.mode == ModeRequest::none) std::abort();
   if (r.kind == ApiRequest::Kind::watch && !(r.rate_hz > 0)) std::abort();
   if (r.id.size() > 64) std::abort();

@@ -119,3 +119,42 @@ TEST(Behavectl, APeerWithoutPermissionMayReadButNotChange) {
 
 }  // namespace
 }  // namespace behave
+
+namespace behave {
+namespace {
+
+TEST(Behavectl, MembersOfTheControlGroupMayChange) {
+  DaemonRig rig(test::shipped_world("seed-arena"));
+  auto config = rig.write_config(test::scripted_behaviour("drive", 100, 100));
+  std::ifstream in(config);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("[socket]\n"), 9,
+               "[socket]\nmode = \"0666\"\ncontrol_group = \"nogroup\"\n");
+  std::ofstream(config) << text;
+  rig.start_daemon(config);
+  ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
+  ::chmod(rig.dir().c_str(), 0755);
+  // nobody's primary group is nogroup: a member, so it may change the mode.
+  Process as_member({"/usr/bin/setpriv", "--reuid=65534", "--regid=65534", "--clear-groups",
+                     BEHAVE_CTL_BIN, "--socket", rig.socket_path(), "mode", "idle"});
+  EXPECT_EQ(as_member.wait_exit(10s), 0) << as_member.stderr_text();
+}
+
+TEST(Behavectl, TheSocketHasTheConfiguredModeAndGroup) {
+  DaemonRig rig(test::shipped_world("seed-arena"));
+  auto config = rig.write_config(test::scripted_behaviour("drive", 100, 100));
+  std::ifstream in(config);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("[socket]\n"), 9, "[socket]\nmode = \"0640\"\ngroup = \"nogroup\"\n");
+  std::ofstream(config) << text;
+  rig.start_daemon(config);
+  ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
+  struct stat st {};
+  ASSERT_EQ(::stat(rig.socket_path().c_str(), &st), 0);
+  EXPECT_TRUE(S_ISSOCK(st.st_mode));
+  EXPECT_EQ(st.st_mode & 0777, 0640U);
+  EXPECT_EQ(st.st_gid, 65534U);
+}
+
+}  // namespace
+}  // namespace behave

@@ -18,7 +18,8 @@ behave_unit_test(unit_sim
   sim/safety_test.cpp
   sim/physics_test.cpp
   sim/sensors_test.cpp
-  sim/determinism_faults_test.cpp)
+  sim/determinism_faults_test.cpp
+  sim/svg_test.cpp)
 target_link_libraries(unit_sim PRIVATE behave::sim)
 target_compile_definitions(unit_sim PRIVATE BEHAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

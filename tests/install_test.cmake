@@ -1,0 +1,17 @@
+# Installs the build into a scratch prefix and checks behavectl's files are there.
+file(REMOVE_RECURSE ${PREFIX})
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${PREFIX}
+                RESULT_VARIABLE rc OUTPUT_QUIET)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "cmake --install failed: ${rc}")
+endif()
+foreach(f bin/behavectl share/man/man1/behavectl.1 share/bash-completion/completions/behavectl)
+  if(NOT EXISTS ${PREFIX}/${f})
+    message(FATAL_ERROR "not installed: ${f}")
+  endif()
+endforeach()
+file(READ ${PREFIX}/share/man/man1/behavectl.1 man)
+if(NOT man MATCHES "status and control of behaved")
+  message(FATAL_ERROR "the man page does not describe behavectl")
+endif()
+message(STATUS "installed: behavectl, its man page and its bash completion")
