@@ -17,6 +17,13 @@ target_include_directories(behave_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(behave_sim PUBLIC behave::oi behave::core_config Eigen3::Eigen)
 behave_warnings(behave_sim)
 
+# The lockstep runner: the real control core and plugins against the simulated robot.
+find_package(nlohmann_json 3.11 REQUIRED)
+add_library(behave_sim_runner STATIC src/runner.cpp src/run_command.cpp)
+target_link_libraries(behave_sim_runner PUBLIC behave_sim behave::core nlohmann_json::nlohmann_json)
+behave_warnings(behave_sim_runner)
+
 add_executable(behave-sim src/main.cpp)
-target_link_libraries(behave-sim PRIVATE behave_sim CLI11::CLI11)
+target_link_libraries(behave-sim PRIVATE behave_sim_runner CLI11::CLI11)
+target_compile_definitions(behave-sim PRIVATE BEHAVE_BUILD_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins")
 behave_warnings(behave-sim)

@@ -4,6 +4,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "behave/sim/run_command.hpp"
 #include "behave/sim/serve.hpp"
 #include "behave/sim/world_loader.hpp"
 
@@ -78,6 +79,27 @@ int main(int argc, char** argv) {
                   "print each command received and each event on stdout");
   add_fault_options(*serve, sim_options.faults);
 
+  behave::sim::RunOptions run_options;
+  run_options.plugin_dir = BEHAVE_BUILD_PLUGIN_DIR;
+  auto* run = app.add_subcommand("run", "lockstep trials of behaved's Controller and plugins");
+  run->add_option("--world", run_options.world_path, "world TOML file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  run->add_option("--config", run_options.config_path, "behaved config")
+      ->required()
+      ->check(CLI::ExistingFile);
+  run->add_option("--plugin-dir", run_options.plugin_dir, "plugins by name (default: the build's)");
+  run->add_option("--trials", run_options.trials, "how many")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  run->add_option("--seed", run_options.seed, "first seed; trial i uses seed + i")
+      ->capture_default_str();
+  run->add_option("--start", run_options.start_index, "which [[start]] pose; -1 = by seed");
+  run->add_option("--time-limit", run_options.time_limit_s, "simulated seconds per trial")
+      ->capture_default_str();
+  run->add_flag("--json", run_options.json, "one JSON object per trial, then a summary");
+  run->add_option("--svg", run_options.svg_dir, "write each trial's path as DIR/trial-SEED.svg");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -86,5 +108,6 @@ int main(int argc, char** argv) {
   }
   serve_options.pace_bytes = !no_pacing;
   if (*serve) return run_serve(world_path, sim_options, serve_options, seed->count() > 0);
+  if (*run) return behave::sim::run_command(run_options);
   return 2;
 }

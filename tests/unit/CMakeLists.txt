@@ -45,3 +45,8 @@ target_link_libraries(unit_core_alloc PRIVATE behave::core)
 target_compile_definitions(unit_core_alloc PRIVATE BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")
 add_dependencies(unit_core_alloc test_scripted)
 target_compile_options(unit_core_alloc PRIVATE -Wno-mismatched-new-delete)
+
+behave_unit_test(unit_sim_runner sim/runner_test.cpp)
+target_link_libraries(unit_sim_runner PRIVATE behave_sim_runner)
+target_compile_definitions(unit_sim_runner PRIVATE BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")
+add_dependencies(unit_sim_runner test_scripted)

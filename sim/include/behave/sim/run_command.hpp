@@ -1,0 +1,21 @@
+#pragma once
+// `behave-sim run`: many seeded trials, one JSON object per trial and a summary.
+#include <string>
+
+namespace behave::sim {
+
+struct RunOptions {
+  std::string world_path;
+  std::string config_path;
+  std::string plugin_dir;
+  int trials = 100;
+  std::uint64_t seed = 1;
+  bool json = false;
+  std::string svg_dir;
+  double time_limit_s = 300.0;
+  int start_index = -1;
+};
+
+int run_command(const RunOptions& options);
+
+}  // namespace behave::sim

@@ -1,0 +1,66 @@
+#pragma once
+// The lockstep runner: the real Controller with the real plugins from a behaved config,
+// against the simulated robot, through the OI bytes both ways, as fast as the CPU allows.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "behave/core/config.hpp"
+#include "behave/sim/simulation.hpp"
+
+namespace behave::sim {
+
+struct TrialOptions {
+  std::uint64_t seed = 1;
+  double time_limit_s = 300.0;   // five simulated minutes
+  bool stop_when_docked = true;  // end the trial at the first charging
+  int start_index = -1;
+};
+
+struct TrialResult {
+  std::uint64_t seed = 0;
+  bool docked = false;  // reached charging
+  double time_to_dock_s = 0.0;
+  bool left_dock_after_contact = false;  // rolled or drove off after first charging
+  int bumps = 0;
+  int cliff_events = 0;
+  bool fell = false;
+  double distance_mm = 0.0;
+  double simulated_s = 0.0;
+  std::vector<std::pair<std::string, double>> seconds_in_control;  // per behaviour, and "none"
+  double wall_error_rms_mm = 0.0;  // while wall following: gap to the wall minus its target
+  std::uint64_t wall_samples = 0;
+  double max_dwell_s = 0.0;  // longest stay within 250 mm of one spot (stuck in a corner)
+  std::uint64_t quarantines = 0;
+  std::string svg;  // filled when asked for
+};
+
+struct RunSetup {
+  World world;
+  core::Config config;
+  std::string plugin_dir;
+  std::string wall_follower = "wall_following";  // whose time counts for the wall error
+  double wall_target_gap_mm = 30.0;              // the gap the wall follower aims for
+  bool keep_svg = false;
+};
+
+// One trial; an error if the config's behaviours cannot be loaded.
+Result<TrialResult> run_trial(const RunSetup& setup, const TrialOptions& options);
+
+struct Summary {
+  int trials = 0;
+  int successes = 0;
+  double success_rate = 0.0;
+  double ci_low = 0.0, ci_high = 0.0;  // Wilson 95%
+  double median_time_to_dock_s = 0.0;
+  int left_dock_after_contact = 0;
+  double mean_bumps = 0.0;
+  double max_dwell_s = 0.0;
+  double wall_error_rms_mm = 0.0;
+  double bumps_per_m = 0.0;
+};
+
+Summary summarise(const std::vector<TrialResult>& results, bool success_is_docking);
+
+}  // namespace behave::sim

@@ -1,0 +1,100 @@
+#include "behave/sim/run_command.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "behave/sim/runner.hpp"
+#include "behave/sim/world_loader.hpp"
+
+namespace behave::sim {
+
+using nlohmann::json;
+
+namespace {
+
+json trial_json(const TrialResult& r) {
+  json control = json::object();
+  for (const auto& [name, s] : r.seconds_in_control)
+    control[name] = s;
+  return {{"class", "TRIAL"},
+          {"seed", r.seed},
+          {"success", r.docked && !r.left_dock_after_contact},
+          {"docked", r.docked},
+          {"time_to_dock_s", r.docked ? json(r.time_to_dock_s) : json(nullptr)},
+          {"left_dock_after_contact", r.left_dock_after_contact},
+          {"bumps", r.bumps},
+          {"cliff_events", r.cliff_events},
+          {"fell", r.fell},
+          {"distance_m", r.distance_mm / 1000.0},
+          {"simulated_s", r.simulated_s},
+          {"seconds_in_control", control},
+          {"wall_error_rms_mm", r.wall_error_rms_mm},
+          {"max_dwell_s", r.max_dwell_s},
+          {"quarantines", r.quarantines}};
+}
+
+json summary_json(const Summary& s) {
+  return {{"class", "SUMMARY"},
+          {"trials", s.trials},
+          {"successes", s.successes},
+          {"success_rate", s.success_rate},
+          {"success_rate_ci95", {s.ci_low, s.ci_high}},
+          {"median_time_to_dock_s", s.median_time_to_dock_s},
+          {"left_dock_after_contact", s.left_dock_after_contact},
+          {"mean_bumps", s.mean_bumps},
+          {"bumps_per_m", s.bumps_per_m},
+          {"wall_error_rms_mm", s.wall_error_rms_mm},
+          {"max_dwell_s", s.max_dwell_s}};
+}
+
+}  // namespace
+
+int run_command(const RunOptions& o) {
+  auto world = load_world(o.world_path);
+  if (!world) {
+    std::cerr << "behave-sim: " << world.error() << '\n';
+    return 1;
+  }
+  auto config = core::load_config(o.config_path);
+  if (!config) {
+    std::cerr << "behave-sim: " << config.error() << '\n';
+    return 1;
+  }
+  RunSetup setup{std::move(*world), std::move(*config), o.plugin_dir};
+  setup.keep_svg = !o.svg_dir.empty();
+  const bool docking_goal = setup.world.has_dock;
+  std::vector<TrialResult> results;
+  for (int i = 0; i < o.trials; ++i) {
+    TrialOptions t;
+    t.seed = o.seed + static_cast<std::uint64_t>(i);
+    t.time_limit_s = o.time_limit_s;
+    t.stop_when_docked = true;
+    t.start_index = o.start_index;
+    auto r = run_trial(setup, t);
+    if (!r) {
+      std::cerr << "behave-sim: " << r.error() << '\n';
+      return 1;
+    }
+    if (setup.keep_svg)
+      std::ofstream(o.svg_dir + "/trial-" + std::to_string(t.seed) + ".svg") << r->svg;
+    if (o.json) std::cout << trial_json(*r).dump() << '\n';
+    results.push_back(std::move(*r));
+  }
+  const auto summary = summarise(results, docking_goal);
+  if (o.json) {
+    std::cout << summary_json(summary).dump() << '\n';
+  } else {
+    std::printf(
+        "%d trials of %s: success %.1f%% (95%% CI %.1f-%.1f%%), median time to dock %.1f s, "
+        "%d left the dock after contact, %.2f bumps/m, wall error %.1f mm RMS, longest dwell %.1f "
+        "s\n",
+        summary.trials, setup.world.name.c_str(), 100 * summary.success_rate, 100 * summary.ci_low,
+        100 * summary.ci_high, summary.median_time_to_dock_s, summary.left_dock_after_contact,
+        summary.bumps_per_m, summary.wall_error_rms_mm, summary.max_dwell_s);
+  }
+  return 0;
+}
+
+}  // namespace behave::sim

@@ -1,0 +1,191 @@
+#include "behave/sim/runner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "behave/core/behaviour_set.hpp"
+#include "behave/oi/decode.hpp"
+#include "behave/oi/stream_parser.hpp"
+#include "behave/sim/svg.hpp"
+
+namespace behave::sim {
+namespace {
+
+// The simulated clock the controller and the guard read; one trial at a time per thread.
+thread_local std::chrono::nanoseconds sim_clock{0};
+std::chrono::nanoseconds sim_now() {
+  return sim_clock;
+}
+
+double seconds(SimDuration d) {
+  return std::chrono::duration<double>(d).count();
+}
+
+oi::Bytes oi_command_bytes(core::OiCommand command) {
+  switch (command) {
+    case core::OiCommand::start:
+      return oi::encode_start();
+    case core::OiCommand::safe:
+      return oi::encode_safe();
+    case core::OiCommand::full:
+      return oi::encode_full();
+    case core::OiCommand::none:
+      break;
+  }
+  return {};
+}
+
+// Gap between the bumper and the nearest wall or obstacle on the follower's side.
+double side_gap_mm(const Simulation& sim, bool right_side) {
+  const auto& body = sim.body();
+  const Pose& pose = body.pose();
+  const Vec2 side = pose.to_world(Vec2(0, right_side ? -1 : 1)) - pose.position_mm;
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& s : body.solid_segments()) {
+    const Vec2 towards = closest_point(s, pose.position_mm) - pose.position_mm;
+    if (towards.dot(side) <= 0.5 * towards.norm()) continue;  // not on that side (within ±60°)
+    best = std::min(best, towards.norm() - robot_radius_mm);
+  }
+  return best;
+}
+
+// Tracks the longest time the robot stayed within `radius` of one spot.
+class DwellMeter {
+ public:
+  void add(SimDuration at, const Vec2& p) {
+    if ((p - anchor_).norm() > 250.0 || !started_) {
+      anchor_ = p;
+      since_ = at;
+      started_ = true;
+    }
+    longest_ = std::max(longest_, seconds(at - since_));
+  }
+  double longest_s() const { return longest_; }
+
+ private:
+  Vec2 anchor_ = Vec2::Zero();
+  SimDuration since_{};
+  bool started_ = false;
+  double longest_ = 0.0;
+};
+
+}  // namespace
+
+Result<TrialResult> run_trial(const RunSetup& setup, const TrialOptions& options) {
+  auto behaviours = core::build_behaviours(setup.config, setup.plugin_dir, false);
+  if (!behaviours) return Error{behaviours.error()};
+  std::vector<std::string> names;
+  for (const auto& b : setup.config.behaviours)
+    names.push_back(b.name);
+  sim_clock = std::chrono::nanoseconds(0);
+  core::Controller controller(core::controller_config(setup.config, options.seed),
+                              std::move(*behaviours), sim_now);
+  Simulation sim(setup.world, {options.seed, options.start_index, {}});
+  oi::StreamParser parser(setup.config.stream_packets);
+  sim.receive(oi::encode_start());  // what the serial link sends on open
+  sim.receive(oi::encode_stream(setup.config.stream_packets));
+
+  TrialResult r;
+  r.seed = options.seed;
+  std::map<std::string, double> in_control;
+  const bool right_side = true;
+  double wall_error_sq = 0.0;
+  DwellMeter dwell;
+  SensorFrame frame;
+  bool charged_once = false;
+  std::size_t events_seen = 0;
+  const auto period = std::chrono::duration_cast<SimDuration>(
+      std::chrono::duration<double, std::milli>(setup.config.period_ms));
+  const auto limit =
+      std::chrono::duration_cast<SimDuration>(std::chrono::duration<double>(options.time_limit_s));
+  Vec2 last_position = sim.body().pose().position_mm;
+  while (sim.now() < limit) {
+    sim.step(period);
+    for (const auto& f : parser.feed(sim.take_output())) {
+      SensorFrame decoded;
+      decoded.stamp = TimePoint(sim.now());
+      if (oi::decode_stream_payload(f.payload(), decoded)) frame = decoded;
+    }
+    sim_clock = sim.now();
+    const auto out = controller.step(frame, TimePoint(sim.now()));
+    if (out.oi_command != core::OiCommand::none) sim.receive(oi_command_bytes(out.oi_command));
+    if (out.send_drive) sim.receive(oi::encode_drive_direct(out.drive));
+    const std::string who = out.winner >= 0 ? names[static_cast<std::size_t>(out.winner)]
+                                            : std::string(out.action.view());
+    in_control[who] += seconds(period);
+    sim.set_label(who);
+    for (const auto& e : out.events)
+      r.quarantines += e.kind == core::EventKind::quarantined;
+    if (who == setup.wall_follower) {
+      const double gap = side_gap_mm(sim, right_side);
+      if (std::isfinite(gap) && gap < 300.0) {
+        wall_error_sq += (gap - setup.wall_target_gap_mm) * (gap - setup.wall_target_gap_mm);
+        ++r.wall_samples;
+      }
+    }
+    const Vec2 position = sim.body().pose().position_mm;
+    r.distance_mm += (position - last_position).norm();
+    last_position = position;
+    dwell.add(sim.now(), position);
+    const auto& events = sim.events();
+    for (; events_seen < events.size(); ++events_seen) {
+      const auto kind = events[events_seen].kind;
+      r.bumps += kind == EventKind::bump;
+      r.cliff_events += kind == EventKind::cliff;
+      r.fell |= kind == EventKind::fell;
+      if (kind == EventKind::charging && !charged_once) {
+        charged_once = true;
+        r.docked = true;
+        r.time_to_dock_s = seconds(events[events_seen].at);
+      }
+      if (kind == EventKind::dock_left && charged_once) r.left_dock_after_contact = true;
+    }
+    if (r.docked && options.stop_when_docked) break;
+    if (r.fell) break;
+  }
+  r.simulated_s = seconds(sim.now());
+  r.wall_error_rms_mm =
+      r.wall_samples ? std::sqrt(wall_error_sq / static_cast<double>(r.wall_samples)) : 0.0;
+  r.max_dwell_s = dwell.longest_s();
+  for (const auto& [name, s] : in_control)
+    r.seconds_in_control.emplace_back(name, s);
+  if (setup.keep_svg) r.svg = render_svg(sim.world(), sim.trace(), sim.labels(), sim.events());
+  return r;
+}
+
+Summary summarise(const std::vector<TrialResult>& results, bool success_is_docking) {
+  Summary s;
+  s.trials = static_cast<int>(results.size());
+  std::vector<double> times;
+  double bumps = 0, metres = 0, wall_sq = 0;
+  std::uint64_t wall_samples = 0;
+  for (const auto& r : results) {
+    const bool ok = success_is_docking ? r.docked && !r.left_dock_after_contact : !r.fell;
+    s.successes += ok;
+    if (r.docked) times.push_back(r.time_to_dock_s);
+    s.left_dock_after_contact += r.left_dock_after_contact;
+    bumps += r.bumps;
+    metres += r.distance_mm / 1000.0;
+    s.max_dwell_s = std::max(s.max_dwell_s, r.max_dwell_s);
+    wall_sq += r.wall_error_rms_mm * r.wall_error_rms_mm * static_cast<double>(r.wall_samples);
+    wall_samples += r.wall_samples;
+  }
+  if (s.trials == 0) return s;
+  const double n = s.trials, p = s.successes / n, z = 1.96;
+  s.success_rate = p;
+  const double centre = (p + z * z / (2 * n)) / (1 + z * z / n);
+  const double half = z * std::sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n);
+  s.ci_low = std::max(0.0, centre - half);
+  s.ci_high = std::min(1.0, centre + half);
+  if (!times.empty()) {
+    std::sort(times.begin(), times.end());
+    s.median_time_to_dock_s = times[times.size() / 2];
+  }
+  s.mean_bumps = bumps / n;
+  s.bumps_per_m = metres > 0 ? bumps / metres : 0.0;
+  s.wall_error_rms_mm = wall_samples ? std::sqrt(wall_sq / static_cast<double>(wall_samples)) : 0.0;
+  return s;
+}
+
+}  // namespace behave::sim
