@@ -20,6 +20,10 @@ option(BEHAVE_SANITIZE "Build everything with address and undefined sanitizers" 
 include(cmake/Warnings.cmake)
 include(cmake/Sanitizers.cmake)
 
+include(GNUInstallDirs)
+set(BEHAVE_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/behave/plugins CACHE PATH
+    "where behaved looks for plugins by name")
+
 # Where the test plugins (.so files the tests and benchmarks load) are built.
 set(BEHAVE_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test-plugins)
 
@@ -28,6 +32,7 @@ add_subdirectory(oi)
 add_subdirectory(daemon)
 add_subdirectory(sim)
 add_subdirectory(cli)
+add_subdirectory(plugins)
 
 if(BEHAVE_BUILD_TESTS)
   enable_testing()

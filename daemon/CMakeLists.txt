@@ -6,8 +6,6 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 
-set(BEHAVE_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/behave/plugins CACHE PATH
-    "where behaved looks for plugins by name")
 
 # The daemon's I/O side: serial link, control thread, signals, notify. Only main.cpp and the
 # tests include it.

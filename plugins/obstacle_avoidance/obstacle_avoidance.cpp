@@ -1,0 +1,138 @@
+// Obstacle avoidance: on a bump or a cliff, back off and rotate away from the side hit for a
+// random time between bounds derived from in-place rotation kinematics (ω = 2v/b); on a
+// wheel drop, stop and hold until the wheels are down. Repeated hits soon after one another
+// keep the turning direction and widen the turn, so an acute corner cannot trap the robot
+// between turning clockwise and counter-clockwise.
+#include <algorithm>
+#include <numbers>
+
+#include "behave/geometry.hpp"
+#include "behave/plugin.hpp"
+
+namespace {
+
+using behave::Context;
+using behave::DriveCommand;
+using behave::Proposal;
+using behave::TimePoint;
+using std::chrono::duration;
+using std::chrono::duration_cast;
+using std::chrono::nanoseconds;
+
+enum class Side { left, right, both };
+enum class Phase { idle, back_off, rotate };
+
+struct Settings {
+  double back_off_speed_mm_s = 100.0;  // back_off_speed_mm_s
+  double back_off_mm = 40.0;           // back_off_mm: how far to reverse first
+  double spin_speed_mm_s = 150.0;      // spin_speed_mm_s: each wheel while rotating
+  double min_turn_deg = 45.0;          // min_turn_deg, max_turn_deg: the random turn's bounds
+  double max_turn_deg = 135.0;
+  double widen_deg = 45.0;       // widen_deg: added per repeated hit, up to 180
+  double repeat_window_s = 3.0;  // repeat_window_s: a hit this soon after the last repeats
+};
+
+// Which side the hazard is on, if any.
+std::optional<Side> hazard_side(const behave::SensorFrame& f) {
+  const bool left = f.bump_left || f.cliff_left || f.cliff_front_left;
+  const bool right = f.bump_right || f.cliff_right || f.cliff_front_right;
+  if (left && right) return Side::both;
+  if (left) return Side::left;
+  if (right) return Side::right;
+  return std::nullopt;
+}
+
+class ObstacleAvoidance : public behave::Behaviour {
+ public:
+  behave::Status configure(const behave::Params& p) override {
+    s_.back_off_speed_mm_s = p.number("back_off_speed_mm_s", s_.back_off_speed_mm_s);
+    s_.back_off_mm = p.number("back_off_mm", s_.back_off_mm);
+    s_.spin_speed_mm_s = p.number("spin_speed_mm_s", s_.spin_speed_mm_s);
+    s_.min_turn_deg = p.number("min_turn_deg", s_.min_turn_deg);
+    s_.max_turn_deg = p.number("max_turn_deg", s_.max_turn_deg);
+    s_.widen_deg = p.number("widen_deg", s_.widen_deg);
+    s_.repeat_window_s = p.number("repeat_window_s", s_.repeat_window_s);
+    if (s_.back_off_speed_mm_s <= 0 || s_.spin_speed_mm_s <= 0)
+      return behave::Error{"speeds must be positive"};
+    if (s_.min_turn_deg <= 0 || s_.max_turn_deg < s_.min_turn_deg || s_.max_turn_deg > 360) {
+      return behave::Error{"need 0 < min_turn_deg <= max_turn_deg <= 360"};
+    }
+    return {};
+  }
+  void on_deactivate() override { phase_ = Phase::idle; }
+
+  std::optional<Proposal> step(const Context& ctx) override {
+    const bool preempted = proposed_last_ && !ctx.won_last_tick;
+    proposed_last_ = false;
+    if (ctx.frame.any_wheel_drop()) {  // unsafe: nothing moves until the wheels are down
+      phase_ = Phase::idle;
+      return propose(DriveCommand::stop(), "hold_wheel_drop");
+    }
+    if (preempted) phase_ = Phase::idle;  // a higher behaviour took over: start afresh
+    if (const auto side = hazard_side(ctx.frame)) {
+      if (phase_ != Phase::back_off) start(*side, ctx);
+    }
+    if (phase_ == Phase::back_off && ctx.now >= phase_end_) {
+      phase_ = Phase::rotate;
+      phase_end_ = ctx.now + rotate_time_;
+    }
+    if (phase_ == Phase::rotate && ctx.now >= phase_end_) {
+      phase_ = Phase::idle;
+      last_end_ = ctx.now;
+    }
+    switch (phase_) {
+      case Phase::back_off:
+        return propose(DriveCommand::straight(-s_.back_off_speed_mm_s), "back_off");
+      case Phase::rotate:
+        return propose(DriveCommand::spin(turn_sign_ * s_.spin_speed_mm_s),
+                       turn_sign_ > 0 ? "rotate_ccw" : "rotate_cw");
+      case Phase::idle:
+        break;
+    }
+    return std::nullopt;
+  }
+
+ private:
+  std::optional<Proposal> propose(DriveCommand drive, behave::Label action) {
+    proposed_last_ = true;
+    return Proposal{drive, action, true};
+  }
+
+  // A turn of a random angle in [min, max] (widened on repeats) at the spin speed takes
+  // θ / ω seconds, ω = 2v / b.
+  void start(Side side, const Context& ctx) {
+    const bool repeat =
+        ctx.now - last_end_ < duration_cast<nanoseconds>(duration<double>(s_.repeat_window_s)) &&
+        last_end_ != TimePoint{};
+    repeats_ = repeat ? repeats_ + 1 : 0;
+    if (!repeat) {
+      // Away from the side hit: a hit on the left turns clockwise.
+      turn_sign_ = side == Side::left ? -1.0
+                   : side == Side::right
+                       ? 1.0
+                       : (std::uniform_int_distribution<int>(0, 1)(ctx.rng) ? 1.0 : -1.0);
+    }
+    std::uniform_real_distribution<double> angle(s_.min_turn_deg, s_.max_turn_deg);
+    const double turn_deg = std::min(180.0, angle(ctx.rng) + repeats_ * s_.widen_deg);
+    const double omega = behave::create2::spin_rate_rad_s(s_.spin_speed_mm_s);
+    rotate_time_ =
+        duration_cast<nanoseconds>(duration<double>(turn_deg * std::numbers::pi / 180.0 / omega));
+    phase_ = Phase::back_off;
+    phase_end_ = ctx.now + duration_cast<nanoseconds>(
+                               duration<double>(s_.back_off_mm / s_.back_off_speed_mm_s));
+  }
+
+  Settings s_;
+  Phase phase_ = Phase::idle;
+  TimePoint phase_end_{};
+  TimePoint last_end_{};
+  nanoseconds rotate_time_{0};
+  double turn_sign_ = 1.0;
+  int repeats_ = 0;
+  bool proposed_last_ = false;
+};
+
+}  // namespace
+
+BEHAVE_PLUGIN(ObstacleAvoidance, "obstacle_avoidance",
+              "back off and rotate away from bumps and cliffs; hold on a wheel drop")
