@@ -11,3 +11,4 @@ function(behave_plugin name)
 endfunction()
 
 behave_plugin(obstacle_avoidance obstacle_avoidance/obstacle_avoidance.cpp)
+behave_plugin(wall_following wall_following/wall_following.cpp)

@@ -1,0 +1,174 @@
+// Wall following on either side: a PID on the side light-bump signal holds the wall at a
+// set signal (straight walls and convex turns), a PD on the front light-bump signals turns
+// away from a wall ahead (concave turns), and with no wall for seek_after_s it drives
+// straight to find one. Turning back and forth in an acute corner is detected and broken by
+// a turn away from the wall.
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "behave/geometry.hpp"
+#include "behave/plugin.hpp"
+#include "pid.hpp"
+
+namespace {
+
+using behave::Context;
+using behave::DriveCommand;
+using behave::Proposal;
+using behave::TimePoint;
+using behave::plugins::Pid;
+using behave::plugins::PidGains;
+using std::chrono::duration;
+using std::chrono::duration_cast;
+using std::chrono::nanoseconds;
+
+struct Settings {
+  bool left_side = false;       // side: "right" (default) or "left"
+  double speed_mm_s = 200.0;    // speed_mm_s: along a straight wall
+  double setpoint = 700.0;      // setpoint: side signal to hold (≈ 50 mm in the default sim)
+  double wall_seen = 40.0;      // wall_seen: a side signal above this is a wall
+  double front_seen = 150.0;    // front_seen: a front signal above this is a wall ahead
+  double max_turn_rad_s = 2.0;  // max_turn_rad_s
+  double seek_after_s = 3.0;    // seek_after_s: no wall this long: drive straight to find one
+  PidGains side{1.2, 0.3, 0.08, 1.0, 2.0};   // kp, ki, kd on the normalised side signal
+  PidGains front{2.5, 0.0, 0.15, 0.0, 2.0};  // kp, kd on the normalised front signal
+  int oscillation_flips = 6;                 // oscillation_flips: this many turn reversals ...
+  double oscillation_window_s = 4.0;         // ... within this window is an oscillation
+  double escape_deg = 100.0;  // escape_deg: the turn away from the wall that breaks it
+};
+
+class WallFollowing : public behave::Behaviour {
+ public:
+  behave::Status configure(const behave::Params& p) override {
+    const auto side = p.text("side", "right");
+    if (side != "right" && side != "left")
+      return behave::Error{"side must be \"right\" or \"left\""};
+    s_.left_side = side == "left";
+    s_.speed_mm_s = p.number("speed_mm_s", s_.speed_mm_s);
+    s_.setpoint = p.number("setpoint", s_.setpoint);
+    s_.wall_seen = p.number("wall_seen", s_.wall_seen);
+    s_.front_seen = p.number("front_seen", s_.front_seen);
+    s_.max_turn_rad_s = p.number("max_turn_rad_s", s_.max_turn_rad_s);
+    s_.seek_after_s = p.number("seek_after_s", s_.seek_after_s);
+    s_.side.kp = p.number("kp", s_.side.kp);
+    s_.side.ki = p.number("ki", s_.side.ki);
+    s_.side.kd = p.number("kd", s_.side.kd);
+    s_.front.kp = p.number("front_kp", s_.front.kp);
+    s_.front.kd = p.number("front_kd", s_.front.kd);
+    s_.oscillation_flips = static_cast<int>(p.integer("oscillation_flips", s_.oscillation_flips));
+    s_.oscillation_window_s = p.number("oscillation_window_s", s_.oscillation_window_s);
+    s_.escape_deg = p.number("escape_deg", s_.escape_deg);
+    if (s_.speed_mm_s <= 0 || s_.setpoint <= 0 || s_.max_turn_rad_s <= 0) {
+      return behave::Error{"speed_mm_s, setpoint and max_turn_rad_s must be positive"};
+    }
+    s_.side.output_limit = s_.front.output_limit = s_.max_turn_rad_s;
+    side_pid_ = Pid(s_.side);
+    front_pid_ = Pid(s_.front);
+    return {};
+  }
+  void on_deactivate() override { reset(); }
+
+  std::optional<Proposal> step(const Context& ctx) override {
+    if (proposed_last_ && !ctx.won_last_tick) reset();  // preempted: start afresh
+    proposed_last_ = true;
+    const auto& f = ctx.frame;
+    // Signals on the followed side; `toward` turns towards that side (CCW is positive).
+    const double side = s_.left_side ? f.light_bump_left_signal : f.light_bump_right_signal;
+    const double front_side =
+        s_.left_side ? f.light_bump_front_left_signal : f.light_bump_front_right_signal;
+    const double front = std::max({front_side, static_cast<double>(f.light_bump_centre_left_signal),
+                                   static_cast<double>(f.light_bump_centre_right_signal)});
+    const double toward = s_.left_side ? 1.0 : -1.0;
+    const double dt = std::chrono::duration<double>(ctx.period).count();
+
+    if (ctx.now < escape_until_)
+      return turn(-toward * s_.max_turn_rad_s * 0.75, 0.0, "escape_corner");
+    const bool wall = side > s_.wall_seen || front > s_.front_seen || front_side > s_.wall_seen;
+    if (wall) last_wall_ = ctx.now;
+    if (!wall && ctx.now - last_wall_ > seconds(s_.seek_after_s)) {
+      reset_controllers();
+      return drive(DriveCommand::straight(s_.speed_mm_s), "seek_wall");
+    }
+    // Side PID on the signal normalised by the setpoint: too far (below 1) turns towards the
+    // wall, too close turns away; losing the wall round a convex corner turns towards it.
+    double omega = toward * side_pid_.update(1.0, side / s_.setpoint, dt);
+    const char* action = "follow_wall";
+    if (front > s_.front_seen) {
+      // PD on the front signal: the nearer the wall ahead, the harder it turns away.
+      const double turn_away = std::max(0.0, front_pid_.update(0.0, -front / s_.setpoint, dt));
+      omega = -toward * std::max(turn_away, -toward * omega);
+      action = "turn_from_wall";
+    } else {
+      front_pid_.reset();
+    }
+    if (detect_oscillation(omega, ctx.now)) {
+      const double omega_escape = s_.max_turn_rad_s * 0.75;
+      escape_until_ = ctx.now + duration_cast<nanoseconds>(duration<double>(
+                                    s_.escape_deg * std::numbers::pi / 180.0 / omega_escape));
+      return turn(-toward * omega_escape, 0.0, "escape_corner");
+    }
+    // Slow down in proportion to how hard it turns, so tight corners stay tight.
+    const double v =
+        s_.speed_mm_s * std::clamp(1.0 - std::abs(omega) / s_.max_turn_rad_s * 0.7, 0.3, 1.0);
+    return turn(omega, v, action);
+  }
+
+ private:
+  static nanoseconds seconds(double s) { return duration_cast<nanoseconds>(duration<double>(s)); }
+
+  std::optional<Proposal> drive(DriveCommand d, behave::Label action) {
+    return Proposal{d, action, false};
+  }
+  std::optional<Proposal> turn(double omega_rad_s, double v_mm_s, behave::Label action) {
+    const double half = omega_rad_s * behave::create2::wheelbase_mm / 2.0;
+    return drive({v_mm_s - half, v_mm_s + half}, action);
+  }
+
+  // Counts reversals of a hard turn; too many in the window is the corner oscillation.
+  bool detect_oscillation(double omega, TimePoint now) {
+    const int sign = omega > 0.4 * s_.max_turn_rad_s    ? 1
+                     : omega < -0.4 * s_.max_turn_rad_s ? -1
+                                                        : 0;
+    if (sign != 0 && sign != last_sign_) {
+      if (last_sign_ != 0) {
+        flips_[flip_count_ % flips_.size()] = now;
+        ++flip_count_;
+      }
+      last_sign_ = sign;
+    }
+    const int needed = std::min<int>(s_.oscillation_flips, static_cast<int>(flips_.size()));
+    if (flip_count_ < static_cast<std::size_t>(needed)) return false;
+    const TimePoint oldest =
+        flips_[(flip_count_ - static_cast<std::size_t>(needed)) % flips_.size()];
+    if (now - oldest > seconds(s_.oscillation_window_s)) return false;
+    flip_count_ = 0;
+    last_sign_ = 0;
+    return true;
+  }
+
+  void reset_controllers() {
+    side_pid_.reset();
+    front_pid_.reset();
+  }
+  void reset() {
+    reset_controllers();
+    proposed_last_ = false;
+    flip_count_ = 0;
+    last_sign_ = 0;
+  }
+
+  Settings s_;
+  Pid side_pid_, front_pid_;
+  TimePoint last_wall_{};
+  TimePoint escape_until_{};
+  std::array<TimePoint, 16> flips_{};
+  std::size_t flip_count_ = 0;
+  int last_sign_ = 0;
+  bool proposed_last_ = false;
+};
+
+}  // namespace
+
+BEHAVE_PLUGIN(WallFollowing, "wall_following",
+              "follow a wall on either side with PID on the side light bump and PD on the front")
