@@ -89,7 +89,13 @@ Result<TrialResult> run_trial(const RunSetup& setup, const TrialOptions& options
   TrialResult r;
   r.seed = options.seed;
   std::map<std::string, double> in_control;
-  const bool right_side = true;
+  bool right_side = true;  // the wall follower's side, for the wall-distance error
+  for (const auto& b : setup.config.behaviours) {
+    if (b.name == setup.wall_follower) {
+      Params copy = b.params;  // reading marks a key as read; leave the config's own alone
+      right_side = copy.text("side", "right") != "left";
+    }
+  }
   double wall_error_sq = 0.0;
   DwellMeter dwell;
   SensorFrame frame;
