@@ -86,16 +86,18 @@ int run_command(const RunOptions& o) {
   if (o.json) {
     std::cout << summary_json(summary).dump() << '\n';
   } else if (docking_goal) {
-    std::printf("%d trials of %s: docked %.1f%% (95%% CI %.1f-%.1f%%), median time to dock %.1f s, "
-                "%d left the dock after contact, %.2f bumps/m\n",
-                summary.trials, setup.world.name.c_str(), 100 * summary.success_rate,
-                100 * summary.ci_low, 100 * summary.ci_high, summary.median_time_to_dock_s,
-                summary.left_dock_after_contact, summary.bumps_per_m);
+    std::printf(
+        "%d trials of %s: docked %.1f%% (95%% CI %.1f-%.1f%%), median time to dock %.1f s, "
+        "%d left the dock after contact, %.2f bumps/m\n",
+        summary.trials, setup.world.name.c_str(), 100 * summary.success_rate, 100 * summary.ci_low,
+        100 * summary.ci_high, summary.median_time_to_dock_s, summary.left_dock_after_contact,
+        summary.bumps_per_m);
   } else {
-    std::printf("%d trials of %s: no fall in %.1f%%, %.2f bumps/m, wall error %.1f mm RMS, "
-                "longest dwell %.1f s\n",
-                summary.trials, setup.world.name.c_str(), 100 * summary.success_rate,
-                summary.bumps_per_m, summary.wall_error_rms_mm, summary.max_dwell_s);
+    std::printf(
+        "%d trials of %s: no fall in %.1f%%, %.2f bumps/m, wall error %.1f mm RMS, "
+        "longest dwell %.1f s\n",
+        summary.trials, setup.world.name.c_str(), 100 * summary.success_rate, summary.bumps_per_m,
+        summary.wall_error_rms_mm, summary.max_dwell_s);
   }
   return 0;
 }

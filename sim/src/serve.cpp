@@ -99,27 +99,13 @@ void write_svg(const Simulation& sim, const std::string& path) {
   if (!out) std::cerr << "behave-sim: cannot write " << path << '\n';
 }
 
-const char* mode_name(OiMode mode) {
-  switch (mode) {
-    case OiMode::off:
-      return "off";
-    case OiMode::passive:
-      return "passive";
-    case OiMode::safe:
-      return "safe";
-    case OiMode::full:
-      return "full";
-  }
-  return "?";
-}
-
 // One line per command: "rx t=SECONDS op=OPCODE data=B,B,... mode=MODE".
 void echo_commands(Simulation& sim) {
   sim.observe_commands([](SimDuration at, const oi::RobotCommand& c, OiMode mode) {
     std::printf("rx t=%.3f op=%u data=", std::chrono::duration<double>(at).count(), c.opcode);
     for (std::size_t i = 0; i < c.data.size(); ++i)
       std::printf(i ? ",%u" : "%u", c.data[i]);
-    std::printf(" mode=%s\n", mode_name(mode));
+    std::printf(" mode=%s\n", std::string(name(mode)).c_str());
     std::fflush(stdout);
   });
 }

@@ -185,13 +185,8 @@ TEST(Api, AnOversizedLineIsRefusedClosedAndHarmsNobodyElse) {
 
 TEST(Api, TwoHundredConcurrentClientsAreAllServed) {
   DaemonRig rig(test::shipped_world("seed-arena"));
-  auto config = rig.write_config(test::scripted_behaviour("drive", 100, 100));
-  {  // raise the client limit for this test
-    std::ifstream in(config);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    text.replace(text.find("[socket]\n"), 9, "[socket]\nmax_clients = 256\n");
-    std::ofstream(config) << text;
-  }
+  auto config = rig.write_config(test::scripted_behaviour("drive", 100, 100), "behaved.toml", "",
+                                 "max_clients = 256\n");
   rig.start_daemon(config);
   ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
   std::vector<std::unique_ptr<ApiClient>> clients;
@@ -208,13 +203,8 @@ TEST(Api, TwoHundredConcurrentClientsAreAllServed) {
 
 TEST(Api, ClientsBeyondTheLimitAreTurnedAway) {
   DaemonRig rig(test::shipped_world("seed-arena"));
-  auto config = rig.write_config(test::scripted_behaviour("drive", 100, 100));
-  {
-    std::ifstream in(config);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    text.replace(text.find("[socket]\n"), 9, "[socket]\nmax_clients = 4\n");
-    std::ofstream(config) << text;
-  }
+  auto config = rig.write_config(test::scripted_behaviour("drive", 100, 100), "behaved.toml", "",
+                                 "max_clients = 4\n");
   rig.start_daemon(config);
   ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
   std::vector<std::unique_ptr<ApiClient>> clients;

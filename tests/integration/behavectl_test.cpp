@@ -19,11 +19,8 @@ using namespace std::chrono_literals;
 
 struct Ctl {
   explicit Ctl(const std::string& socket_mode = "0660") : rig(test::shipped_world("seed-arena")) {
-    auto config = rig.write_config(test::scripted_behaviour("drive", 100, 100));
-    std::ifstream in(config);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    text.replace(text.find("[socket]\n"), 9, "[socket]\nmode = \"" + socket_mode + "\"\n");
-    std::ofstream(config) << text;
+    auto config = rig.write_config(test::scripted_behaviour("drive", 100, 100), "behaved.toml", "",
+                                   "mode = \"" + socket_mode + "\"\n");
     rig.start_daemon(config);
     up = test::wait_for_path(rig.socket_path(), true, 10s);
     // The robot streams before the tests look at it.
@@ -125,12 +122,8 @@ namespace {
 
 TEST(Behavectl, MembersOfTheControlGroupMayChange) {
   DaemonRig rig(test::shipped_world("seed-arena"));
-  auto config = rig.write_config(test::scripted_behaviour("drive", 100, 100));
-  std::ifstream in(config);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  text.replace(text.find("[socket]\n"), 9,
-               "[socket]\nmode = \"0666\"\ncontrol_group = \"nogroup\"\n");
-  std::ofstream(config) << text;
+  auto config = rig.write_config(test::scripted_behaviour("drive", 100, 100), "behaved.toml", "",
+                                 "mode = \"0666\"\ncontrol_group = \"nogroup\"\n");
   rig.start_daemon(config);
   ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
   ::chmod(rig.dir().c_str(), 0755);
@@ -142,11 +135,8 @@ TEST(Behavectl, MembersOfTheControlGroupMayChange) {
 
 TEST(Behavectl, TheSocketHasTheConfiguredModeAndGroup) {
   DaemonRig rig(test::shipped_world("seed-arena"));
-  auto config = rig.write_config(test::scripted_behaviour("drive", 100, 100));
-  std::ifstream in(config);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  text.replace(text.find("[socket]\n"), 9, "[socket]\nmode = \"0640\"\ngroup = \"nogroup\"\n");
-  std::ofstream(config) << text;
+  auto config = rig.write_config(test::scripted_behaviour("drive", 100, 100), "behaved.toml", "",
+                                 "mode = \"0640\"\ngroup = \"nogroup\"\n");
   rig.start_daemon(config);
   ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
   struct stat st {};

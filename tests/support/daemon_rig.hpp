@@ -63,15 +63,16 @@ class DaemonRig {
   }
 
   // A config with the robot on this rig's pty, the test plugins, `control` lines in the
-  // [control] table and `extra` TOML after.
+  // [control] table, `socket` lines in [socket] and `extra` TOML after.
   std::string write_config(const std::string& extra, const std::string& name = "behaved.toml",
-                           const std::string& control = "") {
+                           const std::string& control = "", const std::string& socket = "") {
     const auto path = dir_ + "/" + name;
     std::ofstream(path) << "[robot]\ndevice = \"" << link_
                         << "\"\n\n[control]\nrealtime_priority = 0\n"
                         << "lock_memory = false\nseed = 7\n"
                         << control << "\n[plugins]\ndir = \"" << BEHAVE_TEST_PLUGIN_DIR << "\"\n\n"
-                        << "[socket]\npath = \"" << socket_path() << "\"\n\n"
+                        << "[socket]\npath = \"" << socket_path() << "\"\n"
+                        << socket << "\n"
                         << extra;
     return path;
   }

@@ -3,6 +3,7 @@
 // Fields keep the robot's integer resolution; names carry the unit.
 #include <chrono>
 #include <cstdint>
+#include <string_view>
 
 #include "behave/ir.hpp"
 
@@ -15,6 +16,19 @@ using TimePoint = Clock::time_point;
 enum class OiMode : std::uint8_t { off = 0, passive = 1, safe = 2, full = 3 };
 constexpr bool is_known(OiMode mode) {
   return static_cast<std::uint8_t>(mode) <= 3;
+}
+constexpr std::string_view name(OiMode mode) {
+  switch (mode) {
+    case OiMode::off:
+      return "off";
+    case OiMode::passive:
+      return "passive";
+    case OiMode::safe:
+      return "safe";
+    case OiMode::full:
+      return "full";
+  }
+  return "unknown";
 }
 
 // Packet 21.

@@ -4,20 +4,6 @@ namespace behave::io {
 
 using nlohmann::json;
 
-std::string_view name(OiMode mode) {
-  switch (mode) {
-    case OiMode::off:
-      return "off";
-    case OiMode::passive:
-      return "passive";
-    case OiMode::safe:
-      return "safe";
-    case OiMode::full:
-      return "full";
-  }
-  return "unknown";
-}
-
 std::string_view name(LinkState state) {
   switch (state) {
     case LinkState::closed:
@@ -115,7 +101,7 @@ json status_json(const StatusSnapshot& s, const std::vector<std::string>& names,
   }
   return {{"class", "STATUS"},
           {"mode", std::string(core::name(out.mode))},
-          {"oi_mode", std::string(name(f.oi_mode))},
+          {"oi_mode", std::string(behave::name(f.oi_mode))},
           {"link", std::string(name(link))},
           {"fresh", out.fresh},
           {"on_dock", f.charging_sources.any()},

@@ -18,7 +18,6 @@ nlohmann::json stats_json(const StatusSnapshot& status, const std::vector<std::s
                           const LinkCounters& link, const ApiCounters& api,
                           const core::Histogram& sense_to_act);
 nlohmann::json histogram_json(const core::Histogram& h);
-std::string_view name(OiMode mode);
 std::string_view name(LinkState state);
 
 }  // namespace behave::io
