@@ -1,0 +1,191 @@
+// Docking, as the original program specified it (the `seed` strategy): inactive until the
+// dock's IR is seen; samples the left and right IR characters `samples` times, fusing each
+// character's beams into the sample; then takes the first row of the decision table whose
+// condition holds (* = needs no sample, checked every tick):
+//   1 terminate*        charging in any state
+//   2 drive backwards*  a bump; or close to the dock with the wrong rotation
+//   3 drive forward     red and green on the fused sample; or correct rotation and close*;
+//                       or nothing determined and the previous action was forward
+//   4 rotate clockwise  only green, seen on the right
+//   5 rotate ccw        only red, seen on the left
+//   6 repeat previous   dock seen, its centre already lost, nothing determined
+//   7 random rotate     dock seen, centre just lost, nothing determined, previous was await
+//   8 reverse previous  dock seen, centre just lost, nothing determined
+//   9 await             the dock's IR was lost, or nothing else holds: no opinion, so the
+//                       lower behaviours keep moving the robot until an action can be derived
+// Terms, from the receivers' geometry (facing the dock, green is on the robot's left and red
+// on its right; create2-oi.md §6):
+//   close            = the force field is seen by any receiver;
+//   correct rotation = the left receiver sees green and the right one red (facing the dock);
+//   wrong rotation   = the left receiver sees only red, or the right one only green;
+//   centre lost      = the omni receiver's fused sample lacks red+green (the centre strip);
+//                      "just lost" = it had them in the previous sample, "already lost" =
+//                      not in that one either. (With the left/right fusion instead, row 7
+//                      could never be reached: a centre there always means forward first.)
+#include <optional>
+
+#include "behave/plugin.hpp"
+
+namespace {
+
+using behave::Context;
+using behave::DockBeams;
+using behave::DriveCommand;
+using behave::Proposal;
+
+enum class Action { none, terminate, back, forward, rotate_cw, rotate_ccw, await };
+
+constexpr const char* label(Action a) {
+  switch (a) {
+    case Action::terminate:
+      return "charging";
+    case Action::back:
+      return "drive_back";
+    case Action::forward:
+      return "drive_forward";
+    case Action::rotate_cw:
+      return "rotate_cw";
+    case Action::rotate_ccw:
+      return "rotate_ccw";
+    case Action::await:
+      return "await";
+    case Action::none:
+      break;
+  }
+  return "none";
+}
+
+constexpr Action reverse(Action a) {
+  switch (a) {
+    case Action::forward:
+      return Action::back;
+    case Action::back:
+      return Action::forward;
+    case Action::rotate_cw:
+      return Action::rotate_ccw;
+    case Action::rotate_ccw:
+      return Action::rotate_cw;
+    default:
+      return a;
+  }
+}
+
+struct Settings {
+  int samples = 3;                   // samples: IR characters fused per decision
+  double forward_mm_s = 120.0;       // forward_mm_s
+  double close_forward_mm_s = 60.0;  // close_forward_mm_s: inside the force field
+  double back_mm_s = 100.0;          // back_mm_s
+  double rotate_mm_s = 40.0;         // rotate_mm_s: each wheel while rotating
+};
+
+class Docking : public behave::Behaviour {
+ public:
+  behave::Status configure(const behave::Params& p) override {
+    const auto strategy = p.text("strategy", "seed");
+    if (strategy != "seed") return behave::Error{"strategy must be \"seed\" (the original table)"};
+    s_.samples = static_cast<int>(p.integer("samples", s_.samples));
+    s_.forward_mm_s = p.number("forward_mm_s", s_.forward_mm_s);
+    s_.close_forward_mm_s = p.number("close_forward_mm_s", s_.close_forward_mm_s);
+    s_.back_mm_s = p.number("back_mm_s", s_.back_mm_s);
+    s_.rotate_mm_s = p.number("rotate_mm_s", s_.rotate_mm_s);
+    if (s_.samples < 1 || s_.samples > 100) return behave::Error{"samples must be 1..100"};
+    return {};
+  }
+  void on_deactivate() override { reset(); }
+
+  std::optional<Proposal> step(const Context& ctx) override {
+    const auto& f = ctx.frame;
+    const DockBeams left = f.ir_left.dock(), right = f.ir_right.dock(), omni = f.ir_omni.dock();
+    const bool close = left.force_field || right.force_field || omni.force_field;
+    const bool seen = left.any() || right.any() || omni.any();
+    if (f.is_charging()) return act(Action::terminate, close);  // 1
+    const bool wrong_rotation =
+        (left.red_buoy && !left.green_buoy) || (right.green_buoy && !right.red_buoy);
+    if (f.any_bump() || (close && wrong_rotation)) return act(Action::back, close);      // 2
+    if (close && left.green_buoy && right.red_buoy) return act(Action::forward, close);  // 3b
+    sample_left_ = behave::fuse(sample_left_, left);
+    sample_right_ = behave::fuse(sample_right_, right);
+    sample_omni_ = behave::fuse(sample_omni_, omni);
+    sample_seen_ = sample_seen_ || seen;
+    if (++sampled_ >= s_.samples) decide(ctx);
+    // 9: awaiting is no opinion, so lower behaviours keep the robot moving meanwhile.
+    if (current_ == Action::none || current_ == Action::await) return std::nullopt;
+    return act(current_, close);
+  }
+
+ private:
+  void reset() {
+    sample_left_ = sample_right_ = sample_omni_ = {};
+    sample_seen_ = false;
+    sampled_ = 0;
+    centre_last_sample_ = false;
+    current_ = previous_ = Action::none;
+  }
+
+  // The sampled rows, once `samples` characters are fused.
+  void decide(const Context& ctx) {
+    const DockBeams fused = behave::fuse(sample_left_, sample_right_);
+    const bool centre = sample_omni_.red_buoy && sample_omni_.green_buoy;
+    const bool just_lost = !centre && centre_last_sample_;
+    Action next = Action::none;
+    if (fused.red_buoy && fused.green_buoy) {
+      next = Action::forward;  // 3a
+    } else if (sample_right_.green_buoy && !fused.red_buoy) {
+      next = Action::rotate_cw;  // 4
+    } else if (sample_left_.red_buoy && !fused.green_buoy) {
+      next = Action::rotate_ccw;  // 5
+    } else if (previous_ == Action::forward) {
+      next = Action::forward;  // 3c
+    } else if (sample_seen_ && !centre && !just_lost) {
+      next = previous_ == Action::none ? Action::await : previous_;  // 6
+    } else if (sample_seen_ && previous_ == Action::await) {
+      next = std::uniform_int_distribution<int>(0, 1)(ctx.rng) ? Action::rotate_cw
+                                                               : Action::rotate_ccw;  // 7
+    } else if (sample_seen_ && just_lost) {
+      next = reverse(previous_);  // 8
+    } else {
+      next = Action::await;  // 9
+    }
+    centre_last_sample_ = centre;
+    current_ = next;
+    if (next == Action::await) previous_ = Action::await;
+    sample_left_ = sample_right_ = sample_omni_ = {};
+    sample_seen_ = false;
+    sampled_ = 0;
+  }
+
+  std::optional<Proposal> act(Action a, bool close) {
+    if (a != Action::terminate) previous_ = a;
+    DriveCommand d;
+    switch (a) {
+      case Action::back:
+        d = DriveCommand::straight(-s_.back_mm_s);
+        break;
+      case Action::forward:
+        d = DriveCommand::straight(close ? s_.close_forward_mm_s : s_.forward_mm_s);
+        break;
+      case Action::rotate_cw:
+        d = DriveCommand::spin(-s_.rotate_mm_s);
+        break;
+      case Action::rotate_ccw:
+        d = DriveCommand::spin(s_.rotate_mm_s);
+        break;
+      default:
+        d = DriveCommand::stop();
+        break;
+    }
+    return Proposal{d, label(a), a != Action::await && a != Action::terminate};
+  }
+
+  Settings s_;
+  DockBeams sample_left_, sample_right_, sample_omni_;
+  bool sample_seen_ = false;
+  int sampled_ = 0;
+  bool centre_last_sample_ = false;
+  Action current_ = Action::none;
+  Action previous_ = Action::none;
+};
+
+}  // namespace
+
+BEHAVE_PLUGIN(Docking, "docking", "the original program's IR decision table, until charging")
