@@ -12,8 +12,9 @@ behave_warnings(bench_sim_lockstep)
 if(BEHAVE_BUILD_TESTS)  # these load the scripted test plugin
   add_executable(bench_control_step control_step_bench.cpp)
   target_link_libraries(bench_control_step PRIVATE behave::core benchmark::benchmark)
-  target_compile_definitions(bench_control_step PRIVATE BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")
-  add_dependencies(bench_control_step test_scripted)
+  target_compile_definitions(bench_control_step PRIVATE BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}"
+                                                        BEHAVE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins")
+  add_dependencies(bench_control_step test_scripted docking obstacle_avoidance wall_following)
   behave_warnings(bench_control_step)
 
   add_executable(bench_loop_jitter loop_jitter.cpp)

@@ -16,7 +16,9 @@ inline core::GuardedBehaviour scripted(const std::string& name, const std::strin
     std::fprintf(stderr, "%s\n", plugin.error().c_str());
     std::exit(1);
   }
-  core::GuardedBehaviour b(name, std::move(*plugin), {}, true, false);
+  core::GuardPolicy no_budget;  // a busy machine must not quarantine anything mid-run
+  no_budget.step_budget = std::chrono::nanoseconds(0);
+  core::GuardedBehaviour b(name, std::move(*plugin), no_budget, true, false);
   Params p;
   p.set("propose", propose);
   if (!b.configure(p)) std::exit(1);

@@ -42,8 +42,9 @@ add_dependencies(unit_core test_scripted test_wrong_abi test_no_entry)
 # (with malloc/free, which GCC cannot see are paired).
 behave_unit_test(unit_core_alloc core/allocation_test.cpp)
 target_link_libraries(unit_core_alloc PRIVATE behave::core)
-target_compile_definitions(unit_core_alloc PRIVATE BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")
-add_dependencies(unit_core_alloc test_scripted)
+target_compile_definitions(unit_core_alloc PRIVATE BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}"
+                                                   BEHAVE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins")
+add_dependencies(unit_core_alloc test_scripted docking obstacle_avoidance wall_following)
 target_compile_options(unit_core_alloc PRIVATE -Wno-mismatched-new-delete)
 
 behave_unit_test(unit_sim_runner sim/runner_test.cpp)

@@ -1,6 +1,7 @@
 #include "behave/io/daemon.hpp"
 
 #include <sys/eventfd.h>
+#include <time.h>
 
 #include <random>
 
@@ -17,6 +18,14 @@ using namespace std::chrono_literals;
 
 std::chrono::nanoseconds monotonic_now() {
   return Clock::now().time_since_epoch();
+}
+
+// Step budgets are measured in the control thread's CPU time: a step preempted by the
+// scheduler is not the plugin's fault and must not count towards its quarantine.
+std::chrono::nanoseconds thread_cpu_now() {
+  timespec t{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return std::chrono::seconds(t.tv_sec) + std::chrono::nanoseconds(t.tv_nsec);
 }
 
 template <class Rep, class Period>
@@ -56,7 +65,7 @@ Status Daemon::init() {
     names_.push_back(b.name);
   const auto seed = seed_from(config_.seed);
   controller_ = std::make_unique<core::Controller>(core::controller_config(config_, seed),
-                                                   std::move(*behaviours), monotonic_now);
+                                                   std::move(*behaviours), thread_cpu_now);
   spdlog::info("{} behaviours loaded from {}; seed {}", names_.size(),
                config_.plugin_dir.empty() ? options_.plugin_dir : config_.plugin_dir, seed);
   return {};

@@ -68,5 +68,42 @@ TEST(ControlThread, ASteadyStateTickAllocatesNothing) {
   EXPECT_EQ(allocations, 0U) << "allocations in 2000 ticks";
 }
 
+GuardedBehaviour shipped(const std::string& name) {
+  auto plugin = load_plugin(name, BEHAVE_PLUGIN_DIR);
+  EXPECT_TRUE(plugin) << plugin.error();
+  GuardedBehaviour b(name, std::move(*plugin), {}, true, false);
+  EXPECT_TRUE(b.configure(Params{}));
+  return b;
+}
+
+TEST(ControlThread, TheShippedBehavioursAllocateNothingPerTick) {
+  std::vector<GuardedBehaviour> v;
+  v.push_back(shipped("docking"));
+  v.push_back(shipped("obstacle_avoidance"));
+  v.push_back(shipped("wall_following"));
+  Controller controller({}, std::move(v), steady_now);
+  SensorFrame frame;
+  frame.oi_mode = OiMode::safe;
+  frame.present.bits = ~std::uint64_t{0};
+  const auto tick = [&](int t) {
+    frame.stamp = TimePoint(std::chrono::milliseconds(15 * t));
+    // Walls come and go, bumps happen, the dock's beams appear: every branch gets a turn.
+    frame.light_bump_right_signal = static_cast<std::uint16_t>((t * 37) % 1500);
+    frame.light_bump_centre_left_signal = static_cast<std::uint16_t>(t % 200 < 20 ? 900 : 0);
+    frame.bump_left = t % 300 == 0;
+    frame.ir_left = {static_cast<std::uint8_t>(t % 500 < 100 ? 164 : 0)};
+    frame.ir_right = {static_cast<std::uint8_t>(t % 500 < 100 ? 168 : 0)};
+    frame.ir_omni = {static_cast<std::uint8_t>(t % 700 < 50 ? 172 : 0)};
+    controller.step(frame, frame.stamp);
+  };
+  for (int t = 0; t < 10; ++t)
+    tick(t);
+  counting = true;
+  for (int t = 10; t < 5010; ++t)
+    tick(t);
+  counting = false;
+  EXPECT_EQ(allocations, 0U) << "allocations in 5000 ticks";
+}
+
 }  // namespace
 }  // namespace behave::core
