@@ -25,6 +25,7 @@
 #include <optional>
 
 #include "behave/plugin.hpp"
+#include "homing.hpp"
 
 namespace {
 
@@ -82,18 +83,31 @@ class Docking : public behave::Behaviour {
  public:
   behave::Status configure(const behave::Params& p) override {
     const auto strategy = p.text("strategy", "seed");
-    if (strategy != "seed") return behave::Error{"strategy must be \"seed\" (the original table)"};
+    if (strategy != "seed" && strategy != "homing") {
+      return behave::Error{"strategy must be \"seed\" (the original table) or \"homing\""};
+    }
+    homing_ = strategy == "homing";
     s_.samples = static_cast<int>(p.integer("samples", s_.samples));
     s_.forward_mm_s = p.number("forward_mm_s", s_.forward_mm_s);
     s_.close_forward_mm_s = p.number("close_forward_mm_s", s_.close_forward_mm_s);
     s_.back_mm_s = p.number("back_mm_s", s_.back_mm_s);
     s_.rotate_mm_s = p.number("rotate_mm_s", s_.rotate_mm_s);
     if (s_.samples < 1 || s_.samples > 100) return behave::Error{"samples must be 1..100"};
+    behave::plugins::HomingSettings h;
+    h.approach_mm_s = s_.forward_mm_s;
+    h.close_mm_s = s_.close_forward_mm_s;
+    h.back_mm_s = s_.back_mm_s;
+    h.turn_mm_s = s_.rotate_mm_s;
+    h.lateral_rad_s = p.number("lateral_rad_s", h.lateral_rad_s);
+    h.back_off_s = p.number("back_off_s", h.back_off_s);
+    h.lost_after_s = p.number("lost_after_s", h.lost_after_s);
+    homing_strategy_ = behave::plugins::Homing(h);
     return {};
   }
   void on_deactivate() override { reset(); }
 
   std::optional<Proposal> step(const Context& ctx) override {
+    if (homing_) return homing_strategy_.step(ctx);
     const auto& f = ctx.frame;
     const DockBeams left = f.ir_left.dock(), right = f.ir_right.dock(), omni = f.ir_omni.dock();
     const bool close = left.force_field || right.force_field || omni.force_field;
@@ -115,6 +129,7 @@ class Docking : public behave::Behaviour {
 
  private:
   void reset() {
+    homing_strategy_.reset();
     sample_left_ = sample_right_ = sample_omni_ = {};
     sample_seen_ = false;
     sampled_ = 0;
@@ -178,6 +193,8 @@ class Docking : public behave::Behaviour {
   }
 
   Settings s_;
+  bool homing_ = false;
+  behave::plugins::Homing homing_strategy_;
   DockBeams sample_left_, sample_right_, sample_omni_;
   bool sample_seen_ = false;
   int sampled_ = 0;

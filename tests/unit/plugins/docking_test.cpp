@@ -118,3 +118,63 @@ TEST(Docking, RefusesAnUnknownStrategy) {
 
 }  // namespace
 }  // namespace behave
+
+namespace behave {
+namespace {
+
+PluginRig homing() {
+  return PluginRig("docking", {{"strategy", std::string("homing")}});
+}
+
+TEST(DockingHoming, FacesTheEmitterOnTheSpotWhenOneSideReceiverSeesItFarOut) {
+  auto rig = homing();
+  const auto p = rig.step(ir(green, 0, green));
+  EXPECT_EQ(action(p), "face_dock_ccw");
+  EXPECT_GT(p->drive.turn_rate_rad_s(), 0);
+  EXPECT_EQ(p->drive.forward_mm_s(), 0);
+}
+
+TEST(DockingHoming, DrivesAtTheDockAndArcsTowardsTheCentreStrip) {
+  auto rig = homing();
+  const auto on_red_side = rig.step(ir(both, both, red));  // omni: only red, the dock's left
+  EXPECT_EQ(action(on_red_side), "home_to_centre");
+  EXPECT_GT(on_red_side->drive.forward_mm_s(), 0);
+  EXPECT_GT(on_red_side->drive.turn_rate_rad_s(), 0);  // to the robot's left
+  const auto centred = rig.step(ir(both, both, both));
+  EXPECT_EQ(action(centred), "home_on_centre");
+  EXPECT_EQ(centred->drive.turn_rate_rad_s(), 0);
+}
+
+TEST(DockingHoming, CloseInItKeepsRollingWhenOnlyOneSideReceiverSeesTheEmitter) {
+  auto rig = homing();
+  const auto p = rig.step(ir(0, red | 1, both | 1));
+  EXPECT_GT(p->drive.forward_mm_s(), 0);
+  EXPECT_LT(p->drive.turn_rate_rad_s(), 0);  // towards the right receiver's side
+}
+
+TEST(DockingHoming, ABumpBacksOffForItsTime) {
+  auto rig = homing();
+  auto bumped = ir(both, both, both);
+  bumped.bump_left = true;
+  EXPECT_EQ(action(rig.step(bumped)), "drive_back");
+  EXPECT_EQ(action(rig.step(ir(both, both, both))), "drive_back");  // still backing off
+}
+
+TEST(DockingHoming, LosingTheDockEndsTheAttemptAfterAGrace) {
+  auto rig = homing();
+  rig.step(ir(both, both, both));
+  EXPECT_EQ(action(rig.step(ir(0, 0))), "home_on_centre");  // a dropped character
+  for (int i = 0; i < 80; ++i)
+    rig.step(ir(0, 0));
+  EXPECT_EQ(action(rig.step(ir(0, 0))), "no opinion");
+}
+
+TEST(DockingHoming, TerminatesWhenCharging) {
+  auto rig = homing();
+  auto f = ir(both, both, both);
+  f.charging_state = ChargingState::full_charging;
+  EXPECT_EQ(action(rig.step(f)), "charging");
+}
+
+}  // namespace
+}  // namespace behave
