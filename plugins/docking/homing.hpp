@@ -16,8 +16,8 @@ struct HomingSettings {
   double close_mm_s = 50.0;      // close_forward_mm_s: inside the force field
   double back_mm_s = 100.0;      // back_mm_s
   double turn_mm_s = 40.0;       // rotate_mm_s: each wheel when turning to face the dock
-  double lateral_rad_s = 0.5;    // lateral_rad_s: arc rate towards the centre strip
-  double back_off_s = 0.8;       // back_off_s
+  double lateral_rad_s = 0.3;    // lateral_rad_s: arc rate towards the centre strip
+  double back_off_s = 3.0;       // back_off_s: long enough for the arc to correct the line
   double lost_after_s = 1.0;     // lost_after_s: no IR this long ends the attempt
 };
 
