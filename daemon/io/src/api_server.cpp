@@ -237,22 +237,29 @@ Status ApiServer::open() {
   if (!parent.empty() && !std::filesystem::is_directory(parent, fs_ec)) {
     return Error{"api socket " + settings_.path + ": no directory " + parent.string()};
   }
-  std::filesystem::remove(settings_.path, fs_ec);  // a stale socket from an earlier run
+  // Bound under a temporary name, given its mode and group, then renamed into place: no
+  // client ever sees the socket with other permissions than the configured ones.
+  const std::string staging = settings_.path + ".new";
+  std::filesystem::remove(staging, fs_ec);
   boost::system::error_code ec;
   acceptor_.open(Local(), ec);
-  if (!ec) acceptor_.bind(Local::endpoint(settings_.path), ec);
+  if (!ec) acceptor_.bind(Local::endpoint(staging), ec);
   if (!ec) acceptor_.listen(asio::socket_base::max_listen_connections, ec);
   if (ec) return Error{"api socket " + settings_.path + ": " + ec.message()};
-  if (::chmod(settings_.path.c_str(), settings_.mode) != 0) {
+  if (::chmod(staging.c_str(), settings_.mode) != 0) {
     return Error{"api socket " + settings_.path + ": chmod: " + std::strerror(errno)};
   }
   if (!settings_.group.empty()) {
     const group* g = ::getgrnam(settings_.group.c_str());
     if (!g) return Error{"api socket: no group '" + settings_.group + "'"};
-    if (::chown(settings_.path.c_str(), static_cast<uid_t>(-1), g->gr_gid) != 0) {
+    if (::chown(staging.c_str(), static_cast<uid_t>(-1), g->gr_gid) != 0) {
       return Error{"api socket " + settings_.path + ": chown to group " + settings_.group + ": " +
                    std::strerror(errno)};
     }
+  }
+  // Replaces a stale socket from an earlier run in the same step.
+  if (::rename(staging.c_str(), settings_.path.c_str()) != 0) {
+    return Error{"api socket " + settings_.path + ": rename: " + std::strerror(errno)};
   }
   if (!settings_.control_group.empty()) {
     const group* g = ::getgrnam(settings_.control_group.c_str());
