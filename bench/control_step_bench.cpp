@@ -1,5 +1,5 @@
-// Controller::step with three behaviours loaded through the real loader (the scripted test
-// plugin, configured to propose on bump / never / always), on a steady stream of frames.
+// Controller::step with three behaviours loaded through the real loader: the scripted test
+// plugin (proposing never / on bump / always) and the shipped three.
 #include <benchmark/benchmark.h>
 
 #include "behave/core/controller.hpp"
@@ -10,36 +10,9 @@ namespace {
 using namespace behave;
 using namespace std::chrono_literals;
 
-void BM_ControllerStepThreeBehaviours(benchmark::State& state) {
-  core::Controller controller({}, bench::three_behaviours(), bench::steady_now);
-  SensorFrame frame;
-  frame.oi_mode = OiMode::safe;
-  frame.present.bits = ~std::uint64_t{0};
-  std::int64_t t = 0;
-  for (auto _ : state) {
-    frame.stamp = TimePoint(std::chrono::milliseconds(15 * t));
-    frame.bump_left = t % 40 < 4;
-    benchmark::DoNotOptimize(controller.step(frame, frame.stamp));
-    ++t;
-  }
-}
-BENCHMARK(BM_ControllerStepThreeBehaviours);
-
-// The shipped three with their defaults, on frames that exercise wall following.
-void BM_ControllerStepShippedBehaviours(benchmark::State& state) {
-  std::vector<core::GuardedBehaviour> v;
-  for (const char* name : {"docking", "obstacle_avoidance", "wall_following"}) {
-    auto plugin = core::load_plugin(name, BEHAVE_PLUGIN_DIR);
-    if (!plugin) {
-      state.SkipWithError(plugin.error().c_str());
-      return;
-    }
-    core::GuardPolicy no_budget;  // a busy machine must not quarantine anything mid-run
-    no_budget.step_budget = std::chrono::nanoseconds(0);
-    v.emplace_back(name, std::move(*plugin), no_budget, true, false);
-    (void)v.back().configure(Params{});
-  }
-  core::Controller controller({}, std::move(v), bench::steady_now);
+// Steps a controller over frames in which a wall comes and goes and a bump now and then.
+void step_controller(benchmark::State& state, std::vector<core::GuardedBehaviour> behaviours) {
+  core::Controller controller({}, std::move(behaviours), bench::steady_now);
   SensorFrame frame;
   frame.oi_mode = OiMode::safe;
   frame.present.bits = ~std::uint64_t{0};
@@ -47,10 +20,19 @@ void BM_ControllerStepShippedBehaviours(benchmark::State& state) {
   for (auto _ : state) {
     frame.stamp = TimePoint(std::chrono::milliseconds(15 * t));
     frame.light_bump_right_signal = static_cast<std::uint16_t>(500 + (t * 37) % 400);
-    frame.bump_left = t % 400 == 0;
+    frame.bump_left = t % 40 < 4;
     benchmark::DoNotOptimize(controller.step(frame, frame.stamp));
     ++t;
   }
+}
+
+void BM_ControllerStepThreeBehaviours(benchmark::State& state) {
+  step_controller(state, bench::three_behaviours());
+}
+BENCHMARK(BM_ControllerStepThreeBehaviours);
+
+void BM_ControllerStepShippedBehaviours(benchmark::State& state) {
+  step_controller(state, bench::shipped_behaviours());
 }
 BENCHMARK(BM_ControllerStepShippedBehaviours);
 

@@ -6,38 +6,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 build=${2:-build}
-dir=$(mktemp -d)
+source bench/lib.sh
 trap 'kill $sim_pid 2>/dev/null || true; rm -rf "$dir"' EXIT
-
-"$build/sim/behave-sim" serve --world config/worlds/seed-arena.toml --link "$dir/create2" > "$dir/sim.out" &
-sim_pid=$!
-until grep -q device: "$dir/sim.out" 2>/dev/null; do sleep 0.1; done
-cat > "$dir/behaved.toml" <<TOML
-[robot]
-device = "$dir/create2"
-[control]
-seed = 1
-[plugins]
-dir = "$PWD/$build/test-plugins"
-[[behaviour]]
-name = "docking"
-plugin = "test_scripted"
-[behaviour.params]
-propose = "never"
-[[behaviour]]
-name = "obstacle_avoidance"
-plugin = "test_scripted"
-[behaviour.params]
-propose = "on_bump"
-left_mm_s = -100
-right_mm_s = 100
-[[behaviour]]
-name = "wall_following"
-plugin = "test_scripted"
-[behaviour.params]
-left_mm_s = 150
-right_mm_s = 140
-TOML
+start_sim "$build"
+write_config "$build" "" > "$dir/behaved.toml"
 "$build/daemon/behaved" --config "$dir/behaved.toml" 2> "$dir/behaved.err" &
 pid=$!
 sleep 2  # past start-up

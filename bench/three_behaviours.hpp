@@ -10,19 +10,26 @@
 
 namespace behave::bench {
 
-inline core::GuardedBehaviour scripted(const std::string& name, const std::string& propose) {
-  auto plugin = core::load_plugin(std::string(BEHAVE_TEST_PLUGIN_DIR) + "/test_scripted.so", "");
-  if (!plugin) {
-    std::fprintf(stderr, "%s\n", plugin.error().c_str());
+// `plugin` by name in `dir`, configured with `params`; no step budget, so a busy machine
+// cannot quarantine anything mid-run.
+inline core::GuardedBehaviour load(const std::string& name, const std::string& plugin,
+                                   const std::string& dir, const Params& params) {
+  auto loaded = core::load_plugin(plugin, dir);
+  if (!loaded) {
+    std::fprintf(stderr, "%s\n", loaded.error().c_str());
     std::exit(1);
   }
-  core::GuardPolicy no_budget;  // a busy machine must not quarantine anything mid-run
+  core::GuardPolicy no_budget;
   no_budget.step_budget = std::chrono::nanoseconds(0);
-  core::GuardedBehaviour b(name, std::move(*plugin), no_budget, true, false);
+  core::GuardedBehaviour b(name, std::move(*loaded), no_budget, true, false);
+  if (!b.configure(params)) std::exit(1);
+  return b;
+}
+
+inline core::GuardedBehaviour scripted(const std::string& name, const std::string& propose) {
   Params p;
   p.set("propose", propose);
-  if (!b.configure(p)) std::exit(1);
-  return b;
+  return load(name, "test_scripted", BEHAVE_TEST_PLUGIN_DIR, p);
 }
 
 inline std::vector<core::GuardedBehaviour> three_behaviours() {
@@ -32,6 +39,17 @@ inline std::vector<core::GuardedBehaviour> three_behaviours() {
   v.push_back(scripted("wall_following", "always"));
   return v;
 }
+
+#ifdef BEHAVE_PLUGIN_DIR
+// The shipped docking, obstacle avoidance and wall following, with their defaults.
+inline std::vector<core::GuardedBehaviour> shipped_behaviours() {
+  std::vector<core::GuardedBehaviour> v;
+  for (const char* name : {"docking", "obstacle_avoidance", "wall_following"}) {
+    v.push_back(load(name, name, BEHAVE_PLUGIN_DIR, Params{}));
+  }
+  return v;
+}
+#endif
 
 inline std::chrono::nanoseconds steady_now() {
   return Clock::now().time_since_epoch();
