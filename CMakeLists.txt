@@ -21,8 +21,15 @@ include(cmake/Warnings.cmake)
 include(cmake/Sanitizers.cmake)
 
 include(GNUInstallDirs)
-set(BEHAVE_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/behave/plugins CACHE PATH
-    "where behaved looks for plugins by name")
+# Everything but the SDK is the daemon package; api/ puts the SDK in "dev".
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME daemon)
+# Install directories, relative to the prefix: behaved finds its plugins and config from
+# where its own binary is, so an install works wherever it is unpacked (a .deb, a scratch
+# prefix in the tests, /usr/local).
+set(BEHAVE_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/behave/plugins)
+set(BEHAVE_WORLD_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/behave/worlds)
+file(STRINGS api/include/behave/version.hpp abi_line REGEX "sdk_abi_version = [0-9]+")
+string(REGEX REPLACE ".*= ([0-9]+).*" "\\1" BEHAVE_SDK_ABI_VERSION "${abi_line}")
 
 # Where the test plugins (.so files the tests and benchmarks load) are built.
 set(BEHAVE_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test-plugins)
@@ -33,6 +40,9 @@ add_subdirectory(daemon)
 add_subdirectory(sim)
 add_subdirectory(cli)
 add_subdirectory(plugins)
+add_subdirectory(config)
+add_subdirectory(systemd)
+include(cmake/Packaging.cmake)
 
 if(BEHAVE_BUILD_TESTS)
   enable_testing()

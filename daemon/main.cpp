@@ -9,20 +9,12 @@
 
 #include "behave/core/behaviour_set.hpp"
 #include "behave/core/config.hpp"
+#include "behave/core/install_layout.hpp"
 #include "behave/io/daemon.hpp"
 #include "behave/io/log.hpp"
 #include "behave/oi/commands.hpp"
 
 namespace {
-
-// Run from the build tree, the daemon finds the plugins built beside it.
-std::string default_plugin_dir() {
-  std::error_code ec;
-  const auto exe = std::filesystem::canonical("/proc/self/exe", ec);
-  if (!ec && exe.parent_path() == std::filesystem::path(BEHAVE_BUILD_DAEMON_DIR))
-    return BEHAVE_BUILD_PLUGIN_DIR;
-  return BEHAVE_PLUGIN_DIR;
-}
 
 // --safe-stop: zero drive, Start, Stop, written to the device directly (ExecStopPost).
 int safe_stop(const std::string& device) {
@@ -52,7 +44,8 @@ int safe_stop(const std::string& device) {
 
 int main(int argc, char** argv) {
   CLI::App app{"behaved: behaviour-based control daemon for the iRobot Create 2"};
-  std::string config_path = "/etc/behaved/behaved.toml", device, socket, plugin_dir,
+  const auto layout = behave::core::this_install_layout();
+  std::string config_path = layout.config_file.string(), device, socket, plugin_dir,
               safe_stop_device;
   bool check_only = false, version = false, debug = false;
   app.add_option("--config", config_path, "configuration file")->capture_default_str();
@@ -87,7 +80,7 @@ int main(int argc, char** argv) {
   if (!device.empty()) config->device = device;
   if (!socket.empty()) config->socket_path = socket;
   if (!plugin_dir.empty()) config->plugin_dir = plugin_dir;
-  behave::io::Daemon daemon(std::move(*config), {config_path, default_plugin_dir()});
+  behave::io::Daemon daemon(std::move(*config), {config_path, layout.plugin_dir.string()});
   if (const auto status = daemon.init(); !status) {
     spdlog::error("{}", status.error());
     return 1;

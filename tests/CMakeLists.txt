@@ -30,9 +30,26 @@ function(behave_integration_test name)
   add_dependencies(${name} behave-sim)
 endfunction()
 
+# The scratch prefix the install tests install into (see the end of this file).
+set(BEHAVE_TEST_PREFIX ${CMAKE_BINARY_DIR}/install-test)
 add_subdirectory(integration)
 
-# behavectl's man page and bash completion are installed with it.
-add_test(NAME Install.BehavectlManPageAndCompletion
-         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DPREFIX=${CMAKE_BINARY_DIR}/install-test
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+# Install, package and out-of-tree SDK tests. The install into a scratch prefix is a fixture:
+# the example plugin builds against it, and the installed daemon loads that plugin by name.
+set(packaging ${CMAKE_CURRENT_SOURCE_DIR}/packaging)
+add_test(NAME Install.EveryFileInItsPlaceAndTheDaemonFindsThem
+         COMMAND bash ${packaging}/install_test.sh ${CMAKE_BINARY_DIR} ${BEHAVE_TEST_PREFIX})
+add_test(NAME Sdk.TheExamplePluginBuildsAgainstTheInstalledSdk
+         COMMAND bash ${packaging}/example_plugin_test.sh ${PROJECT_SOURCE_DIR}
+                 ${BEHAVE_TEST_PREFIX} ${CMAKE_BINARY_DIR}/example-plugin-test)
+add_test(NAME Package.DebsUnpackWithEveryFileAndWorkingMaintainerScripts
+         COMMAND bash ${packaging}/package_test.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_BINARY_DIR}/package-test)
+add_test(NAME Systemd.UnitVerifiesAndExposureIsAtMostTwo
+         COMMAND bash ${packaging}/systemd_test.sh ${CMAKE_BINARY_DIR}/systemd/behaved.service
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(Install.EveryFileInItsPlaceAndTheDaemonFindsThem PROPERTIES
+                     FIXTURES_SETUP installed RESOURCE_LOCK install_prefix)
+set_tests_properties(Sdk.TheExamplePluginBuildsAgainstTheInstalledSdk PROPERTIES
+                     FIXTURES_REQUIRED installed FIXTURES_SETUP example_plugin
+                     RESOURCE_LOCK install_prefix)

@@ -15,9 +15,13 @@ add_library(behave_core STATIC
   src/config.cpp
   src/controller.cpp
   src/guarded_behaviour.cpp
+  src/install_layout.cpp
   src/mode_manager.cpp
   src/plugin_loader.cpp)
 add_library(behave::core ALIAS behave_core)
 target_link_libraries(behave_core PUBLIC behave_core_config behave::oi nlohmann_json::nlohmann_json
                                           ${CMAKE_DL_LIBS})
 behave_warnings(behave_core)
+# Where the binaries find their plugins, config and worlds (install_layout.cpp).
+set_source_files_properties(src/install_layout.cpp PROPERTIES COMPILE_DEFINITIONS
+  "BEHAVE_BUILD_ROOT=\"${CMAKE_BINARY_DIR}\";BEHAVE_PLUGIN_SUBDIR=\"${BEHAVE_PLUGIN_INSTALL_DIR}\"")

@@ -4,6 +4,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "behave/core/install_layout.hpp"
 #include "behave/sim/run_command.hpp"
 #include "behave/sim/serve.hpp"
 #include "behave/sim/world_loader.hpp"
@@ -80,7 +81,7 @@ int main(int argc, char** argv) {
   add_fault_options(*serve, sim_options.faults);
 
   behave::sim::RunOptions run_options;
-  run_options.plugin_dir = BEHAVE_BUILD_PLUGIN_DIR;
+  run_options.plugin_dir = behave::core::this_install_layout().plugin_dir.string();
   auto* run = app.add_subcommand("run", "lockstep trials of behaved's Controller and plugins");
   run->add_option("--world", run_options.world_path, "world TOML file")
       ->required()
@@ -88,7 +89,8 @@ int main(int argc, char** argv) {
   run->add_option("--config", run_options.config_path, "behaved config")
       ->required()
       ->check(CLI::ExistingFile);
-  run->add_option("--plugin-dir", run_options.plugin_dir, "plugins by name (default: the build's)");
+  run->add_option("--plugin-dir", run_options.plugin_dir,
+                  "plugins by name (default: the build's, or the install's)");
   run->add_option("--trials", run_options.trials, "how many")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

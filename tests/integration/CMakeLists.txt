@@ -15,3 +15,19 @@ target_compile_definitions(integration_api PRIVATE
   BEHAVE_CTL_BIN="$<TARGET_FILE:behavectl>"
   BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")
 add_dependencies(integration_api behaved behavectl test_scripted)
+
+# The installed behaved loads the out-of-tree example plugin by name (needs the fixtures of
+# tests/CMakeLists.txt: the scratch install and the example built against it).
+add_executable(integration_sdk sdk_test.cpp)
+target_link_libraries(integration_sdk PRIVATE GTest::gtest_main GTest::gmock behave_test_support)
+behave_warnings(integration_sdk)
+target_compile_definitions(integration_sdk PRIVATE
+  BEHAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BEHAVE_SIM_BIN="$<TARGET_FILE:behave-sim>"
+  BEHAVE_DAEMON_BIN="${BEHAVE_TEST_PREFIX}/bin/behaved"
+  BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PREFIX}/${BEHAVE_PLUGIN_INSTALL_DIR}"
+  BEHAVE_INSTALLED_PLUGIN_DIR="${BEHAVE_TEST_PREFIX}/${BEHAVE_PLUGIN_INSTALL_DIR}")
+add_dependencies(integration_sdk behaved behave-sim docking obstacle_avoidance wall_following)
+gtest_discover_tests(integration_sdk DISCOVERY_TIMEOUT 30
+                     PROPERTIES FIXTURES_REQUIRED "installed;example_plugin"
+                                RESOURCE_LOCK install_prefix)

@@ -31,7 +31,8 @@ behave_unit_test(unit_core
   core/controller_test.cpp
   core/api_request_test.cpp
   core/histogram_test.cpp
-  core/phase_align_test.cpp)
+  core/phase_align_test.cpp
+  core/install_layout_test.cpp)
 target_link_libraries(unit_core PRIVATE behave::core)
 target_compile_definitions(unit_core PRIVATE
   BEHAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,0 +1,32 @@
+// cruise: drive straight ahead at a set speed, slowing down as the light bumps see something
+// in front. Put it last in the config: anything above it (docking, obstacle avoidance) wins.
+#include <algorithm>
+
+#include <behave/plugin.hpp>
+
+namespace {
+
+class Cruise : public behave::Behaviour {
+ public:
+  behave::Status configure(const behave::Params& params) override {
+    speed_mm_s_ = params.number("speed_mm_s", speed_mm_s_);
+    if (speed_mm_s_ <= 0 || speed_mm_s_ > 500) return behave::Error{"speed_mm_s: 0 < v <= 500"};
+    return {};
+  }
+
+  std::optional<behave::Proposal> step(const behave::Context& context) override {
+    const auto& frame = context.frame;
+    // The centre light bumps read about 0 in open space and rise towards 4095 near a wall.
+    const double nearest =
+        std::max(frame.light_bump_centre_left_signal, frame.light_bump_centre_right_signal);
+    const double slowdown = std::clamp(1.0 - nearest / 2000.0, 0.25, 1.0);
+    return behave::Proposal{behave::DriveCommand::straight(speed_mm_s_ * slowdown), "cruise"};
+  }
+
+ private:
+  double speed_mm_s_ = 150.0;
+};
+
+}  // namespace
+
+BEHAVE_PLUGIN(Cruise, "cruise", "drive straight ahead, slowing near walls")

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# examples/plugin builds out of tree against the installed SDK (find_package(behave), and
+# pkg-config), with nothing from this source tree, and installs into behaved's plugin dir.
+# Usage: example_plugin_test.sh SOURCE_DIR PREFIX WORK_DIR
+set -euo pipefail
+. "$(dirname "$0")/lib.sh"
+source_dir=$1 prefix=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+# A copy, so the build cannot reach the source tree by a relative path.
+cp -r "$source_dir/examples/plugin" "$work/src"
+
+cmake -S "$work/src" -B "$work/build" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
+cmake --build "$work/build" >/dev/null
+cmake --install "$work/build" >/dev/null
+expect_file "$prefix/lib/behave/plugins/cruise.so"
+nm -D --defined-only "$prefix/lib/behave/plugins/cruise.so" | grep -q " behave_plugin_descriptor$" ||
+  fail "cruise.so does not export behave_plugin_descriptor"
+
+# The same source through pkg-config.
+flags=$(PKG_CONFIG_PATH=$prefix/share/pkgconfig pkg-config --cflags behave)
+# shellcheck disable=SC2086
+g++ $flags -Wall -Wextra -Wpedantic -Werror -shared -fPIC -fvisibility=hidden \
+  -o "$work/cruise-pc.so" "$work/src/cruise.cpp"
+expect_file "$work/cruise-pc.so"
+echo "examples/plugin built with find_package(behave) and with pkg-config; installed cruise.so"

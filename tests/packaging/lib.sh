@@ -1,0 +1,6 @@
+# Shared by the packaging tests: failing checks with a clear message.
+fail() { echo "FAIL: $*" >&2; exit 1; }
+expect_file() { [ -e "$1" ] || fail "missing: $1"; }
+expect_grep() {  # pattern file
+  grep -qE -- "$1" "$2" || fail "$2 does not match /$1/"
+}

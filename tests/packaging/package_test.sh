@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# cpack -G DEB: both packages unpack into a scratch root with every file under /usr and /etc,
+# the control data is right, the unpacked daemon runs on the unpacked plugins, and the
+# maintainer scripts create the user and reload systemd and udev (run against stub tools
+# that record their arguments).
+# Usage: package_test.sh BUILD_DIR WORK_DIR
+set -euo pipefail
+. "$(dirname "$0")/lib.sh"
+build=$1 work=$2
+rm -rf "$work" && mkdir -p "$work"
+(cd "$build" && cpack -G DEB -B "$work/debs" >"$work/cpack.log" 2>&1) ||
+  { cat "$work/cpack.log"; fail "cpack"; }
+deb=$(ls "$work"/debs/behave_*_*.deb)
+dev=$(ls "$work"/debs/behave-dev_*_all.deb)
+
+root=$work/root
+dpkg-deb -x "$deb" "$root"
+dpkg-deb -x "$dev" "$root"
+for f in usr/bin/behaved usr/bin/behavectl usr/bin/behave-sim \
+    usr/lib/behave/plugins/docking.so usr/lib/behave/plugins/obstacle_avoidance.so \
+    usr/lib/behave/plugins/wall_following.so etc/behaved/behaved.toml \
+    usr/lib/systemd/system/behaved.service usr/lib/udev/rules.d/60-create2.rules \
+    usr/lib/sysusers.d/behaved.conf usr/lib/tmpfiles.d/behaved.conf \
+    usr/share/man/man8/behaved.8 usr/share/man/man1/behavectl.1 \
+    usr/share/behave/worlds/seed-arena.toml \
+    usr/include/behave/plugin.hpp usr/share/cmake/behave/behaveConfig.cmake \
+    usr/share/pkgconfig/behave.pc; do
+  expect_file "$root/$f"
+done
+# Nothing outside /usr and /etc, and nothing of the SDK in the daemon package.
+dpkg-deb -c "$deb" | awk '{print $6}' | grep -vE '^\./$|^\./(usr|etc)/' && fail "stray paths"
+dpkg-deb -c "$deb" | grep -q include/behave && fail "SDK headers in the daemon package"
+expect_grep "^ExecStart=/usr/bin/behaved --config /etc/behaved/behaved.toml$" \
+  "$root/usr/lib/systemd/system/behaved.service"
+
+control=$work/control
+dpkg-deb -e "$deb" "$control"
+expect_grep "^Package: behave$" "$control/control"
+expect_grep "^Depends: .*libspdlog" "$control/control"
+expect_grep "^/etc/behaved/behaved.toml$" "$control/conffiles"
+for script in postinst prerm postrm; do
+  [ -x "$control/$script" ] || fail "$script is not executable"
+  sh -n "$control/$script" || fail "$script has a syntax error"
+done
+[ "$(dpkg-deb -f "$dev" Architecture)" = all ] || fail "behave-dev is architecture-dependent"
+
+# The unpacked daemon finds the unpacked plugins (its prefix is $root/usr).
+out=$("$root/usr/bin/behaved" --check-config --config "$root/etc/behaved/behaved.toml" 2>&1) ||
+  fail "unpacked behaved: $out"
+grep -q "3 behaviours loaded from $root/usr/lib/behave/plugins" <<<"$out" || fail "$out"
+
+# The maintainer scripts against stubs that log what they were asked to do.
+stubs=$work/stubs && mkdir -p "$stubs"
+for tool in systemd-sysusers adduser udevadm systemctl systemd-tmpfiles deb-systemd-helper; do
+  printf '#!/bin/sh\necho "%s $*" >>"%s/calls"\n' "$tool" "$work" >"$stubs/$tool"
+  chmod +x "$stubs/$tool"
+done
+PATH=$stubs /bin/sh "$control/postinst" configure
+expect_grep "^systemd-sysusers behaved.conf$" "$work/calls"
+expect_grep "^udevadm control --reload-rules$" "$work/calls"
+expect_grep "^udevadm trigger " "$work/calls"
+expect_grep "^deb-systemd-helper enable behaved.service$" "$work/calls"
+if [ -d /run/systemd/system ]; then expect_grep "^systemctl daemon-reload$" "$work/calls"; fi
+grep -q "systemctl .*start" "$work/calls" && fail "a fresh install must not start the robot"
+# Without systemd-sysusers the user comes from adduser, in dialout.
+rm "$stubs/systemd-sysusers" "$work/calls"
+PATH=$stubs /bin/sh "$control/postinst" configure
+expect_grep "^adduser --quiet --system --group .* behaved$" "$work/calls"
+expect_grep "^adduser --quiet behaved dialout$" "$work/calls"
+rm "$work/calls"
+PATH=$stubs /bin/sh "$control/postrm" purge
+expect_grep "^udevadm control --reload-rules$" "$work/calls"
+expect_grep "^deb-systemd-helper purge behaved.service$" "$work/calls"
+echo "packages: $(basename "$deb") and $(basename "$dev") unpack with every file in place;" \
+  "the unpacked daemon loads its plugins; the maintainer scripts create the user and" \
+  "reload systemd and udev"
