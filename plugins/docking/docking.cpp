@@ -26,6 +26,7 @@
 
 #include "behave/plugin.hpp"
 #include "homing.hpp"
+#include "lineup.hpp"
 
 namespace {
 
@@ -83,10 +84,13 @@ class Docking : public behave::Behaviour {
  public:
   behave::Status configure(const behave::Params& p) override {
     const auto strategy = p.text("strategy", "seed");
-    if (strategy != "seed" && strategy != "homing") {
-      return behave::Error{"strategy must be \"seed\" (the original table) or \"homing\""};
+    if (strategy != "seed" && strategy != "homing" && strategy != "lineup") {
+      return behave::Error{
+          "strategy must be \"seed\" (the original table), \"homing\" or \"lineup\""};
     }
-    homing_ = strategy == "homing";
+    strategy_ = strategy == "homing"   ? Strategy::homing
+                : strategy == "lineup" ? Strategy::lineup
+                                       : Strategy::seed;
     s_.samples = static_cast<int>(p.integer("samples", s_.samples));
     s_.forward_mm_s = p.number("forward_mm_s", s_.forward_mm_s);
     s_.close_forward_mm_s = p.number("close_forward_mm_s", s_.close_forward_mm_s);
@@ -102,12 +106,31 @@ class Docking : public behave::Behaviour {
     h.back_off_s = p.number("back_off_s", h.back_off_s);
     h.lost_after_s = p.number("lost_after_s", h.lost_after_s);
     homing_strategy_ = behave::plugins::Homing(h);
+    behave::plugins::LineupSettings l;
+    l.approach_mm_s = p.number("forward_mm_s", l.approach_mm_s);
+    l.close_mm_s = p.number("close_forward_mm_s", l.close_mm_s);
+    l.back_mm_s = p.number("back_mm_s", l.back_mm_s);
+    l.turn_mm_s = p.number("rotate_mm_s", l.turn_mm_s);
+    l.sweep_mm_s = p.number("sweep_mm_s", l.sweep_mm_s);
+    l.cross_mm_s = p.number("cross_mm_s", l.cross_mm_s);
+    l.back_off_mm = p.number("back_off_mm", l.back_off_mm);
+    l.orbit_mm = p.number("orbit_mm", l.orbit_mm);
+    l.orbit_radius_mm = p.number("orbit_radius_mm", l.orbit_radius_mm);
+    l.max_cross_mm = p.number("max_cross_mm", l.max_cross_mm);
+    l.side_yaw_deg = p.number("side_yaw_deg", l.side_yaw_deg);
+    l.lean_deg = p.number("lean_deg", l.lean_deg);
+    l.heading_gain = p.number("heading_gain", l.heading_gain);
+    l.lost_after_s = p.number("lost_after_s", l.lost_after_s);
+    l.rest_s = p.number("rest_s", l.rest_s);
+    l.samples = s_.samples;
+    lineup_strategy_ = behave::plugins::Lineup(l);
     return {};
   }
   void on_deactivate() override { reset(); }
 
   std::optional<Proposal> step(const Context& ctx) override {
-    if (homing_) return homing_strategy_.step(ctx);
+    if (strategy_ == Strategy::homing) return homing_strategy_.step(ctx);
+    if (strategy_ == Strategy::lineup) return lineup_strategy_.step(ctx);
     const auto& f = ctx.frame;
     const DockBeams left = f.ir_left.dock(), right = f.ir_right.dock(), omni = f.ir_omni.dock();
     const bool close = left.force_field || right.force_field || omni.force_field;
@@ -130,6 +153,7 @@ class Docking : public behave::Behaviour {
  private:
   void reset() {
     homing_strategy_.reset();
+    lineup_strategy_.reset();
     sample_left_ = sample_right_ = sample_omni_ = {};
     sample_seen_ = false;
     sampled_ = 0;
@@ -193,8 +217,10 @@ class Docking : public behave::Behaviour {
   }
 
   Settings s_;
-  bool homing_ = false;
+  enum class Strategy { seed, homing, lineup };
+  Strategy strategy_ = Strategy::seed;
   behave::plugins::Homing homing_strategy_;
+  behave::plugins::Lineup lineup_strategy_;
   DockBeams sample_left_, sample_right_, sample_omni_;
   bool sample_seen_ = false;
   int sampled_ = 0;

@@ -99,6 +99,8 @@ int main(int argc, char** argv) {
   run->add_option("--start", run_options.start_index, "which [[start]] pose; -1 = by seed");
   run->add_option("--time-limit", run_options.time_limit_s, "simulated seconds per trial")
       ->capture_default_str();
+  run->add_option("--trace", run_options.trace_path,
+                  "write every tick (time, pose, behaviour, action, IR, bump) to this file");
   run->add_flag("--json", run_options.json, "one JSON object per trial, then a summary");
   run->add_option("--svg", run_options.svg_dir, "write each trial's path as DIR/trial-SEED.svg");
 

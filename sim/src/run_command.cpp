@@ -66,12 +66,15 @@ int run_command(const RunOptions& o) {
   setup.keep_svg = !o.svg_dir.empty();
   const bool docking_goal = setup.world.has_dock;
   std::vector<TrialResult> results;
+  std::ofstream trace;
+  if (!o.trace_path.empty()) trace.open(o.trace_path);
   for (int i = 0; i < o.trials; ++i) {
     TrialOptions t;
     t.seed = o.seed + static_cast<std::uint64_t>(i);
     t.time_limit_s = o.time_limit_s;
     t.stop_when_docked = true;
     t.start_index = o.start_index;
+    if (trace.is_open()) t.trace = &trace;
     auto r = run_trial(setup, t);
     if (!r) {
       std::cerr << "behave-sim: " << r.error() << '\n';

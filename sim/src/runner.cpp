@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 
 #include "behave/core/behaviour_set.hpp"
 #include "behave/oi/decode.hpp"
@@ -70,6 +71,15 @@ class DwellMeter {
   double longest_ = 0.0;
 };
 
+void write_trace(std::ostream& out, const Simulation& sim, const std::string& who,
+                 std::string_view action, const SensorFrame& f) {
+  const Pose& pose = sim.body().pose();
+  out << seconds(sim.now()) << ' ' << pose.position_mm.x() << ' ' << pose.position_mm.y() << ' '
+      << pose.heading_rad * 180.0 / std::numbers::pi << ' ' << who << ' ' << action
+      << " omni=" << int(f.ir_omni.code) << " left=" << int(f.ir_left.code)
+      << " right=" << int(f.ir_right.code) << " bump=" << f.any_bump() << '\n';
+}
+
 }  // namespace
 
 Result<TrialResult> run_trial(const RunSetup& setup, const TrialOptions& options) {
@@ -120,6 +130,7 @@ Result<TrialResult> run_trial(const RunSetup& setup, const TrialOptions& options
     const std::string who = out.winner >= 0 ? names[static_cast<std::size_t>(out.winner)]
                                             : std::string(out.action.view());
     in_control[who] += seconds(period);
+    if (options.trace) write_trace(*options.trace, sim, who, out.action.view(), frame);
     sim.set_label(who);
     for (const auto& e : out.events)
       r.quarantines += e.kind == core::EventKind::quarantined;

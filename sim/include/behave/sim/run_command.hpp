@@ -14,6 +14,7 @@ struct RunOptions {
   std::string svg_dir;
   double time_limit_s = 300.0;
   int start_index = -1;
+  std::string trace_path;  // every tick of every trial, for debugging a behaviour
 };
 
 int run_command(const RunOptions& options);

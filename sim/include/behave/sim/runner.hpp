@@ -3,6 +3,7 @@
 // against the simulated robot, through the OI bytes both ways, as fast as the CPU allows.
 #include <cstdint>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@ struct TrialOptions {
   double time_limit_s = 300.0;   // five simulated minutes
   bool stop_when_docked = true;  // end the trial at the first charging
   int start_index = -1;
+  std::ostream* trace = nullptr;  // one line per tick: time, pose, who, action, IR, bumps
 };
 
 struct TrialResult {

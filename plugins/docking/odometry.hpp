@@ -1,0 +1,41 @@
+#pragma once
+// Heading and distance from the wheel encoders (packets 43/44), which the docking strategies
+// trust more than the robot's own angle packet (create2-oi.md §7: it under-reports turns).
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+
+#include "behave/geometry.hpp"
+#include "behave/sensor_frame.hpp"
+
+namespace behave::plugins {
+
+inline double wrap_rad(double a) {
+  return std::remainder(a, 2.0 * std::numbers::pi);
+}
+
+class EncoderOdometry {
+ public:
+  void update(const SensorFrame& f) {
+    if (started_) {
+      const double left_mm =
+          create2::encoder_delta(left_, f.left_encoder_counts) * create2::mm_per_encoder_count;
+      const double right_mm =
+          create2::encoder_delta(right_, f.right_encoder_counts) * create2::mm_per_encoder_count;
+      heading_rad_ += (right_mm - left_mm) / create2::wheelbase_mm;
+      travelled_mm_ += (right_mm + left_mm) / 2.0;
+    }
+    left_ = f.left_encoder_counts;
+    right_ = f.right_encoder_counts;
+    started_ = true;
+  }
+  double heading_rad() const { return heading_rad_; }    // unwrapped: counts whole turns
+  double travelled_mm() const { return travelled_mm_; }  // signed: backwards subtracts
+
+ private:
+  bool started_ = false;
+  std::uint16_t left_ = 0, right_ = 0;
+  double heading_rad_ = 0.0, travelled_mm_ = 0.0;
+};
+
+}  // namespace behave::plugins
