@@ -24,8 +24,8 @@
 #include <numbers>
 #include <optional>
 
+#include "../common/encoder_odometry.hpp"
 #include "behave/behaviour.hpp"
-#include "odometry.hpp"
 
 namespace behave::plugins {
 

@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <random>
 
+#include "../common/encoder_odometry.hpp"
 #include "behave/geometry.hpp"
 #include "behave/plugin.hpp"
 #include "pid.hpp"
@@ -36,6 +38,12 @@ struct Settings {
   int oscillation_flips = 6;                 // oscillation_flips: this many turn reversals ...
   double oscillation_window_s = 4.0;         // ... within this window is an oscillation
   double escape_deg = 100.0;  // escape_deg: the turn away from the wall that breaks it
+  // leave_after_s: after following walls this long without a break, turn away by a random
+  // angle in [leave_min_deg, leave_max_deg] and seek another, so the robot does not circle
+  // one island (a sofa) for ever and the rest of the room gets explored. 0 = never.
+  double leave_after_s = 45.0;
+  double leave_min_deg = 60.0;
+  double leave_max_deg = 150.0;
 };
 
 class WallFollowing : public behave::Behaviour {
@@ -59,6 +67,11 @@ class WallFollowing : public behave::Behaviour {
     s_.oscillation_flips = static_cast<int>(p.integer("oscillation_flips", s_.oscillation_flips));
     s_.oscillation_window_s = p.number("oscillation_window_s", s_.oscillation_window_s);
     s_.escape_deg = p.number("escape_deg", s_.escape_deg);
+    s_.leave_after_s = p.number("leave_after_s", s_.leave_after_s);
+    s_.leave_min_deg = p.number("leave_min_deg", s_.leave_min_deg);
+    s_.leave_max_deg = p.number("leave_max_deg", s_.leave_max_deg);
+    if (s_.leave_after_s < 0 || s_.leave_min_deg <= 0 || s_.leave_max_deg < s_.leave_min_deg)
+      return behave::Error{"need leave_after_s >= 0 and 0 < leave_min_deg <= leave_max_deg"};
     if (s_.speed_mm_s <= 0 || s_.setpoint <= 0 || s_.max_turn_rad_s <= 0) {
       return behave::Error{"speed_mm_s, setpoint and max_turn_rad_s must be positive"};
     }
@@ -70,9 +83,17 @@ class WallFollowing : public behave::Behaviour {
   void on_deactivate() override { reset(); }
 
   std::optional<Proposal> step(const Context& ctx) override {
+    const auto& f = ctx.frame;
+    // A wall followed into a cliff (a stair edge the light bumps cannot see) would be
+    // followed straight back into it once obstacle avoidance has turned the robot away:
+    // leave that wall instead, as soon as this behaviour drives again.
+    odometry_.update(f);
+    if (f.any_cliff() && !leave_when_back_) {
+      leave_when_back_ = true;
+      cliff_heading_rad_ = odometry_.heading_rad();
+    }
     if (proposed_last_ && !ctx.won_last_tick) reset();  // preempted: start afresh
     proposed_last_ = true;
-    const auto& f = ctx.frame;
     // Signals on the followed side; `toward` turns towards that side (CCW is positive).
     const double side = s_.left_side ? f.light_bump_left_signal : f.light_bump_right_signal;
     const double front_side =
@@ -82,13 +103,30 @@ class WallFollowing : public behave::Behaviour {
     const double toward = s_.left_side ? 1.0 : -1.0;
     const double dt = std::chrono::duration<double>(ctx.period).count();
 
+    if (turning_along_cliff_) return turn_along_cliff(toward);
     if (ctx.now < escape_until_)
-      return turn(-toward * s_.max_turn_rad_s * 0.75, 0.0, "escape_corner");
+      return turn(-toward * s_.max_turn_rad_s * 0.75, 0.0,
+                  leaving_ ? "leave_wall" : "escape_corner");
     const bool wall = side > s_.wall_seen || front > s_.front_seen || front_side > s_.wall_seen;
-    if (wall) last_wall_ = ctx.now;
-    if (!wall && ctx.now - last_wall_ > seconds(s_.seek_after_s)) {
+    // Leaving ends at the next wall: one ahead, or one seen after the old one was lost.
+    if (leaving_ && !wall) lost_old_wall_ = true;
+    if (leaving_ && (front > s_.front_seen || (wall && lost_old_wall_))) leaving_ = false;
+    if (wall && !leaving_) {
+      if (ctx.now - last_wall_ > seconds(s_.seek_after_s)) following_since_ = ctx.now;
+      last_wall_ = ctx.now;
+    }
+    if (leaving_ || (!wall && ctx.now - last_wall_ > seconds(s_.seek_after_s))) {
       reset_controllers();
       return drive(DriveCommand::straight(s_.speed_mm_s), "seek_wall");
+    }
+    if (s_.leave_after_s > 0 && ctx.now - following_since_ > seconds(s_.leave_after_s))
+      return leave_wall(ctx, toward);
+    if (leave_when_back_ && ctx.won_last_tick && !f.any_cliff()) {
+      // Treat the cliff as a wall ahead, which the light bumps cannot see: face 90° away
+      // from the followed side of the heading it was hit at, then seek along its edge.
+      leave_when_back_ = false;
+      turning_along_cliff_ = true;
+      return turn_along_cliff(toward);
     }
     // Side PID on the signal normalised by the setpoint: too far (below 1) turns towards the
     // wall, too close turns away; losing the wall round a convex corner turns towards it.
@@ -125,6 +163,32 @@ class WallFollowing : public behave::Behaviour {
     return drive({v_mm_s - half, v_mm_s + half}, action);
   }
 
+  std::optional<Proposal> turn_along_cliff(double toward) {
+    const double target = cliff_heading_rad_ - toward * std::numbers::pi / 2.0;
+    const double error = std::remainder(target - odometry_.heading_rad(), 2.0 * std::numbers::pi);
+    if (std::abs(error) < 0.05) {
+      turning_along_cliff_ = false;
+      leaving_ = true;
+      lost_old_wall_ = false;
+      return drive(DriveCommand::straight(s_.speed_mm_s), "seek_wall");
+    }
+    const double omega = std::clamp(3.0 * error, -s_.max_turn_rad_s, s_.max_turn_rad_s) * 0.75;
+    return turn(omega, 0.0, "turn_along_cliff");
+  }
+
+  // Turns away from the wall by a random angle, then seeks straight until another wall.
+  std::optional<Proposal> leave_wall(const Context& ctx, double toward) {
+    const double omega = s_.max_turn_rad_s * 0.75;
+    const double angle_deg =
+        std::uniform_real_distribution<double>(s_.leave_min_deg, s_.leave_max_deg)(ctx.rng);
+    escape_until_ = ctx.now + duration_cast<nanoseconds>(
+                                  duration<double>(angle_deg * std::numbers::pi / 180.0 / omega));
+    leaving_ = true;
+    lost_old_wall_ = false;
+    following_since_ = ctx.now;
+    return turn(-toward * omega, 0.0, "leave_wall");
+  }
+
   // Counts reversals of a hard turn; too many in the window is the corner oscillation.
   bool detect_oscillation(double omega, TimePoint now) {
     const int sign = omega > 0.4 * s_.max_turn_rad_s    ? 1
@@ -154,6 +218,8 @@ class WallFollowing : public behave::Behaviour {
   void reset() {
     reset_controllers();
     proposed_last_ = false;
+    leaving_ = false;
+    turning_along_cliff_ = false;
     flip_count_ = 0;
     last_sign_ = 0;
   }
@@ -162,6 +228,13 @@ class WallFollowing : public behave::Behaviour {
   Pid side_pid_, front_pid_;
   TimePoint last_wall_{};
   TimePoint escape_until_{};
+  TimePoint following_since_{};
+  bool leaving_ = false;
+  bool leave_when_back_ = false;
+  bool lost_old_wall_ = false;
+  bool turning_along_cliff_ = false;
+  double cliff_heading_rad_ = 0.0;
+  behave::plugins::EncoderOdometry odometry_;
   std::array<TimePoint, 16> flips_{};
   std::size_t flip_count_ = 0;
   int last_sign_ = 0;
