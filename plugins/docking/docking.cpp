@@ -117,6 +117,7 @@ class Docking : public behave::Behaviour {
     l.orbit_mm = p.number("orbit_mm", l.orbit_mm);
     l.orbit_radius_mm = p.number("orbit_radius_mm", l.orbit_radius_mm);
     l.max_cross_mm = p.number("max_cross_mm", l.max_cross_mm);
+    l.close_in_mm = p.number("close_in_mm", l.close_in_mm);
     l.side_yaw_deg = p.number("side_yaw_deg", l.side_yaw_deg);
     l.lean_deg = p.number("lean_deg", l.lean_deg);
     l.heading_gain = p.number("heading_gain", l.heading_gain);

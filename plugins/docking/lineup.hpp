@@ -40,6 +40,7 @@ struct LineupSettings {
   double orbit_mm = 1200.0;        // orbit_mm: at most this far round the dock per sweep
   double orbit_radius_mm = 550.0;  // orbit_radius_mm: about the force field's radius
   double max_cross_mm = 1500.0;    // max_cross_mm: no centre strip by then: start again
+  double close_in_mm = 500.0;      // close_in_mm: along the beam when lost crossing at range
   double side_yaw_deg = 35.0;      // side_yaw_deg: the side receivers' yaw (one-arc bearing)
   double lean_deg = 10.0;          // lean_deg: approach heading offset towards the strip
   double heading_gain = 2.5;       // heading_gain: rad/s per rad of heading error
@@ -72,10 +73,18 @@ class Lineup {
     if (phase_ == Phase::idle) {
       if (!seen) return std::nullopt;
       sweeps_ = 0;
+      closed_in_ = false;
       start_sweep();
     } else if (driving() && ctx.now - last_seen_ > seconds(s_.lost_after_s)) {
-      phase_ = Phase::idle;
-      return std::nullopt;
+      if (phase_ != Phase::cross || closed_in_) {
+        phase_ = Phase::idle;
+        return std::nullopt;
+      }
+      // Lost while crossing: the robot was at the beams' range, where turning away loses
+      // them. Face the dock again and close in along the beam, then start over from there.
+      closed_in_ = true;
+      last_seen_ = ctx.now;
+      phase_ = Phase::turn_back;
     }
     if (phase_ == Phase::sweep && sweeps_ > s_.max_sweeps) return rest(ctx);
     if (f.any_bump() && phase_ != Phase::back_off) on_bump();
@@ -91,6 +100,8 @@ class Lineup {
     sweep,
     face,
     sample,
+    turn_back,
+    close_in,
     turn_to_cross,
     cross,
     recentre,
@@ -137,6 +148,10 @@ class Lineup {
       case Phase::turn_to_cross:
         return turn_then(cross_heading_, crossing_to_line_ ? Phase::cross : Phase::orbit,
                          "turn_to_line");
+      case Phase::turn_back:
+        return turn_then(approach_heading_, Phase::close_in, "close_in");
+      case Phase::close_in:
+        return close_in();
       case Phase::cross:
         return cross();
       case Phase::recentre:
@@ -224,6 +239,14 @@ class Lineup {
                      "turn_to_line");
   }
 
+  std::optional<Proposal> close_in() {
+    if (travelled() - mark_ > s_.close_in_mm) {
+      start_sweep();
+      return Proposal{DriveCommand::stop(), "close_in", true};
+    }
+    return hold_heading(approach_heading_, s_.approach_mm_s, "close_in");
+  }
+
   std::optional<Proposal> cross() {
     const bool centre = omni_.red_buoy && omni_.green_buoy;
     const bool far_side =
@@ -307,7 +330,9 @@ class Lineup {
   int off_strip_ticks_ = 0;
   bool crossing_to_line_ = false, in_strip_ = false;
   int samples_ = 0;
-  int sweeps_ = 0;  // since the attempt began or the robot was last on the line
+  int sweeps_ = 0;
+  bool closed_in_ =
+      false;  // once per attempt  // since the attempt began or the robot was last on the line
 };
 
 }  // namespace behave::plugins
