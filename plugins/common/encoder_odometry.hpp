@@ -22,8 +22,13 @@ class EncoderOdometry {
           create2::encoder_delta(left_, f.left_encoder_counts) * create2::mm_per_encoder_count;
       const double right_mm =
           create2::encoder_delta(right_, f.right_encoder_counts) * create2::mm_per_encoder_count;
-      heading_rad_ += (right_mm - left_mm) / create2::wheelbase_mm;
-      travelled_mm_ += (right_mm + left_mm) / 2.0;
+      const double forward_mm = (right_mm + left_mm) / 2.0;
+      const double turn_rad = (right_mm - left_mm) / create2::wheelbase_mm;
+      const double mid_heading = heading_rad_ + turn_rad / 2.0;
+      x_mm_ += forward_mm * std::cos(mid_heading);
+      y_mm_ += forward_mm * std::sin(mid_heading);
+      heading_rad_ += turn_rad;
+      travelled_mm_ += forward_mm;
     }
     left_ = f.left_encoder_counts;
     right_ = f.right_encoder_counts;
@@ -31,11 +36,13 @@ class EncoderOdometry {
   }
   double heading_rad() const { return heading_rad_; }    // unwrapped: counts whole turns
   double travelled_mm() const { return travelled_mm_; }  // signed: backwards subtracts
+  double x_mm() const { return x_mm_; }                  // from where the odometry started
+  double y_mm() const { return y_mm_; }
 
  private:
   bool started_ = false;
   std::uint16_t left_ = 0, right_ = 0;
-  double heading_rad_ = 0.0, travelled_mm_ = 0.0;
+  double heading_rad_ = 0.0, travelled_mm_ = 0.0, x_mm_ = 0.0, y_mm_ = 0.0;
 };
 
 }  // namespace behave::plugins

@@ -69,20 +69,30 @@ class ObstacleAvoidance : public behave::Behaviour {
       return propose(DriveCommand::stop(), "hold_wheel_drop");
     }
     if (preempted) phase_ = Phase::idle;  // a higher behaviour took over: start afresh
-    if (const auto side = hazard_side(ctx.frame)) {
+    // A new hazard starts a manoeuvre; one that persists through the back-off (wedged in a
+    // narrow corner, the bumper stays pressed) does not restart it, or the robot would back
+    // off for ever: the rotation is what moves the contact off the bumper.
+    const auto side = hazard_side(ctx.frame);
+    if (side && (phase_ == Phase::idle || !hazard_last_)) {
       if (phase_ != Phase::back_off) start(*side, ctx);
     }
+    hazard_last_ = side.has_value();
     if (phase_ == Phase::back_off && ctx.now >= phase_end_) {
+      // Still pressed after backing off: pinched (a wedge narrower behind than ahead), so
+      // the next back-off goes the other way.
+      if (side) back_sign_ = -back_sign_;
       phase_ = Phase::rotate;
       phase_end_ = ctx.now + rotate_time_;
     }
     if (phase_ == Phase::rotate && ctx.now >= phase_end_) {
+      if (!side) back_sign_ = -1.0;  // free again
       phase_ = Phase::idle;
       last_end_ = ctx.now;
     }
     switch (phase_) {
       case Phase::back_off:
-        return propose(DriveCommand::straight(-s_.back_off_speed_mm_s), "back_off");
+        return propose(DriveCommand::straight(back_sign_ * s_.back_off_speed_mm_s),
+                       back_sign_ < 0 ? "back_off" : "push_out");
       case Phase::rotate:
         return propose(DriveCommand::spin(turn_sign_ * s_.spin_speed_mm_s),
                        turn_sign_ > 0 ? "rotate_ccw" : "rotate_cw");
@@ -130,6 +140,8 @@ class ObstacleAvoidance : public behave::Behaviour {
   double turn_sign_ = 1.0;
   int repeats_ = 0;
   bool proposed_last_ = false;
+  bool hazard_last_ = false;
+  double back_sign_ = -1.0;  // -1 backs off; +1 pushes out forwards when pinched
 };
 
 }  // namespace

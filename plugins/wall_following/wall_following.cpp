@@ -31,6 +31,7 @@ struct Settings {
   double setpoint = 700.0;      // setpoint: side signal to hold (≈ 50 mm in the default sim)
   double wall_seen = 40.0;      // wall_seen: a side signal above this is a wall
   double front_seen = 150.0;    // front_seen: a front signal above this is a wall ahead
+  double front_stop = 1500.0;   // front_stop: above this, turn on the spot (≈ 30 mm away)
   double max_turn_rad_s = 2.0;  // max_turn_rad_s
   double seek_after_s = 3.0;    // seek_after_s: no wall this long: drive straight to find one
   PidGains side{1.2, 0.3, 0.08, 1.0, 2.0};   // kp, ki, kd on the normalised side signal
@@ -38,12 +39,20 @@ struct Settings {
   int oscillation_flips = 6;                 // oscillation_flips: this many turn reversals ...
   double oscillation_window_s = 4.0;         // ... within this window is an oscillation
   double escape_deg = 100.0;  // escape_deg: the turn away from the wall that breaks it
-  // leave_after_s: after following walls this long without a break, turn away by a random
-  // angle in [leave_min_deg, leave_max_deg] and seek another, so the robot does not circle
-  // one island (a sofa) for ever and the rest of the room gets explored. 0 = never.
-  double leave_after_s = 45.0;
+  // Leaving a wall: back within island_closes_mm of where following began after at least
+  // island_min_mm along it (circling an island, a sofa), or after leave_after_s of following
+  // without a break (0 = never), turn away by a random angle in [leave_min_deg,
+  // leave_max_deg] and seek another wall, so the rest of the room gets explored.
+  double island_min_mm = 2000.0;
+  double island_closes_mm = 400.0;
+  double leave_after_s = 120.0;
   double leave_min_deg = 60.0;
   double leave_max_deg = 150.0;
+  // corner_bumps, corner_window_s: this many bumps this soon is a corner to escape;
+  // corner_escape_deg: how far to turn away from the wall then.
+  int corner_bumps = 3;
+  double corner_window_s = 12.0;
+  double corner_escape_deg = 150.0;
 };
 
 class WallFollowing : public behave::Behaviour {
@@ -57,6 +66,7 @@ class WallFollowing : public behave::Behaviour {
     s_.setpoint = p.number("setpoint", s_.setpoint);
     s_.wall_seen = p.number("wall_seen", s_.wall_seen);
     s_.front_seen = p.number("front_seen", s_.front_seen);
+    s_.front_stop = p.number("front_stop", s_.front_stop);
     s_.max_turn_rad_s = p.number("max_turn_rad_s", s_.max_turn_rad_s);
     s_.seek_after_s = p.number("seek_after_s", s_.seek_after_s);
     s_.side.kp = p.number("kp", s_.side.kp);
@@ -68,6 +78,13 @@ class WallFollowing : public behave::Behaviour {
     s_.oscillation_window_s = p.number("oscillation_window_s", s_.oscillation_window_s);
     s_.escape_deg = p.number("escape_deg", s_.escape_deg);
     s_.leave_after_s = p.number("leave_after_s", s_.leave_after_s);
+    s_.island_min_mm = p.number("island_min_mm", s_.island_min_mm);
+    s_.island_closes_mm = p.number("island_closes_mm", s_.island_closes_mm);
+    s_.corner_bumps = static_cast<int>(p.integer("corner_bumps", s_.corner_bumps));
+    s_.corner_window_s = p.number("corner_window_s", s_.corner_window_s);
+    s_.corner_escape_deg = p.number("corner_escape_deg", s_.corner_escape_deg);
+    if (s_.corner_bumps < 2 || s_.corner_bumps > 8)
+      return behave::Error{"corner_bumps must be 2..8"};
     s_.leave_min_deg = p.number("leave_min_deg", s_.leave_min_deg);
     s_.leave_max_deg = p.number("leave_max_deg", s_.leave_max_deg);
     if (s_.leave_after_s < 0 || s_.leave_min_deg <= 0 || s_.leave_max_deg < s_.leave_min_deg)
@@ -92,6 +109,7 @@ class WallFollowing : public behave::Behaviour {
       leave_when_back_ = true;
       cliff_heading_rad_ = odometry_.heading_rad();
     }
+    note_bump(f.any_bump(), ctx.now);
     if (proposed_last_ && !ctx.won_last_tick) reset();  // preempted: start afresh
     proposed_last_ = true;
     // Signals on the followed side; `toward` turns towards that side (CCW is positive).
@@ -103,6 +121,10 @@ class WallFollowing : public behave::Behaviour {
     const double toward = s_.left_side ? 1.0 : -1.0;
     const double dt = std::chrono::duration<double>(ctx.period).count();
 
+    if (corner_escape_pending_ && ctx.won_last_tick && !f.any_bump()) {
+      corner_escape_pending_ = false;
+      return turn_away_and_seek(ctx, toward, s_.corner_escape_deg);
+    }
     if (turning_along_cliff_) return turn_along_cliff(toward);
     if (ctx.now < escape_until_)
       return turn(-toward * s_.max_turn_rad_s * 0.75, 0.0,
@@ -112,14 +134,15 @@ class WallFollowing : public behave::Behaviour {
     if (leaving_ && !wall) lost_old_wall_ = true;
     if (leaving_ && (front > s_.front_seen || (wall && lost_old_wall_))) leaving_ = false;
     if (wall && !leaving_) {
-      if (ctx.now - last_wall_ > seconds(s_.seek_after_s)) following_since_ = ctx.now;
+      if (ctx.now - last_wall_ > seconds(s_.seek_after_s)) start_following(ctx.now);
       last_wall_ = ctx.now;
     }
     if (leaving_ || (!wall && ctx.now - last_wall_ > seconds(s_.seek_after_s))) {
       reset_controllers();
       return drive(DriveCommand::straight(s_.speed_mm_s), "seek_wall");
     }
-    if (s_.leave_after_s > 0 && ctx.now - following_since_ > seconds(s_.leave_after_s))
+    if (went_round_an_island() ||
+        (s_.leave_after_s > 0 && ctx.now - following_since_ > seconds(s_.leave_after_s)))
       return leave_wall(ctx, toward);
     if (leave_when_back_ && ctx.won_last_tick && !f.any_cliff()) {
       // Treat the cliff as a wall ahead, which the light bumps cannot see: face 90° away
@@ -146,9 +169,12 @@ class WallFollowing : public behave::Behaviour {
                                     s_.escape_deg * std::numbers::pi / 180.0 / omega_escape));
       return turn(-toward * omega_escape, 0.0, "escape_corner");
     }
-    // Slow down in proportion to how hard it turns, so tight corners stay tight.
+    // Slow down in proportion to how hard it turns, so tight corners stay tight; with a wall
+    // close ahead (the tip of an acute corner) turn on the spot rather than push into it.
     const double v =
-        s_.speed_mm_s * std::clamp(1.0 - std::abs(omega) / s_.max_turn_rad_s * 0.7, 0.3, 1.0);
+        front > s_.front_stop
+            ? 0.0
+            : s_.speed_mm_s * std::clamp(1.0 - std::abs(omega) / s_.max_turn_rad_s * 0.7, 0.3, 1.0);
     return turn(omega, v, action);
   }
 
@@ -176,17 +202,50 @@ class WallFollowing : public behave::Behaviour {
     return turn(omega, 0.0, "turn_along_cliff");
   }
 
+  void start_following(TimePoint now) {
+    following_since_ = now;
+    loop_x_mm_ = odometry_.x_mm();
+    loop_y_mm_ = odometry_.y_mm();
+    loop_from_mm_ = odometry_.travelled_mm();
+  }
+  // Back where this stretch of wall following began, after going some way: the wall is an
+  // island (a sofa in the middle of the room), which following will only circle again.
+  bool went_round_an_island() const {
+    if (odometry_.travelled_mm() - loop_from_mm_ < s_.island_min_mm) return false;
+    return std::hypot(odometry_.x_mm() - loop_x_mm_, odometry_.y_mm() - loop_y_mm_) <
+           s_.island_closes_mm;
+  }
+
   // Turns away from the wall by a random angle, then seeks straight until another wall.
   std::optional<Proposal> leave_wall(const Context& ctx, double toward) {
-    const double omega = s_.max_turn_rad_s * 0.75;
     const double angle_deg =
         std::uniform_real_distribution<double>(s_.leave_min_deg, s_.leave_max_deg)(ctx.rng);
+    return turn_away_and_seek(ctx, toward, angle_deg);
+  }
+  std::optional<Proposal> turn_away_and_seek(const Context& ctx, double toward, double angle_deg) {
+    const double omega = s_.max_turn_rad_s * 0.75;
     escape_until_ = ctx.now + duration_cast<nanoseconds>(
                                   duration<double>(angle_deg * std::numbers::pi / 180.0 / omega));
     leaving_ = true;
     lost_old_wall_ = false;
-    following_since_ = ctx.now;
+    start_following(ctx.now);
     return turn(-toward * omega, 0.0, "leave_wall");
+  }
+
+  // Obstacle avoidance turns away from the side bumped, this behaviour back towards its
+  // wall: in an acute corner the two would take turns for ever. Bumps coming this often
+  // mean such a corner; once back in control, turn well away from the wall and leave it.
+  void note_bump(bool bump, TimePoint now) {
+    if (bump && !bumped_) {
+      bump_times_[bump_count_++ % bump_times_.size()] = now;
+      const auto n = static_cast<std::size_t>(s_.corner_bumps);
+      if (bump_count_ >= n &&
+          now - bump_times_[(bump_count_ - n) % bump_times_.size()] < seconds(s_.corner_window_s)) {
+        corner_escape_pending_ = true;
+        bump_count_ = 0;
+      }
+    }
+    bumped_ = bump;
   }
 
   // Counts reversals of a hard turn; too many in the window is the corner oscillation.
@@ -229,10 +288,14 @@ class WallFollowing : public behave::Behaviour {
   TimePoint last_wall_{};
   TimePoint escape_until_{};
   TimePoint following_since_{};
+  double loop_x_mm_ = 0.0, loop_y_mm_ = 0.0, loop_from_mm_ = 0.0;
   bool leaving_ = false;
   bool leave_when_back_ = false;
   bool lost_old_wall_ = false;
   bool turning_along_cliff_ = false;
+  bool corner_escape_pending_ = false, bumped_ = false;
+  std::array<TimePoint, 8> bump_times_{};
+  std::size_t bump_count_ = 0;
   double cliff_heading_rad_ = 0.0;
   behave::plugins::EncoderOdometry odometry_;
   std::array<TimePoint, 16> flips_{};

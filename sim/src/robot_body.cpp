@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <utility>
 
 namespace behave::sim {
@@ -57,6 +58,21 @@ double RobotBody::nearest_solid_mm(const Vec2& p) const {
   return nearest;
 }
 
+// The part of `step` along the wall nearest the robot (its component into the wall removed).
+Vec2 RobotBody::along_nearest_wall(const Vec2& step) const {
+  double nearest = std::numeric_limits<double>::infinity();
+  Vec2 normal = Vec2::Zero();
+  for (const auto& s : solid_) {
+    const Vec2 away = pose_.position_mm - closest_point(s, pose_.position_mm);
+    if (away.norm() < nearest && away.norm() > 0) {
+      nearest = away.norm();
+      normal = away / away.norm();
+    }
+  }
+  const double into = step.dot(normal);
+  return into < 0 ? Vec2(step - into * normal) : step;
+}
+
 double RobotBody::take_left_travel_mm() {
   return std::exchange(left_travel_, 0.0);
 }
@@ -87,14 +103,24 @@ void RobotBody::step(double dt_s, std::mt19937_64& rng) {
   const double v = (left + right) / 2.0;
   const double omega = (right - left) / create2::wheelbase_mm;
   const double mid_heading = pose_.heading_rad + omega * dt_s / 2.0;
-  const Vec2 next = pose_.position_mm + unit_vector(mid_heading) * (v * dt_s);
+  const Vec2 step = unit_vector(mid_heading) * (v * dt_s);
   pose_.heading_rad = wrap_angle(pose_.heading_rad + omega * dt_s);
-  const double clearance_next = nearest_solid_mm(next);
-  // Moving away from a wall it touches is allowed; moving into one is not.
-  blocked_ = clearance_next < robot_radius_mm && clearance_next < clearance_mm_;
-  if (!blocked_) {
-    pose_.position_mm = next;
-    clearance_mm_ = clearance_next;
+  // Moving away from a wall it touches is allowed; moving into one is not, but the part of
+  // the motion along the wall is: the bumper slides, as the real robot's does.
+  const auto allowed = [&](const Vec2& p) {
+    const double c = nearest_solid_mm(p);
+    return c >= robot_radius_mm || c >= clearance_mm_ ? std::optional<double>(c) : std::nullopt;
+  };
+  auto clearance_next = allowed(pose_.position_mm + step);
+  Vec2 moved = step;
+  if (!clearance_next) {
+    moved = along_nearest_wall(step);
+    clearance_next = allowed(pose_.position_mm + moved);
+  }
+  blocked_ = !clearance_next || moved.norm() < 0.5 * step.norm();
+  if (clearance_next) {
+    pose_.position_mm += moved;
+    clearance_mm_ = *clearance_next;
   }
   for (const auto& cliff : world_.cliffs) {
     if (inside_polygon(cliff.points, pose_.position_mm)) fell_ = true;

@@ -46,6 +46,7 @@ class RobotBody {
  private:
   void update_bumper();
   double nearest_solid_mm(const Vec2& p) const;
+  Vec2 along_nearest_wall(const Vec2& step) const;
 
   const World& world_;
   std::vector<Segment> solid_;
