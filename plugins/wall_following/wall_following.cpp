@@ -26,14 +26,16 @@ using std::chrono::duration_cast;
 using std::chrono::nanoseconds;
 
 struct Settings {
-  bool left_side = false;       // side: "right" (default) or "left"
-  double speed_mm_s = 200.0;    // speed_mm_s: along a straight wall
-  double setpoint = 700.0;      // setpoint: side signal to hold (≈ 50 mm in the default sim)
-  double wall_seen = 40.0;      // wall_seen: a side signal above this is a wall
-  double front_seen = 150.0;    // front_seen: a front signal above this is a wall ahead
-  double front_stop = 1500.0;   // front_stop: above this, turn on the spot (≈ 30 mm away)
-  double max_turn_rad_s = 2.0;  // max_turn_rad_s
-  double seek_after_s = 3.0;    // seek_after_s: no wall this long: drive straight to find one
+  bool left_side = false;        // side: "right" (default) or "left"
+  double speed_mm_s = 200.0;     // speed_mm_s: along a straight wall
+  double setpoint = 700.0;       // setpoint: side signal to hold (≈ 50 mm in the default sim)
+  double wall_seen = 40.0;       // wall_seen: a side signal above this is a wall
+  double front_seen = 150.0;     // front_seen: a front signal above this is a wall ahead
+  double front_stop = 1500.0;    // front_stop: above this, turn on the spot (≈ 30 mm away)
+  double narrow_signal = 700.0;  // narrow_signal: the far side this close too: narrows
+  double search_turn_rad = 5.0;  // search_turn_rad: turning this far for a lost wall: seek
+  double max_turn_rad_s = 2.0;   // max_turn_rad_s
+  double seek_after_s = 3.0;     // seek_after_s: no wall this long: drive straight to find one
   PidGains side{1.2, 0.3, 0.08, 1.0, 2.0};   // kp, ki, kd on the normalised side signal
   PidGains front{2.5, 0.0, 0.15, 0.0, 2.0};  // kp, kd on the normalised front signal
   int oscillation_flips = 6;                 // oscillation_flips: this many turn reversals ...
@@ -67,6 +69,8 @@ class WallFollowing : public behave::Behaviour {
     s_.wall_seen = p.number("wall_seen", s_.wall_seen);
     s_.front_seen = p.number("front_seen", s_.front_seen);
     s_.front_stop = p.number("front_stop", s_.front_stop);
+    s_.narrow_signal = p.number("narrow_signal", s_.narrow_signal);
+    s_.search_turn_rad = p.number("search_turn_rad", s_.search_turn_rad);
     s_.max_turn_rad_s = p.number("max_turn_rad_s", s_.max_turn_rad_s);
     s_.seek_after_s = p.number("seek_after_s", s_.seek_after_s);
     s_.side.kp = p.number("kp", s_.side.kp);
@@ -155,6 +159,16 @@ class WallFollowing : public behave::Behaviour {
     // wall, too close turns away; losing the wall round a convex corner turns towards it.
     double omega = toward * side_pid_.update(1.0, side / s_.setpoint, dt);
     const char* action = "follow_wall";
+    // Turning towards a wall that never comes back (a glimpse of one at an angle) circles
+    // on the spot: after most of a turn without the wall, go and seek one instead.
+    if (side > s_.setpoint / 2.0 || front > s_.front_seen) {
+      search_from_rad_ = odometry_.heading_rad();
+    } else if (std::abs(odometry_.heading_rad() - search_from_rad_) > s_.search_turn_rad) {
+      search_from_rad_ = odometry_.heading_rad();
+      leaving_ = true;
+      lost_old_wall_ = true;
+      return drive(DriveCommand::straight(s_.speed_mm_s), "seek_wall");
+    }
     if (front > s_.front_seen) {
       // PD on the front signal: the nearer the wall ahead, the harder it turns away.
       const double turn_away = std::max(0.0, front_pid_.update(0.0, -front / s_.setpoint, dt));
@@ -163,6 +177,11 @@ class WallFollowing : public behave::Behaviour {
     } else {
       front_pid_.reset();
     }
+    // Walls close on both sides (the narrowing part of an acute corner): going on would
+    // pinch the robot between them, so turn on the spot away from the followed wall.
+    const double far_side = s_.left_side ? f.light_bump_right_signal : f.light_bump_left_signal;
+    if (far_side > s_.narrow_signal && side > s_.wall_seen)
+      return turn(-toward * s_.max_turn_rad_s * 0.75, 0.0, "turn_in_narrows");
     if (detect_oscillation(omega, ctx.now)) {
       const double omega_escape = s_.max_turn_rad_s * 0.75;
       escape_until_ = ctx.now + duration_cast<nanoseconds>(duration<double>(
@@ -288,6 +307,7 @@ class WallFollowing : public behave::Behaviour {
   TimePoint last_wall_{};
   TimePoint escape_until_{};
   TimePoint following_since_{};
+  double search_from_rad_ = 0.0;
   double loop_x_mm_ = 0.0, loop_y_mm_ = 0.0, loop_from_mm_ = 0.0;
   bool leaving_ = false;
   bool leave_when_back_ = false;

@@ -37,18 +37,24 @@ oi::Bytes oi_command_bytes(core::OiCommand command) {
   return {};
 }
 
-// Gap between the bumper and the nearest wall or obstacle on the follower's side.
-double side_gap_mm(const Simulation& sim, bool right_side) {
+// Gap between the bumper and the nearest wall or obstacle on the follower's side, when that
+// is a straight stretch of wall (at least `corner_clear_mm` from either end; corners are
+// scored by the dwell and bump counts instead); infinity otherwise.
+double side_gap_mm(const Simulation& sim, bool right_side, double corner_clear_mm) {
   const auto& body = sim.body();
   const Pose& pose = body.pose();
   const Vec2 side = pose.to_world(Vec2(0, right_side ? -1 : 1)) - pose.position_mm;
   double best = std::numeric_limits<double>::infinity();
+  bool near_corner = false;
   for (const auto& s : body.solid_segments()) {
-    const Vec2 towards = closest_point(s, pose.position_mm) - pose.position_mm;
+    const Vec2 at = closest_point(s, pose.position_mm);
+    const Vec2 towards = at - pose.position_mm;
     if (towards.dot(side) <= 0.5 * towards.norm()) continue;  // not on that side (within ±60°)
-    best = std::min(best, towards.norm() - robot_radius_mm);
+    if (towards.norm() - robot_radius_mm >= best) continue;
+    best = towards.norm() - robot_radius_mm;
+    near_corner = (at - s.a).norm() < corner_clear_mm || (at - s.b).norm() < corner_clear_mm;
   }
-  return best;
+  return near_corner ? std::numeric_limits<double>::infinity() : best;
 }
 
 // Tracks the longest time the robot stayed within `radius` of one spot.
@@ -135,7 +141,7 @@ Result<TrialResult> run_trial(const RunSetup& setup, const TrialOptions& options
     for (const auto& e : out.events)
       r.quarantines += e.kind == core::EventKind::quarantined;
     if (who == setup.wall_follower) {
-      const double gap = side_gap_mm(sim, right_side);
+      const double gap = side_gap_mm(sim, right_side, setup.wall_corner_clear_mm);
       if (std::isfinite(gap) && gap < 300.0) {
         wall_error_sq += (gap - setup.wall_target_gap_mm) * (gap - setup.wall_target_gap_mm);
         ++r.wall_samples;

@@ -31,7 +31,7 @@ struct TrialResult {
   double distance_mm = 0.0;
   double simulated_s = 0.0;
   std::vector<std::pair<std::string, double>> seconds_in_control;  // per behaviour, and "none"
-  double wall_error_rms_mm = 0.0;  // while wall following: gap to the wall minus its target
+  double wall_error_rms_mm = 0.0;  // wall following along straight walls: gap minus target
   std::uint64_t wall_samples = 0;
   double max_dwell_s = 0.0;  // longest stay within 250 mm of one spot (stuck in a corner)
   std::uint64_t quarantines = 0;
@@ -44,6 +44,7 @@ struct RunSetup {
   std::string plugin_dir;
   std::string wall_follower = "wall_following";  // whose time counts for the wall error
   double wall_target_gap_mm = 30.0;              // the gap the wall follower aims for
+  double wall_corner_clear_mm = 500.0;           // the error counts this far from corners
   bool keep_svg = false;
 };
 
