@@ -1,4 +1,10 @@
-// Docking, as the original program specified it (the `seed` strategy): inactive until the
+// Docking, the highest-priority behaviour. Two strategies, chosen by the `strategy` param:
+//   "lineup" (the default, lineup.hpp): find the emitter's bearing, move onto the dock's
+//            centre line, drive in along it; written because the table below cannot reach
+//            the measured goals (bench/RESULTS.md has both side by side);
+//   "seed"   the original program's decision table, kept as it was specified.
+//
+// The `seed` strategy, as the original program specified it: inactive until the
 // dock's IR is seen; samples the left and right IR characters `samples` times, fusing each
 // character's beams into the sample; then takes the first row of the decision table whose
 // condition holds (* = needs no sample, checked every tick):
@@ -25,7 +31,6 @@
 #include <optional>
 
 #include "behave/plugin.hpp"
-#include "homing.hpp"
 #include "lineup.hpp"
 
 namespace {
@@ -82,56 +87,20 @@ struct Settings {
 
 class Docking : public behave::Behaviour {
  public:
+  // Each strategy reads only its own params, so one meant for the other is reported unused.
   behave::Status configure(const behave::Params& p) override {
-    const auto strategy = p.text("strategy", "seed");
-    if (strategy != "seed" && strategy != "homing" && strategy != "lineup") {
-      return behave::Error{
-          "strategy must be \"seed\" (the original table), \"homing\" or \"lineup\""};
-    }
-    strategy_ = strategy == "homing"   ? Strategy::homing
-                : strategy == "lineup" ? Strategy::lineup
-                                       : Strategy::seed;
-    s_.samples = static_cast<int>(p.integer("samples", s_.samples));
-    s_.forward_mm_s = p.number("forward_mm_s", s_.forward_mm_s);
-    s_.close_forward_mm_s = p.number("close_forward_mm_s", s_.close_forward_mm_s);
-    s_.back_mm_s = p.number("back_mm_s", s_.back_mm_s);
-    s_.rotate_mm_s = p.number("rotate_mm_s", s_.rotate_mm_s);
-    if (s_.samples < 1 || s_.samples > 100) return behave::Error{"samples must be 1..100"};
-    behave::plugins::HomingSettings h;
-    h.approach_mm_s = s_.forward_mm_s;
-    h.close_mm_s = s_.close_forward_mm_s;
-    h.back_mm_s = s_.back_mm_s;
-    h.turn_mm_s = s_.rotate_mm_s;
-    h.lateral_rad_s = p.number("lateral_rad_s", h.lateral_rad_s);
-    h.back_off_s = p.number("back_off_s", h.back_off_s);
-    h.lost_after_s = p.number("lost_after_s", h.lost_after_s);
-    homing_strategy_ = behave::plugins::Homing(h);
-    behave::plugins::LineupSettings l;
-    l.approach_mm_s = p.number("forward_mm_s", l.approach_mm_s);
-    l.close_mm_s = p.number("close_forward_mm_s", l.close_mm_s);
-    l.back_mm_s = p.number("back_mm_s", l.back_mm_s);
-    l.turn_mm_s = p.number("rotate_mm_s", l.turn_mm_s);
-    l.sweep_mm_s = p.number("sweep_mm_s", l.sweep_mm_s);
-    l.cross_mm_s = p.number("cross_mm_s", l.cross_mm_s);
-    l.back_off_mm = p.number("back_off_mm", l.back_off_mm);
-    l.orbit_mm = p.number("orbit_mm", l.orbit_mm);
-    l.orbit_radius_mm = p.number("orbit_radius_mm", l.orbit_radius_mm);
-    l.max_cross_mm = p.number("max_cross_mm", l.max_cross_mm);
-    l.close_in_mm = p.number("close_in_mm", l.close_in_mm);
-    l.side_yaw_deg = p.number("side_yaw_deg", l.side_yaw_deg);
-    l.lean_deg = p.number("lean_deg", l.lean_deg);
-    l.heading_gain = p.number("heading_gain", l.heading_gain);
-    l.lost_after_s = p.number("lost_after_s", l.lost_after_s);
-    l.rest_s = p.number("rest_s", l.rest_s);
-    l.samples = s_.samples;
-    lineup_strategy_ = behave::plugins::Lineup(l);
-    return {};
+    const auto strategy = p.text("strategy", "lineup");
+    if (strategy != "seed" && strategy != "lineup")
+      return behave::Error{"strategy must be \"lineup\" or \"seed\" (the original table)"};
+    lineup_ = strategy == "lineup";
+    const int samples = static_cast<int>(p.integer("samples", s_.samples));
+    if (samples < 1 || samples > 100) return behave::Error{"samples must be 1..100"};
+    return lineup_ ? configure_lineup(p, samples) : configure_seed(p, samples);
   }
   void on_deactivate() override { reset(); }
 
   std::optional<Proposal> step(const Context& ctx) override {
-    if (strategy_ == Strategy::homing) return homing_strategy_.step(ctx);
-    if (strategy_ == Strategy::lineup) return lineup_strategy_.step(ctx);
+    if (lineup_) return lineup_strategy_.step(ctx);
     const auto& f = ctx.frame;
     const DockBeams left = f.ir_left.dock(), right = f.ir_right.dock(), omni = f.ir_omni.dock();
     const bool close = left.force_field || right.force_field || omni.force_field;
@@ -153,13 +122,55 @@ class Docking : public behave::Behaviour {
 
  private:
   void reset() {
-    homing_strategy_.reset();
     lineup_strategy_.reset();
     sample_left_ = sample_right_ = sample_omni_ = {};
     sample_seen_ = false;
     sampled_ = 0;
     centre_last_sample_ = false;
     current_ = previous_ = Action::none;
+  }
+
+  behave::Status configure_seed(const behave::Params& p, int samples) {
+    s_.samples = samples;
+    s_.forward_mm_s = p.number("forward_mm_s", s_.forward_mm_s);
+    s_.close_forward_mm_s = p.number("close_forward_mm_s", s_.close_forward_mm_s);
+    s_.back_mm_s = p.number("back_mm_s", s_.back_mm_s);
+    s_.rotate_mm_s = p.number("rotate_mm_s", s_.rotate_mm_s);
+    if (s_.forward_mm_s <= 0 || s_.close_forward_mm_s <= 0 || s_.back_mm_s <= 0 ||
+        s_.rotate_mm_s <= 0)
+      return behave::Error{"speeds must be positive"};
+    return {};
+  }
+
+  behave::Status configure_lineup(const behave::Params& p, int samples) {
+    behave::plugins::LineupSettings l;
+    l.samples = samples;
+    l.approach_mm_s = p.number("forward_mm_s", l.approach_mm_s);
+    l.close_mm_s = p.number("close_forward_mm_s", l.close_mm_s);
+    l.back_mm_s = p.number("back_mm_s", l.back_mm_s);
+    l.turn_mm_s = p.number("rotate_mm_s", l.turn_mm_s);
+    l.sweep_mm_s = p.number("sweep_mm_s", l.sweep_mm_s);
+    l.cross_mm_s = p.number("cross_mm_s", l.cross_mm_s);
+    l.back_off_mm = p.number("back_off_mm", l.back_off_mm);
+    l.orbit_mm = p.number("orbit_mm", l.orbit_mm);
+    l.orbit_radius_mm = p.number("orbit_radius_mm", l.orbit_radius_mm);
+    l.max_cross_mm = p.number("max_cross_mm", l.max_cross_mm);
+    l.close_in_mm = p.number("close_in_mm", l.close_in_mm);
+    l.side_yaw_deg = p.number("side_yaw_deg", l.side_yaw_deg);
+    l.omni_forward_mm = p.number("omni_forward_mm", l.omni_forward_mm);
+    l.lean_deg = p.number("lean_deg", l.lean_deg);
+    l.heading_gain = p.number("heading_gain", l.heading_gain);
+    l.lost_after_s = p.number("lost_after_s", l.lost_after_s);
+    l.rest_s = p.number("rest_s", l.rest_s);
+    l.max_sweeps = static_cast<int>(p.integer("max_sweeps", l.max_sweeps));
+    for (double v : {l.approach_mm_s, l.close_mm_s, l.back_mm_s, l.turn_mm_s, l.sweep_mm_s,
+                     l.cross_mm_s, l.back_off_mm, l.orbit_mm, l.orbit_radius_mm, l.max_cross_mm,
+                     l.close_in_mm, l.heading_gain, l.lost_after_s}) {
+      if (!(v > 0)) return behave::Error{"lineup speeds, distances, gain and times must be > 0"};
+    }
+    if (l.max_sweeps < 1) return behave::Error{"max_sweeps must be at least 1"};
+    lineup_strategy_ = behave::plugins::Lineup(l);
+    return {};
   }
 
   // The sampled rows, once `samples` characters are fused.
@@ -218,9 +229,7 @@ class Docking : public behave::Behaviour {
   }
 
   Settings s_;
-  enum class Strategy { seed, homing, lineup };
-  Strategy strategy_ = Strategy::seed;
-  behave::plugins::Homing homing_strategy_;
+  bool lineup_ = true;
   behave::plugins::Lineup lineup_strategy_;
   DockBeams sample_left_, sample_right_, sample_omni_;
   bool sample_seen_ = false;

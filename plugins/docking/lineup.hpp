@@ -41,6 +41,7 @@ struct LineupSettings {
   double orbit_radius_mm = 550.0;  // orbit_radius_mm: about the force field's radius
   double max_cross_mm = 1500.0;    // max_cross_mm: no centre strip by then: start again
   double close_in_mm = 500.0;      // close_in_mm: along the beam when lost crossing at range
+  double omni_forward_mm = 145.0;  // omni_forward_mm: the omni receiver ahead of the centre
   double side_yaw_deg = 35.0;      // side_yaw_deg: the side receivers' yaw (one-arc bearing)
   double lean_deg = 10.0;          // lean_deg: approach heading offset towards the strip
   double heading_gain = 2.5;       // heading_gain: rad/s per rad of heading error
@@ -232,6 +233,7 @@ class Lineup {
     } else {
       cross_dir_ = orbit_dir_;
       crossing_to_line_ = false;
+      orbit_until_mm_ = -1.0;
     }
     cross_heading_ = heading() + cross_dir_ * std::numbers::pi / 2.0;
     phase_ = Phase::turn_to_cross;
@@ -262,7 +264,9 @@ class Lineup {
     // Past the strip (the far colour, or a few ticks without both: a dropped character is
     // one tick): back up to its middle, or to here if it was never seen.
     if (far_side || off_strip_ticks_ >= 3) {
-      recentre_to_mm_ = in_strip_ ? (strip_entered_mm_ + strip_last_mm_) / 2.0 : travelled();
+      // The omni receiver saw the strip; the robot's centre is omni_forward_mm behind it.
+      recentre_to_mm_ = (in_strip_ ? (strip_entered_mm_ + strip_last_mm_) / 2.0 : travelled()) +
+                        s_.omni_forward_mm;
       phase_ = Phase::recentre;
       return recentre();
     }
@@ -274,11 +278,13 @@ class Lineup {
   }
 
   std::optional<Proposal> recentre() {
-    if (travelled() <= recentre_to_mm_) {
+    const double to_go_mm = recentre_to_mm_ - travelled();
+    if (std::abs(to_go_mm) < 5.0) {
       start_sweep();
       return Proposal{DriveCommand::stop(), "centre_on_line", true};
     }
-    return hold_heading(cross_heading_, -s_.back_mm_s, "centre_on_line");
+    const double v = std::clamp(to_go_mm * 2.0, -s_.back_mm_s, s_.cross_mm_s);
+    return hold_heading(cross_heading_, v, "centre_on_line");
   }
 
   std::optional<Proposal> approach() {
@@ -293,7 +299,12 @@ class Lineup {
   // Round the emitter along the force field's edge: wider while the omni sees the field,
   // tighter when it does not, so the robot neither leaves the field nor runs into the dock.
   std::optional<Proposal> orbit() {
-    if (omni_.red_buoy || omni_.green_buoy || travelled() - mark_ > s_.orbit_mm) {
+    // The omni receiver leads the robot's centre by omni_forward_mm: on the first colour,
+    // carry on that far (and a little) so the whole robot is in the beam before sweeping.
+    if ((omni_.red_buoy || omni_.green_buoy) && orbit_until_mm_ < 0)
+      orbit_until_mm_ = travelled() + s_.omni_forward_mm + 50.0;
+    const bool in_beam = orbit_until_mm_ >= 0 && travelled() >= orbit_until_mm_;
+    if (in_beam || travelled() - mark_ > s_.orbit_mm) {
       start_sweep();  // in a beam at last (or far enough round): find the line from here
       return Proposal{DriveCommand::stop(), "orbit_dock", true};
     }
@@ -326,6 +337,7 @@ class Lineup {
   double sweep_from_ = 0.0, left_x_ = 0.0, left_y_ = 0.0, right_x_ = 0.0, right_y_ = 0.0;
   double bearing_ = 0.0, approach_heading_ = 0.0, cross_heading_ = 0.0, cross_dir_ = 1.0;
   double orbit_dir_ = 1.0;
+  double orbit_until_mm_ = -1.0;  // where the orbit ends once a colour is seen; -1: none yet
   double mark_ = 0.0, strip_entered_mm_ = 0.0, strip_last_mm_ = 0.0, recentre_to_mm_ = 0.0;
   int off_strip_ticks_ = 0;
   bool crossing_to_line_ = false, in_strip_ = false;

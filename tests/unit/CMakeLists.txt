@@ -53,7 +53,8 @@ target_link_libraries(unit_sim_runner PRIVATE behave_sim_runner)
 target_compile_definitions(unit_sim_runner PRIVATE BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")
 add_dependencies(unit_sim_runner test_scripted)
 
-behave_unit_test(unit_plugins plugins/docking_test.cpp plugins/obstacle_avoidance_test.cpp
+behave_unit_test(unit_plugins plugins/docking_test.cpp plugins/docking_lineup_test.cpp
+                 plugins/obstacle_avoidance_test.cpp
                  plugins/wall_following_test.cpp)
 target_link_libraries(unit_plugins PRIVATE behave::core)
 target_compile_definitions(unit_plugins PRIVATE BEHAVE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins"

@@ -1,0 +1,203 @@
+// The `lineup` docking strategy through the real loader, against a small kinematic fake:
+// the robot's pose follows its wheel commands exactly, its encoders count the wheels' travel,
+// and its three IR receivers see a dock at the origin facing +x with behave-sim's default
+// beams (red −5..23°, green −23..5° from the dock's axis, 2 m; force field 550 mm).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "support/plugin_rig.hpp"
+
+namespace behave {
+namespace {
+
+using test::PluginRig;
+
+constexpr double pi = std::numbers::pi;
+constexpr double emitter_x_mm = 91.0, radius_mm = 174.0, omni_forward_mm = 145.0;
+
+double deg(double rad) {
+  return rad * 180.0 / pi;
+}
+double wrap(double rad) {
+  return std::remainder(rad, 2.0 * pi);
+}
+
+struct FakeDock {
+  double x_mm, y_mm, heading_rad;
+  double left_mm = 0.0, right_mm = 0.0;  // wheel travel, for the encoders
+  bool sides_see = true;                 // false: the side receivers are out of range
+  bool charging = false;
+
+  // What a receiver at (px, py) looking along `facing` (± fov/2) receives.
+  DockBeams beams_at(double px, double py, double facing, double fov_rad) const {
+    const double dx = px - emitter_x_mm, dy = py;
+    const double distance = std::hypot(dx, dy);
+    const double look = wrap(std::atan2(-dy, -dx) - facing);
+    if (std::abs(look) > fov_rad / 2.0) return {};
+    const double bearing = std::atan2(dy, dx);  // from the dock's axis, + to its left
+    DockBeams b;
+    if (distance <= 2000.0) {
+      b.red_buoy = bearing >= -5.0 * pi / 180 && bearing <= 23.0 * pi / 180;
+      b.green_buoy = bearing <= 5.0 * pi / 180 && bearing >= -23.0 * pi / 180;
+    }
+    b.force_field = distance <= 550.0 && std::abs(bearing) < pi / 2;
+    return b;
+  }
+
+  SensorFrame frame() const {
+    auto f = test::frame_at(TimePoint{});
+    const double omni_x = x_mm + omni_forward_mm * std::cos(heading_rad);
+    const double omni_y = y_mm + omni_forward_mm * std::sin(heading_rad);
+    f.ir_omni = home_base_character(beams_at(omni_x, omni_y, heading_rad, 2 * pi + 1));
+    if (sides_see) {
+      for (const double side : {1.0, -1.0}) {
+        const double yaw = heading_rad + side * 35.0 * pi / 180;
+        const auto beams = beams_at(x_mm + radius_mm * std::cos(yaw),
+                                    y_mm + radius_mm * std::sin(yaw), yaw, 100.0 * pi / 180);
+        (side > 0 ? f.ir_left : f.ir_right) = home_base_character(beams);
+      }
+    }
+    const auto counts = [](double mm) {
+      return static_cast<std::uint16_t>(
+          static_cast<long long>(std::llround(mm / create2::mm_per_encoder_count)) & 0xFFFF);
+    };
+    f.left_encoder_counts = counts(left_mm);
+    f.right_encoder_counts = counts(right_mm);
+    if (charging) f.charging_state = ChargingState::full_charging;
+    return f;
+  }
+
+  void drive(const DriveCommand& d, double dt_s) {
+    left_mm += d.left_mm_s * dt_s;
+    right_mm += d.right_mm_s * dt_s;
+    const double mid = heading_rad + d.turn_rate_rad_s() * dt_s / 2.0;
+    x_mm += d.forward_mm_s() * dt_s * std::cos(mid);
+    y_mm += d.forward_mm_s() * dt_s * std::sin(mid);
+    heading_rad = wrap(heading_rad + d.turn_rate_rad_s() * dt_s);
+    // On the contacts: within 35 mm of the axis and 20° of facing the dock.
+    charging = x_mm <= emitter_x_mm + radius_mm + 15.0 && std::abs(y_mm) <= 35.0 &&
+               std::abs(wrap(heading_rad - pi)) <= 20.0 * pi / 180;
+  }
+
+  double bearing_to_emitter() const { return std::atan2(-y_mm, emitter_x_mm - x_mm); }
+};
+
+std::string action(const std::optional<Proposal>& p) {
+  return p ? std::string(p->action.view()) : "no opinion";
+}
+
+// Steps the plugin against the fake until `done` holds (true) or `limit_s` passes (false).
+template <class Done>
+bool run_until(PluginRig& rig, FakeDock& robot, Done done, double limit_s = 120.0) {
+  for (int tick = 0; tick < static_cast<int>(limit_s / 0.015); ++tick) {
+    const auto p = rig.step(robot.frame());
+    if (done(p)) return true;
+    robot.drive(p ? p->drive : DriveCommand::stop(), 0.015);
+  }
+  return false;
+}
+
+auto is(const std::string& name) {
+  return [name](const std::optional<Proposal>& p) { return action(p) == name; };
+}
+
+TEST(DockingLineup, SweepsAFullTurnThenFacesTheEmitter) {
+  PluginRig rig("docking");
+  FakeDock robot{1200, 250, pi / 2};  // in the red lobe only, facing along the wall
+  double turned = 0, last = robot.heading_rad;
+  ASSERT_TRUE(run_until(rig, robot, [&](const auto& p) {
+    turned += std::abs(wrap(robot.heading_rad - last));
+    last = robot.heading_rad;
+    return action(p) == "sample_dock";
+  }));
+  EXPECT_GE(deg(turned), 360.0);
+  EXPECT_NEAR(deg(wrap(robot.heading_rad - robot.bearing_to_emitter())), 0.0, 6.0);
+}
+
+TEST(DockingLineup, OnlyRedCrossesLeftOntoTheCentreLineAndStopsInTheMiddleOfTheStrip) {
+  PluginRig rig("docking");
+  FakeDock robot{1200, 250, pi / 2};
+  ASSERT_TRUE(run_until(rig, robot, is("cross_to_line")));
+  // Facing the dock with only red seen, the line is to the robot's left: it turned CCW.
+  EXPECT_NEAR(deg(wrap(robot.heading_rad - robot.bearing_to_emitter())), 90.0, 8.0);
+  ASSERT_TRUE(run_until(rig, robot, is("centre_on_line")));
+  ASSERT_TRUE(run_until(rig, robot, [](const auto& p) { return action(p) != "centre_on_line"; }));
+  const double strip_half_width_mm = (robot.x_mm - emitter_x_mm) * std::tan(5.0 * pi / 180);
+  EXPECT_LT(std::abs(robot.y_mm), strip_half_width_mm);
+}
+
+TEST(DockingLineup, ReachesTheContactsOnTheLineFromOffCentre) {
+  for (const double y_mm : {-300.0, -120.0, 0.0, 150.0, 320.0}) {
+    PluginRig rig("docking");
+    FakeDock robot{1300, y_mm, 0.0};  // facing away from the dock
+    ASSERT_TRUE(run_until(rig, robot, is("charging"))) << "from y = " << y_mm;
+    EXPECT_LE(std::abs(robot.y_mm), 35.0);
+    EXPECT_TRUE(rig.step(robot.frame())->drive.is_stop());
+  }
+}
+
+TEST(DockingLineup, BesideTheDockInTheForceFieldOnlyItOrbitsIntoABeamAndDocks) {
+  PluginRig rig("docking");
+  FakeDock robot{250, 420, 0.0};  // 76° off the axis: the force field, no colour
+  ASSERT_TRUE(run_until(rig, robot, is("orbit_dock")));
+  EXPECT_EQ(robot.frame().ir_omni.dock().red_buoy, false);
+  EXPECT_TRUE(run_until(rig, robot, is("charging"), 180.0));
+}
+
+TEST(DockingLineup, ABumpBacksOffItsDistanceThenSweepsAgain) {
+  PluginRig rig("docking");
+  FakeDock robot{900, 0, pi};
+  ASSERT_TRUE(run_until(rig, robot, is("approach_on_line")));
+  auto bumped = robot.frame();
+  bumped.bump_left = true;
+  const auto back = rig.step(bumped);
+  EXPECT_EQ(action(back), "drive_back");
+  const double from_x = robot.x_mm;
+  ASSERT_TRUE(run_until(rig, robot, is("sweep_for_dock")));
+  EXPECT_NEAR(robot.x_mm - from_x, 150.0, 10.0);  // backed away from the dock
+}
+
+TEST(DockingLineup, WhenOnlyTheOmniSeesTheDockItRestsAndLeavesTheRobotToOthers) {
+  PluginRig rig("docking");
+  FakeDock robot{1500, 0, 0.0};
+  robot.sides_see = false;
+  ASSERT_TRUE(run_until(rig, robot, is("no opinion")));
+  for (int i = 0; i < 300; ++i)  // 4.5 s of the 5 s rest: still no opinion
+    EXPECT_EQ(action(rig.step(robot.frame())), "no opinion");
+}
+
+TEST(DockingLineup, LosingTheDockWhileCrossingAtRangeClosesInAlongTheBeam) {
+  PluginRig rig("docking");
+  FakeDock robot{1200, 250, pi / 2};
+  ASSERT_TRUE(run_until(rig, robot, is("cross_to_line")));
+  // Now out of range (as at the beams' edge, turned away): nothing is received.
+  FakeDock blind = robot;
+  blind.sides_see = false;
+  std::optional<Proposal> p;
+  for (int i = 0; i < 120 && action(p) != "close_in"; ++i) {
+    auto f = blind.frame();
+    f.ir_omni = {};
+    p = rig.step(f);
+  }
+  EXPECT_EQ(action(p), "close_in");
+}
+
+TEST(DockingLineup, TerminatesWhenCharging) {
+  PluginRig rig("docking");
+  FakeDock robot{300, 0, pi};
+  robot.charging = true;
+  const auto p = rig.step(robot.frame());
+  EXPECT_EQ(action(p), "charging");
+  EXPECT_TRUE(p->drive.is_stop());
+}
+
+TEST(DockingLineup, RefusesImpossibleSettingsAndTheOtherStrategysParams) {
+  EXPECT_FALSE(PluginRig("docking", {{"sweep_mm_s", 0.0}}).status());
+  EXPECT_FALSE(PluginRig("docking", {{"max_sweeps", std::int64_t{0}}}).status());
+  EXPECT_TRUE(PluginRig("docking", {{"strategy", std::string("seed")}}).status());
+}
+
+}  // namespace
+}  // namespace behave
