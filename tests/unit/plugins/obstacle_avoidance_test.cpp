@@ -108,6 +108,23 @@ TEST(ObstacleAvoidance, APreemptedManoeuvreIsAbandoned) {
   EXPECT_FALSE(rig.step(calm(), true));  // it lost the last tick: docking took over
 }
 
+TEST(ObstacleAvoidance, ABumperStillPressedAfterBackingOffPushesOutForwardsNextTime) {
+  PluginRig rig("obstacle_avoidance");
+  const auto pinched = with([](SensorFrame& f) { f.bump_left = f.bump_right = true; });
+  std::vector<std::string> actions;
+  for (int i = 0; i < 600; ++i) {
+    const auto p = rig.step(pinched);
+    const std::string a(p->action.view());
+    if (actions.empty() || actions.back() != a) actions.push_back(a);
+  }
+  // Backing off, then the whole turn (not restarted by the bumper still pressed), then
+  // forwards: the way out of a wedge that pinches from behind.
+  ASSERT_GE(actions.size(), 3u);
+  EXPECT_EQ(actions[0], "back_off");
+  EXPECT_THAT(actions[1], ::testing::StartsWith("rotate_"));
+  EXPECT_EQ(actions[2], "push_out");
+}
+
 TEST(ObstacleAvoidance, RefusesImpossibleTurnBounds) {
   PluginRig rig("obstacle_avoidance", {{"min_turn_deg", 90.0}, {"max_turn_deg", 30.0}});
   EXPECT_FALSE(rig.status());

@@ -1,7 +1,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "../../plugins/wall_following/pid.hpp"
+#include "behave/geometry.hpp"
 #include "support/plugin_rig.hpp"
 
 namespace behave {
@@ -92,6 +96,120 @@ TEST(WallFollowing, TurningBackAndForthIsBrokenByAnEscapeTurn) {
   }
   EXPECT_TRUE(escaped);
   EXPECT_GT(p->drive.turn_rate_rad_s(), 0);  // away from the right wall
+}
+
+TEST(WallFollowing, AWallCloseAheadTurnsOnTheSpot) {
+  PluginRig rig("wall_following");
+  auto f = side_signal(700);
+  f.light_bump_centre_right_signal = 2500;  // about 20 mm ahead
+  const auto p = rig.step(f);
+  EXPECT_EQ(p->action.view(), "turn_from_wall");
+  EXPECT_EQ(p->drive.forward_mm_s(), 0.0);
+  EXPECT_GT(p->drive.turn_rate_rad_s(), 0);
+}
+
+TEST(WallFollowing, WallsCloseOnBothSidesTurnOnTheSpotAwayFromTheFollowedOne) {
+  PluginRig rig("wall_following");
+  const auto p = rig.step(side_signal(700, 900));  // the far (left) wall is close too
+  EXPECT_EQ(p->action.view(), "turn_in_narrows");
+  EXPECT_EQ(p->drive.forward_mm_s(), 0.0);
+  EXPECT_GT(p->drive.turn_rate_rad_s(), 0);
+}
+
+// Encoders that follow the proposed wheel speeds, so the behaviour's odometry moves.
+struct Wheels {
+  double left_mm = 0, right_mm = 0;
+  SensorFrame frame(SensorFrame f) const {
+    const auto counts = [](double mm) {
+      return static_cast<std::uint16_t>(std::llround(mm / create2::mm_per_encoder_count) & 0xFFFF);
+    };
+    f.left_encoder_counts = counts(left_mm);
+    f.right_encoder_counts = counts(right_mm);
+    return f;
+  }
+  void drive(const std::optional<Proposal>& p) {
+    if (!p) return;
+    left_mm += p->drive.left_mm_s * 0.015;
+    right_mm += p->drive.right_mm_s * 0.015;
+  }
+  double heading_deg() const {
+    return (right_mm - left_mm) / create2::wheelbase_mm * 180.0 / std::numbers::pi;
+  }
+};
+
+TEST(WallFollowing, ACliffIsTakenForAWallAheadFromTheHeadingItWasHitAt) {
+  PluginRig rig("wall_following");
+  Wheels wheels;
+  rig.step(wheels.frame(side_signal(700)));
+  auto cliff = side_signal(700);
+  cliff.cliff_front_left = true;
+  rig.step(wheels.frame(cliff), true);  // obstacle avoidance takes over ...
+  wheels.left_mm -= 20;                 // ... and turns the robot about 10° CCW
+  wheels.right_mm += 20;
+  rig.step(wheels.frame(side_signal(0)), true);
+  rig.step(wheels.frame(side_signal(0)));  // back in control, and it won that tick
+  std::optional<Proposal> p = rig.step(wheels.frame(side_signal(0)));
+  EXPECT_EQ(p->action.view(), "turn_along_cliff");
+  EXPECT_GT(p->drive.turn_rate_rad_s(), 0);  // to 90° CCW of the heading at the cliff
+  for (int i = 0; i < 400 && p->action.view() == "turn_along_cliff"; ++i) {
+    wheels.drive(p);
+    p = rig.step(wheels.frame(side_signal(0)));
+  }
+  EXPECT_EQ(p->action.view(), "seek_wall");
+  EXPECT_NEAR(wheels.heading_deg(), 90.0, 5.0);
+}
+
+TEST(WallFollowing, BumpsComingFastLeaveTheCornerOnceBackInControl) {
+  PluginRig rig("wall_following");
+  auto bumped = side_signal(700);
+  bumped.bump_left = true;
+  std::optional<Proposal> p;
+  for (int hit = 0; hit < 3; ++hit) {
+    p = rig.step(side_signal(700));
+    EXPECT_NE(p->action.view(), "leave_wall");
+    for (int i = 0; i < 10; ++i)
+      rig.step(bumped, true);  // obstacle avoidance backs off and turns
+    for (int i = 0; i < 60; ++i)
+      rig.step(side_signal(700), true);
+  }
+  rig.step(side_signal(700));
+  p = rig.step(side_signal(700));
+  EXPECT_EQ(p->action.view(), "leave_wall");
+  EXPECT_GT(p->drive.turn_rate_rad_s(), 0);  // away from the right wall
+}
+
+TEST(WallFollowing, OnceRoundAnIslandItLeavesIt) {
+  PluginRig rig("wall_following");
+  Wheels wheels;
+  // Round a 700 mm-radius island clockwise (the wall on the right) at 200 mm/s.
+  const double v = 200, omega = -200.0 / 700.0;
+  double travelled_mm = 0;
+  std::optional<Proposal> p;
+  while (travelled_mm < 5000) {
+    p = rig.step(wheels.frame(side_signal(700)));
+    if (p->action.view() == "leave_wall") break;
+    wheels.left_mm += (v - omega * create2::wheelbase_mm / 2) * 0.015;
+    wheels.right_mm += (v + omega * create2::wheelbase_mm / 2) * 0.015;
+    travelled_mm += v * 0.015;
+  }
+  EXPECT_EQ(p->action.view(), "leave_wall");
+  // Back within island_closes_mm (400) of where it started following, and not before.
+  const double round_mm = 2 * std::numbers::pi * 700;
+  EXPECT_GT(travelled_mm, round_mm - 450);
+  EXPECT_LT(travelled_mm, round_mm);
+}
+
+TEST(WallFollowing, TurningForALostWallThatNeverComesBackGivesWayToSeeking) {
+  PluginRig rig("wall_following");
+  Wheels wheels;
+  std::optional<Proposal> p;
+  for (int i = 0; i < 2000; ++i) {
+    p = rig.step(wheels.frame(side_signal(100)));  // a glimpse, never near
+    if (p->action.view() == "seek_wall") break;
+    wheels.drive(p);
+  }
+  EXPECT_EQ(p->action.view(), "seek_wall");
+  EXPECT_LT(wheels.heading_deg(), -250.0);  // most of a clockwise turn first
 }
 
 TEST(WallFollowing, RefusesAnUnknownSide) {
