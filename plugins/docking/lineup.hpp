@@ -104,6 +104,7 @@ class Lineup {
     turn_back,
     close_in,
     turn_to_cross,
+    back_to_near,
     cross,
     recentre,
     approach,
@@ -153,6 +154,8 @@ class Lineup {
         return turn_then(approach_heading_, Phase::close_in, "close_in");
       case Phase::close_in:
         return close_in();
+      case Phase::back_to_near:
+        return back_to_near_side();
       case Phase::cross:
         return cross();
       case Phase::recentre:
@@ -228,6 +231,7 @@ class Lineup {
       // Facing the dock, only red means the robot is right of the line: cross to the left.
       cross_dir_ = colour_.red_buoy ? 1.0 : -1.0;
       crossing_to_line_ = true;
+      cross_checked_ = false;
       in_strip_ = false;
       off_strip_ticks_ = 0;
     } else {
@@ -249,10 +253,37 @@ class Lineup {
     return hold_heading(approach_heading_, s_.approach_mm_s, "close_in");
   }
 
+  // Facing across, the omni receiver sits omni_forward_mm nearer the line than when facing
+  // the dock: within that of the line it starts in the strip or past it, and the strip's
+  // near edge would be missed. Back up until it sees the near colour alone, then cross.
+  std::optional<Proposal> back_to_near_side() {
+    const bool near_only =
+        cross_dir_ > 0 ? omni_.red_buoy && !omni_.green_buoy : omni_.green_buoy && !omni_.red_buoy;
+    if (near_only) {
+      phase_ = Phase::cross;
+      cross_checked_ = true;
+      mark_ = travelled();
+      return cross();
+    }
+    if (mark_ - travelled() > s_.max_cross_mm / 3.0) {
+      start_sweep();
+      return Proposal{DriveCommand::stop(), "cross_to_line", true};
+    }
+    return hold_heading(cross_heading_, -s_.back_mm_s, "cross_to_line");
+  }
+
   std::optional<Proposal> cross() {
     const bool centre = omni_.red_buoy && omni_.green_buoy;
     const bool far_side =
         cross_dir_ > 0 ? omni_.green_buoy && !omni_.red_buoy : omni_.red_buoy && !omni_.green_buoy;
+    if (!cross_checked_) {
+      cross_checked_ = true;
+      if (centre || far_side) {
+        phase_ = Phase::back_to_near;
+        mark_ = travelled();
+        return back_to_near_side();
+      }
+    }
     if (centre) {
       if (!in_strip_) strip_entered_mm_ = travelled();
       in_strip_ = true;
@@ -340,7 +371,7 @@ class Lineup {
   double orbit_until_mm_ = -1.0;  // where the orbit ends once a colour is seen; -1: none yet
   double mark_ = 0.0, strip_entered_mm_ = 0.0, strip_last_mm_ = 0.0, recentre_to_mm_ = 0.0;
   int off_strip_ticks_ = 0;
-  bool crossing_to_line_ = false, in_strip_ = false;
+  bool crossing_to_line_ = false, in_strip_ = false, cross_checked_ = false;
   int samples_ = 0;
   int sweeps_ = 0;
   bool closed_in_ =

@@ -40,9 +40,10 @@ void add_fault_options(CLI::App& cmd, behave::sim::Faults& f) {
   cmd.add_option("--unplug-for", f.unplug_for_s, "and comes back at the same path after this");
 }
 
-int run_serve(const std::string& world_path, behave::sim::SimOptions sim_options,
-              const behave::sim::ServeOptions& serve_options, bool seed_given) {
-  auto world = behave::sim::load_world(world_path);
+int run_serve(const std::string& world_path, const std::vector<std::string>& overrides,
+              behave::sim::SimOptions sim_options, const behave::sim::ServeOptions& serve_options,
+              bool seed_given) {
+  auto world = behave::sim::load_world(world_path, overrides);
   if (!world) {
     std::cerr << "behave-sim: " << world.error() << '\n';
     return 1;
@@ -60,11 +61,14 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   std::string world_path;
+  std::vector<std::string> overrides;
+  constexpr const char* set_help = "override a world value: table.key=value (repeatable)";
   behave::sim::SimOptions sim_options;
   behave::sim::ServeOptions serve_options;
   bool no_pacing = false;
   auto* serve = app.add_subcommand("serve", "serve the OI on a pty linked at --link");
   serve->add_option("--world", world_path, "world TOML file")->required()->check(CLI::ExistingFile);
+  serve->add_option("--set", overrides, set_help);
   serve->add_option("--link", serve_options.link_path, "path of the device link")
       ->capture_default_str();
   serve->add_option("--speed", serve_options.speed, "simulated seconds per second")
@@ -97,6 +101,7 @@ int main(int argc, char** argv) {
   run->add_option("--seed", run_options.seed, "first seed; trial i uses seed + i")
       ->capture_default_str();
   run->add_option("--start", run_options.start_index, "which [[start]] pose; -1 = by seed");
+  run->add_option("--set", run_options.world_overrides, set_help);
   run->add_option("--time-limit", run_options.time_limit_s, "simulated seconds per trial")
       ->capture_default_str();
   run->add_option("--trace", run_options.trace_path,
@@ -111,7 +116,8 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;  // CLI11's own codes start at 100; usage errors are 2 here
   }
   serve_options.pace_bytes = !no_pacing;
-  if (*serve) return run_serve(world_path, sim_options, serve_options, seed->count() > 0);
+  if (*serve)
+    return run_serve(world_path, overrides, sim_options, serve_options, seed->count() > 0);
   if (*run) return behave::sim::run_command(run_options);
   return 2;
 }

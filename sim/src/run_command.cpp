@@ -52,7 +52,7 @@ json summary_json(const Summary& s) {
 }  // namespace
 
 int run_command(const RunOptions& o) {
-  auto world = load_world(o.world_path);
+  auto world = load_world(o.world_path, o.world_overrides);
   if (!world) {
     std::cerr << "behave-sim: " << world.error() << '\n';
     return 1;

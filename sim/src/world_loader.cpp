@@ -136,11 +136,36 @@ void read_models(TomlFields& f, World& w) {
   });
 }
 
+// "table.key=value" into the parsed file; the value is read as TOML.
+Status apply_override(toml::table& root, const std::string& text) {
+  const auto eq = text.find('=');
+  const auto dot = text.find('.');
+  if (eq == std::string::npos || dot == std::string::npos || dot > eq)
+    return Error{"--set " + text + ": expected table.key=value"};
+  const std::string table = text.substr(0, dot), key = text.substr(dot + 1, eq - dot - 1);
+  toml::table value;
+  try {
+    value = toml::parse("v = " + text.substr(eq + 1));
+  } catch (const toml::parse_error&) {
+    return Error{"--set " + text + ": the value is not a TOML value (quote strings)"};
+  }
+  auto* sub = root[table].as_table();
+  if (!sub) {
+    root.insert_or_assign(table, toml::table{});
+    sub = root[table].as_table();
+  }
+  sub->insert_or_assign(key, *value.get("v"));
+  return {};
+}
+
 }  // namespace
 
-Result<World> load_world(const std::string& path) {
+Result<World> load_world(const std::string& path, const std::vector<std::string>& overrides) {
   auto parsed = core::parse_toml_file(path);
   if (!parsed) return Error{parsed.error()};
+  for (const auto& o : overrides) {
+    if (auto applied = apply_override(*parsed, o); !applied) return Error{applied.error()};
+  }
   TomlErrors errors{path, {}};
   TomlFields f(*parsed, "", errors);
   World w;

@@ -8,7 +8,12 @@ void TomlErrors::add(const toml::source_region& where, std::string_view key,
                      std::string_view what) {
   if (!first.empty()) return;
   std::ostringstream out;
-  out << file << ':' << where.begin.line << ':' << where.begin.column << ": ";
+  // A value set from the command line (behave-sim --set) has no place in the file.
+  if (where.begin.line == 0) {
+    out << file << " (--set): ";
+  } else {
+    out << file << ':' << where.begin.line << ':' << where.begin.column << ": ";
+  }
   if (!key.empty()) out << key << ": ";
   out << what;
   first = out.str();

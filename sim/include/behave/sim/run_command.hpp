@@ -1,6 +1,7 @@
 #pragma once
 // `behave-sim run`: many seeded trials, one JSON object per trial and a summary.
 #include <string>
+#include <vector>
 
 namespace behave::sim {
 
@@ -14,7 +15,9 @@ struct RunOptions {
   std::string svg_dir;
   double time_limit_s = 300.0;
   int start_index = -1;
-  std::string trace_path;  // every tick of every trial, for debugging a behaviour
+  std::string trace_path;
+  std::vector<std::string> world_overrides;  // --set table.key=value  // every tick of every trial,
+                                             // for debugging a behaviour
 };
 
 int run_command(const RunOptions& options);

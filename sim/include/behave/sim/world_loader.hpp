@@ -1,12 +1,15 @@
 #pragma once
 #include <string>
+#include <vector>
 
 #include "behave/result.hpp"
 #include "behave/sim/world.hpp"
 
 namespace behave::sim {
 
-// Reads a world TOML file; errors name file:line:column and the key.
-Result<World> load_world(const std::string& path);
+// Reads a world TOML file; errors name file:line:column and the key. Each override is
+// "table.key=value" (a TOML value), applied before reading, so a parameter sweep can vary
+// one value of a world without copying it: "dock.buoy_lobe_deg=25", "noise.ir_dropout=0.1".
+Result<World> load_world(const std::string& path, const std::vector<std::string>& overrides = {});
 
 }  // namespace behave::sim
