@@ -131,7 +131,8 @@ class Lineup {
     ++sweeps_;
     phase_ = Phase::sweep;
     sweep_from_ = heading();
-    left_x_ = left_y_ = right_x_ = right_y_ = 0.0;
+    left_x_ = left_y_ = right_x_ = right_y_ = omni_x_ = omni_y_ = 0.0;
+    omni_ticks_ = 0;
   }
   void on_bump() {
     if (phase_ == Phase::orbit) orbit_dir_ = -orbit_dir_;  // the wall: go round the other way
@@ -183,11 +184,25 @@ class Lineup {
       right_x_ += std::cos(h);
       right_y_ += std::sin(h);
     }
+    if (omni_.any()) {
+      omni_x_ += std::cos(h);
+      omni_y_ += std::sin(h);
+      ++omni_ticks_;
+    }
     if (h - sweep_from_ < 2.0 * std::numbers::pi)
       return Proposal{DriveCommand::spin(s_.sweep_mm_s), "sweep_for_dock", true};
     const bool left_arc = left_x_ != 0.0 || left_y_ != 0.0;
     const bool right_arc = right_x_ != 0.0 || right_y_ != 0.0;
-    if (!left_arc && !right_arc) return rest(ctx);  // out of the side receivers' range
+    if (!left_arc && !right_arc) {
+      // Out of the side receivers' range (they may reach less far than the omni). The omni
+      // leads the centre, so at the edge of its own range it sees the dock only while the
+      // robot faces it: a one-sided omni arc is a bearing to close in along. Else rest.
+      if (omni_ticks_ == 0 || std::hypot(omni_x_, omni_y_) < 0.5 * omni_ticks_) return rest(ctx);
+      bearing_ = h + wrap_rad(std::atan2(omni_y_, omni_x_) - h);
+      approach_heading_ = bearing_;
+      phase_ = Phase::turn_back;  // face it, then close in
+      return turn_then(bearing_, Phase::close_in, "close_in");
+    }
     // Each arc's middle is side_yaw off the emitter; with both, their mean cancels the yaw.
     const double left_mid = std::atan2(left_y_, left_x_) + rad(s_.side_yaw_deg);
     const double right_mid = std::atan2(right_y_, right_x_) - rad(s_.side_yaw_deg);
@@ -218,9 +233,12 @@ class Lineup {
     colour_ = fuse(colour_, omni_);
     if (++samples_ < s_.samples) return Proposal{DriveCommand::stop(), "sample_dock", true};
     approach_heading_ = heading();
-    if (!colour_.any()) {  // lost from here: look again
-      start_sweep();
-      return Proposal{DriveCommand::stop(), "sample_dock", true};
+    if (!colour_.any()) {
+      // Facing the dock and seeing nothing: at the edge of the beams' range. Close in along
+      // the bearing the sweep found, then look again.
+      phase_ = Phase::close_in;
+      mark_ = travelled();
+      return close_in();
     }
     if (colour_.red_buoy && colour_.green_buoy) {
       sweeps_ = 0;
@@ -366,6 +384,8 @@ class Lineup {
   DockBeams omni_, left_, right_, colour_;
   TimePoint last_seen_{}, rest_until_{};
   double sweep_from_ = 0.0, left_x_ = 0.0, left_y_ = 0.0, right_x_ = 0.0, right_y_ = 0.0;
+  double omni_x_ = 0.0, omni_y_ = 0.0;
+  int omni_ticks_ = 0;
   double bearing_ = 0.0, approach_heading_ = 0.0, cross_heading_ = 0.0, cross_dir_ = 1.0;
   double orbit_dir_ = 1.0;
   double orbit_until_mm_ = -1.0;  // where the orbit ends once a colour is seen; -1: none yet

@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# The measured goals of the behaviours (bench/RESULTS.md), with the shipped config's
+# behaviours and defaults, in behave-sim's lockstep runner:
+#   docking: dock-approach, seed-arena and room, TRIALS seeded trials each (default 500);
+#   robustness: seed-arena and room with each uncertain (⚠) dock and receiver value at the
+#     ends of its plausible range, with sensor noise on, and with everything at its worst;
+#   wall following: corners, both sides.
+# Prints markdown tables. Usage: bench/behaviours.sh [TRIALS] [BUILD_DIR]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+trials=${1:-500}
+build=${2:-build}
+sim=$build/sim/behave-sim
+config=config/behaved.toml
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# "docked 99.6% (95% CI ...), median time to dock 33.2 s, 0 left ..., 0.01 bumps/m"
+docking_row() {  # docking_row LABEL WORLD [--set ...]
+  local label=$1 world=$2
+  shift 2
+  local out
+  out=$("$sim" run --world "config/worlds/$world.toml" --config "$config" --trials "$trials" \
+    --json "$@" | tail -1)
+  python3 - "$label" "$world" "$out" <<'PY'
+import json, sys
+label, world, s = sys.argv[1], sys.argv[2], json.loads(sys.argv[3])
+lo, hi = s["success_rate_ci95"]
+print(f"| {label} | {world} | {100*s['success_rate']:.1f}% ({s['successes']}/{s['trials']}) "
+      f"| {100*lo:.1f}–{100*hi:.1f}% | {s['median_time_to_dock_s']:.1f} s "
+      f"| {s['left_dock_after_contact']} | {s['bumps_per_m']:.2f} |")
+PY
+}
+
+echo "### Docking, $trials trials per world"
+echo
+echo "| variant | world | docked within 5 min | 95% CI | median time to dock | left the dock after contact | bumps/m |"
+echo "|---|---|---|---|---|---|---|"
+for world in dock-approach seed-arena room; do
+  docking_row "shipped defaults" "$world"
+done
+
+noise=(--set noise.ir_dropout=0.1 --set noise.light_bump_sd=30 --set noise.cliff_signal_sd=30
+  --set noise.wheel_slip_sd=0.05)
+worst=(--set dock.buoy_lobe_deg=25 --set dock.buoy_overlap_deg=6 --set dock.buoy_range_mm=1500
+  --set dock.force_field_radius_mm=500 --set receivers.side_fov_deg=60
+  --set receivers.omni_fov_deg=220 --set receivers.side_range_scale=0.7 "${noise[@]}")
+echo
+echo "### Robustness, $trials trials per row"
+echo
+echo "| variant | world | docked within 5 min | 95% CI | median time to dock | left the dock after contact | bumps/m |"
+echo "|---|---|---|---|---|---|---|"
+for world in seed-arena room; do
+  for set in dock.buoy_lobe_deg=25 dock.buoy_lobe_deg=30 dock.buoy_overlap_deg=6 \
+      dock.buoy_overlap_deg=14 dock.buoy_range_mm=1500 dock.buoy_range_mm=2500 \
+      dock.force_field_radius_mm=500 dock.force_field_radius_mm=600 \
+      receivers.side_fov_deg=60 receivers.side_fov_deg=140 receivers.side_yaw_deg=20 \
+      receivers.side_yaw_deg=50 receivers.omni_fov_deg=220 receivers.side_range_scale=0.7; do
+    docking_row "\`$set\`" "$world" --set "$set"
+  done
+  docking_row "sensor noise on (IR dropout 10%, light-bump and cliff σ 30, wheel slip σ 5%)" \
+    "$world" "${noise[@]}"
+  docking_row "all of the worst ends at once, with noise" "$world" "${worst[@]}"
+done
+
+# Wall following alone: obstacle avoidance, then wall following on one side.
+for side in right left; do
+  cat >"$work/$side.toml" <<TOML
+[control]
+realtime_priority = 0
+lock_memory = false
+[[behaviour]]
+name = "obstacle_avoidance"
+[[behaviour]]
+name = "wall_following"
+[behaviour.params]
+side = "$side"
+TOML
+done
+echo
+echo "### Wall following in corners, $trials trials per side, 120 s each"
+echo
+echo "| side | RMS wall-distance error, straight walls (target gap 30 mm) | bumps per metre | longest dwell within 250 mm, worst trial | trials with a dwell over 10 s |"
+echo "|---|---|---|---|---|"
+for side in right left; do
+  start=0
+  [ "$side" = left ] && start=1
+  "$sim" run --world config/worlds/corners.toml --config "$work/$side.toml" --trials "$trials" \
+    --time-limit 120 --start "$start" --json >"$work/$side.json"
+  python3 - "$side" "$work/$side.json" <<'PY'
+import json, sys
+side, path = sys.argv[1], sys.argv[2]
+rows = [json.loads(l) for l in open(path)]
+s = rows[-1]
+over = sum(1 for r in rows[:-1] if r["max_dwell_s"] > 10)
+print(f"| {side} | {s['wall_error_rms_mm']:.1f} mm | {s['bumps_per_m']:.3f} | {s['max_dwell_s']:.1f} s | {over} of {s['trials']} |")
+PY
+done
