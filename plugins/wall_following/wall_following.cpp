@@ -32,6 +32,7 @@ struct Settings {
   double wall_seen = 40.0;       // wall_seen: a side signal above this is a wall
   double front_seen = 150.0;     // front_seen: a front signal above this is a wall ahead
   double front_stop = 1500.0;    // front_stop: above this, turn on the spot (≈ 30 mm away)
+  double signal_filter = 0.5;    // signal_filter: weight of each new light-bump reading
   double narrow_signal = 700.0;  // narrow_signal: the far side this close too: narrows
   double search_turn_rad = 5.0;  // search_turn_rad: turning this far for a lost wall: seek
   double max_turn_rad_s = 2.0;   // max_turn_rad_s
@@ -57,6 +58,23 @@ struct Settings {
   double corner_escape_deg = 150.0;
 };
 
+// The six light-bump signals, each filtered: x += a (raw − x).
+struct LightBumps {
+  double left = 0, front_left = 0, centre_left = 0, centre_right = 0, front_right = 0, right = 0;
+  bool started = false;
+  void update(const behave::SensorFrame& f, double a) {
+    if (!started) a = 1.0;
+    started = true;
+    const auto follow = [a](double& x, double raw) { x += a * (raw - x); };
+    follow(left, f.light_bump_left_signal);
+    follow(front_left, f.light_bump_front_left_signal);
+    follow(centre_left, f.light_bump_centre_left_signal);
+    follow(centre_right, f.light_bump_centre_right_signal);
+    follow(front_right, f.light_bump_front_right_signal);
+    follow(right, f.light_bump_right_signal);
+  }
+};
+
 class WallFollowing : public behave::Behaviour {
  public:
   behave::Status configure(const behave::Params& p) override {
@@ -70,6 +88,9 @@ class WallFollowing : public behave::Behaviour {
     s_.front_seen = p.number("front_seen", s_.front_seen);
     s_.front_stop = p.number("front_stop", s_.front_stop);
     s_.narrow_signal = p.number("narrow_signal", s_.narrow_signal);
+    s_.signal_filter = p.number("signal_filter", s_.signal_filter);
+    if (!(s_.signal_filter > 0 && s_.signal_filter <= 1))
+      return behave::Error{"signal_filter must be in (0, 1]"};
     s_.search_turn_rad = p.number("search_turn_rad", s_.search_turn_rad);
     s_.max_turn_rad_s = p.number("max_turn_rad_s", s_.max_turn_rad_s);
     s_.seek_after_s = p.number("seek_after_s", s_.seek_after_s);
@@ -117,11 +138,12 @@ class WallFollowing : public behave::Behaviour {
     if (proposed_last_ && !ctx.won_last_tick) reset();  // preempted: start afresh
     proposed_last_ = true;
     // Signals on the followed side; `toward` turns towards that side (CCW is positive).
-    const double side = s_.left_side ? f.light_bump_left_signal : f.light_bump_right_signal;
-    const double front_side =
-        s_.left_side ? f.light_bump_front_left_signal : f.light_bump_front_right_signal;
-    const double front = std::max({front_side, static_cast<double>(f.light_bump_centre_left_signal),
-                                   static_cast<double>(f.light_bump_centre_right_signal)});
+    // Light-bump signals, low-passed (one pole) so sensor noise does not reach the PID's
+    // derivative or trip the thresholds; at the default weight the lag is about one tick.
+    lights_.update(f, s_.signal_filter);
+    const double side = s_.left_side ? lights_.left : lights_.right;
+    const double front_side = s_.left_side ? lights_.front_left : lights_.front_right;
+    const double front = std::max({front_side, lights_.centre_left, lights_.centre_right});
     const double toward = s_.left_side ? 1.0 : -1.0;
     const double dt = std::chrono::duration<double>(ctx.period).count();
 
@@ -179,7 +201,7 @@ class WallFollowing : public behave::Behaviour {
     }
     // Walls close on both sides (the narrowing part of an acute corner): going on would
     // pinch the robot between them, so turn on the spot away from the followed wall.
-    const double far_side = s_.left_side ? f.light_bump_right_signal : f.light_bump_left_signal;
+    const double far_side = s_.left_side ? lights_.right : lights_.left;
     if (far_side > s_.narrow_signal && side > s_.wall_seen)
       return turn(-toward * s_.max_turn_rad_s * 0.75, 0.0, "turn_in_narrows");
     if (detect_oscillation(omega, ctx.now)) {
@@ -318,6 +340,7 @@ class WallFollowing : public behave::Behaviour {
   std::size_t bump_count_ = 0;
   double cliff_heading_rad_ = 0.0;
   behave::plugins::EncoderOdometry odometry_;
+  LightBumps lights_;
   std::array<TimePoint, 16> flips_{};
   std::size_t flip_count_ = 0;
   int last_sign_ = 0;
