@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "support/scratch_file.hpp"
+
 #include <filesystem>
 #include <fstream>
 
@@ -12,12 +14,7 @@ namespace {
 using ::testing::HasSubstr;
 
 std::string write_config(const std::string& text) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const auto path =
-      std::filesystem::temp_directory_path() /
-      (std::string("behaved-") + info->name() + "-" + std::to_string(::getpid()) + ".toml");
-  std::ofstream(path) << text;
-  return path.string();
+  return behave::test::scratch_file("behaved", text);
 }
 
 TEST(Config, TheShippedConfigLoadsWithTheSeedsThreeBehavioursInOrder) {

@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "support/scratch_file.hpp"
+
 #include <filesystem>
 #include <fstream>
 
@@ -16,12 +18,7 @@ std::string shipped(const std::string& name) {
 }
 
 std::string write_temp(const std::string& text) {
-  const auto path =
-      std::filesystem::temp_directory_path() /
-      ("behave-world-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
-       ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".toml");
-  std::ofstream(path) << text;
-  return path.string();
+  return behave::test::scratch_file("behave-world", text);
 }
 
 TEST(WorldLoader, LoadsEveryShippedWorld) {
@@ -99,6 +96,35 @@ TEST(WorldLoader, MissingFileIsAnError) {
   auto world = load_world("/nonexistent/world.toml");
   ASSERT_FALSE(world);
   EXPECT_THAT(world.error(), HasSubstr("/nonexistent/world.toml"));
+}
+
+}  // namespace
+}  // namespace behave::sim
+
+namespace behave::sim {
+namespace {
+
+TEST(WorldLoader, OverridesSetOneValueBeforeItIsRead) {
+  auto world =
+      load_world(shipped("seed-arena"),
+                 {"dock.buoy_lobe_deg=25", "receivers.side_fov_deg=60", "noise.ir_dropout=0.1"});
+  ASSERT_TRUE(world) << world.error();
+  EXPECT_NEAR(world->dock.buoy_lobe_deg, 25.0, 1e-9);
+  EXPECT_NEAR(world->receivers.side_fov_deg, 60.0, 1e-9);
+  EXPECT_NEAR(world->noise.ir_dropout, 0.1, 1e-9);
+}
+
+TEST(WorldLoader, ABadOverrideIsRefusedWithWhatWasWrong) {
+  auto malformed = load_world(shipped("seed-arena"), {"dock.buoy_lobe_deg"});
+  ASSERT_FALSE(malformed);
+  EXPECT_THAT(malformed.error(), HasSubstr("expected table.key=value"));
+  auto unknown = load_world(shipped("seed-arena"), {"dock.nonsense=3"});
+  ASSERT_FALSE(unknown);
+  EXPECT_THAT(unknown.error(), HasSubstr("(--set): dock.nonsense: unknown key"));
+  auto out_of_range = load_world(shipped("seed-arena"), {"noise.ir_dropout=2"});
+  ASSERT_FALSE(out_of_range);
+  EXPECT_THAT(out_of_range.error(), HasSubstr("noise.ir_dropout"));
+  EXPECT_FALSE(load_world(shipped("seed-arena"), {"dock.buoy_lobe_deg=twenty"}));
 }
 
 }  // namespace
