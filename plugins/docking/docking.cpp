@@ -158,6 +158,9 @@ class Docking : public behave::Behaviour {
     l.close_in_mm = p.number("close_in_mm", l.close_in_mm);
     l.side_yaw_deg = p.number("side_yaw_deg", l.side_yaw_deg);
     l.omni_forward_mm = p.number("omni_forward_mm", l.omni_forward_mm);
+    l.cross_angle_deg = p.number("cross_angle_deg", l.cross_angle_deg);
+    if (l.cross_angle_deg < 30 || l.cross_angle_deg > 90)
+      return behave::Error{"cross_angle_deg must be 30..90"};
     l.lean_deg = p.number("lean_deg", l.lean_deg);
     l.heading_gain = p.number("heading_gain", l.heading_gain);
     l.lost_after_s = p.number("lost_after_s", l.lost_after_s);

@@ -41,6 +41,7 @@ struct LineupSettings {
   double orbit_radius_mm = 550.0;  // orbit_radius_mm: about the force field's radius
   double max_cross_mm = 1500.0;    // max_cross_mm: no centre strip by then: start again
   double close_in_mm = 500.0;      // close_in_mm: along the beam when lost crossing at range
+  double cross_angle_deg = 70.0;   // cross_angle_deg: crossing heading off the emitter's
   double omni_forward_mm = 145.0;  // omni_forward_mm: the omni receiver ahead of the centre
   double side_yaw_deg = 35.0;      // side_yaw_deg: the side receivers' yaw (one-arc bearing)
   double lean_deg = 10.0;          // lean_deg: approach heading offset towards the strip
@@ -257,7 +258,10 @@ class Lineup {
       crossing_to_line_ = false;
       orbit_until_mm_ = -1.0;
     }
-    cross_heading_ = heading() + cross_dir_ * std::numbers::pi / 2.0;
+    // Across the line, but not square to the emitter: an omni receiver that sees less than
+    // all round (create2-oi.md §5) would lose the dock behind it. An orbit starts square.
+    const double off_deg = crossing_to_line_ ? s_.cross_angle_deg : 90.0;
+    cross_heading_ = heading() + cross_dir_ * rad(off_deg);
     phase_ = Phase::turn_to_cross;
     return turn_then(cross_heading_, crossing_to_line_ ? Phase::cross : Phase::orbit,
                      "turn_to_line");

@@ -60,3 +60,11 @@ target_link_libraries(unit_plugins PRIVATE behave::core)
 target_compile_definitions(unit_plugins PRIVATE BEHAVE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins"
                                                 BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")
 add_dependencies(unit_plugins docking obstacle_avoidance wall_following)
+
+# Loose regression guards on the shipped behaviours, config and worlds (the goals are in
+# bench/behaviours.sh).
+behave_unit_test(unit_behaviour_guards sim/behaviour_guards_test.cpp)
+target_link_libraries(unit_behaviour_guards PRIVATE behave_sim_runner)
+target_compile_definitions(unit_behaviour_guards PRIVATE
+  BEHAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BEHAVE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins")
+add_dependencies(unit_behaviour_guards docking obstacle_avoidance wall_following)

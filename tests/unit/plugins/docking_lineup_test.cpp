@@ -120,8 +120,9 @@ TEST(DockingLineup, OnlyRedCrossesLeftOntoTheCentreLineAndStopsInTheMiddleOfTheS
   PluginRig rig("docking");
   FakeDock robot{1200, 250, pi / 2};
   ASSERT_TRUE(run_until(rig, robot, is("cross_to_line")));
-  // Facing the dock with only red seen, the line is to the robot's left: it turned CCW.
-  EXPECT_NEAR(deg(wrap(robot.heading_rad - robot.bearing_to_emitter())), 90.0, 8.0);
+  // Facing the dock with only red seen, the line is to the robot's left: it turned CCW, by
+  // cross_angle_deg (70), not square, so a narrower omni would still see the dock.
+  EXPECT_NEAR(deg(wrap(robot.heading_rad - robot.bearing_to_emitter())), 70.0, 8.0);
   ASSERT_TRUE(run_until(rig, robot, is("centre_on_line")));
   ASSERT_TRUE(run_until(rig, robot, [](const auto& p) { return action(p) != "centre_on_line"; }));
   const double strip_half_width_mm = (robot.x_mm - emitter_x_mm) * std::tan(5.0 * pi / 180);
