@@ -201,9 +201,14 @@ void SerialLink::set_latency_timer() {
     spdlog::debug("{} has no FTDI latency timer ({}); leaving it", settings_.device, file.string());
     return;
   }
+  int current_ms = 0;
+  if (std::ifstream(file) >> current_ms && current_ms == 1) return;  // the udev rule did it
   std::ofstream out(file);
   out << "1\n";
-  if (!out) spdlog::warn("cannot set {} to 1 ms: the stream may arrive in bursts", file.string());
+  if (!out)
+    spdlog::warn("cannot set {} to 1 ms (it is {} ms; the udev rule in systemd/ sets it): the "
+                 "stream may arrive in bursts",
+                 file.string(), current_ms);
 }
 
 }  // namespace behave::io
