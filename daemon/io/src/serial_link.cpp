@@ -206,9 +206,10 @@ void SerialLink::set_latency_timer() {
   std::ofstream out(file);
   out << "1\n";
   if (!out)
-    spdlog::warn("cannot set {} to 1 ms (it is {} ms; the udev rule in systemd/ sets it): the "
-                 "stream may arrive in bursts",
-                 file.string(), current_ms);
+    spdlog::warn(
+        "cannot set {} to 1 ms (it is {} ms; the udev rule in systemd/ sets it): the "
+        "stream may arrive in bursts",
+        file.string(), current_ms);
 }
 
 }  // namespace behave::io
