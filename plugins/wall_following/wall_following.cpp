@@ -156,9 +156,11 @@ class WallFollowing : public behave::Behaviour {
       return turn(-toward * s_.max_turn_rad_s * 0.75, 0.0,
                   leaving_ ? "leave_wall" : "escape_corner");
     const bool wall = side > s_.wall_seen || front > s_.front_seen || front_side > s_.wall_seen;
-    // Leaving ends at the next wall: one ahead, or one seen after the old one was lost.
+    // Leaving ends at the next wall: one ahead, or one near after the old one was lost (a
+    // glimpse of a far one would only start the search for it again).
     if (leaving_ && !wall) lost_old_wall_ = true;
-    if (leaving_ && (front > s_.front_seen || (wall && lost_old_wall_))) leaving_ = false;
+    const bool near_wall = side > s_.setpoint / 2.0 || front_side > s_.setpoint / 2.0;
+    if (leaving_ && (front > s_.front_seen || (near_wall && lost_old_wall_))) leaving_ = false;
     if (wall && !leaving_) {
       if (ctx.now - last_wall_ > seconds(s_.seek_after_s)) start_following(ctx.now);
       last_wall_ = ctx.now;
