@@ -51,26 +51,21 @@ void RobotBody::set_wheel_targets(double left_mm_s, double right_mm_s) {
   target_right_ = right_mm_s;
 }
 
-double RobotBody::nearest_solid_mm(const Vec2& p) const {
-  double nearest = std::numeric_limits<double>::infinity();
-  for (const auto& s : solid_)
-    nearest = std::min(nearest, (closest_point(s, p) - p).norm());
-  return nearest;
-}
-
-// The part of `step` along the wall nearest the robot (its component into the wall removed).
-Vec2 RobotBody::along_nearest_wall(const Vec2& step) const {
-  double nearest = std::numeric_limits<double>::infinity();
-  Vec2 normal = Vec2::Zero();
+RobotBody::Nearest RobotBody::nearest_solid(const Vec2& p) const {
+  Nearest n;
   for (const auto& s : solid_) {
-    const Vec2 away = pose_.position_mm - closest_point(s, pose_.position_mm);
-    if (away.norm() < nearest && away.norm() > 0) {
-      nearest = away.norm();
-      normal = away / away.norm();
+    const Vec2 away = p - closest_point(s, p);
+    const double d = away.norm();
+    if (d < n.distance_mm) {
+      n.distance_mm = d;
+      n.away = d > 0 ? Vec2(away / d) : Vec2::Zero();
     }
   }
-  const double into = step.dot(normal);
-  return into < 0 ? Vec2(step - into * normal) : step;
+  return n;
+}
+
+double RobotBody::nearest_solid_mm(const Vec2& p) const {
+  return nearest_solid(p).distance_mm;
 }
 
 double RobotBody::take_left_travel_mm() {
@@ -107,21 +102,37 @@ void RobotBody::step(double dt_s, std::mt19937_64& rng) {
   pose_.heading_rad = wrap_angle(pose_.heading_rad + omega * dt_s);
   // Moving away from a wall it touches is allowed; moving into one is not, but the part of
   // the motion along the wall is: the bumper slides, as the real robot's does.
-  const auto allowed = [&](const Vec2& p) {
-    const double c = nearest_solid_mm(p);
-    return c >= robot_radius_mm || c >= clearance_mm_ ? std::optional<double>(c) : std::nullopt;
+  const auto allowed = [&](double clearance) {
+    return clearance >= robot_radius_mm || clearance >= clearance_mm_;
   };
-  auto clearance_next = allowed(pose_.position_mm + step);
+  // Far from everything the step cannot reach a wall: keep a lower bound on the clearance
+  // instead of measuring it every millisecond (the measurement is most of the physics' cost).
+  const double step_mm = step.norm();
+  if (clearance_mm_ - step_mm > robot_radius_mm + 2.0) {
+    pose_.position_mm += step;
+    clearance_mm_ -= step_mm;
+    blocked_ = false;
+    check_cliffs_and_bumper();
+    return;
+  }
+  const Nearest at_next = nearest_solid(pose_.position_mm + step);
   Vec2 moved = step;
-  if (!clearance_next) {
-    moved = along_nearest_wall(step);
-    clearance_next = allowed(pose_.position_mm + moved);
+  double clearance_next = at_next.distance_mm;
+  if (!allowed(clearance_next)) {
+    const double into = step.dot(at_next.away);
+    moved = into < 0 ? Vec2(step - into * at_next.away) : step;
+    clearance_next = nearest_solid_mm(pose_.position_mm + moved);
   }
-  blocked_ = !clearance_next || moved.norm() < 0.5 * step.norm();
-  if (clearance_next) {
+  const bool moves = allowed(clearance_next);
+  blocked_ = !moves || moved.norm() < 0.5 * step.norm();
+  if (moves) {
     pose_.position_mm += moved;
-    clearance_mm_ = *clearance_next;
+    clearance_mm_ = clearance_next;
   }
+  check_cliffs_and_bumper();
+}
+
+void RobotBody::check_cliffs_and_bumper() {
   for (const auto& cliff : world_.cliffs) {
     if (inside_polygon(cliff.points, pose_.position_mm)) fell_ = true;
   }

@@ -58,11 +58,26 @@ CliffReading read_cliffs(const World& world, const Pose& pose, std::mt19937_64& 
   CliffReading out;
   std::normal_distribution<double> noise(0.0, std::max(world.noise.cliff_signal_sd, 1e-9));
   const PlacedFrame frame = pose.placed();
+  // Read every millisecond: skip the cliffs whose bounding box the robot is not over (the
+  // cliff sensors are all within its radius), which is nearly all of them nearly always.
+  const auto near_robot = [&](const Polygon& c) {
+    Vec2 low = c.points.front(), high = c.points.front();
+    for (const auto& q : c.points) {
+      low = low.cwiseMin(q);
+      high = high.cwiseMax(q);
+    }
+    const Vec2 at = pose.position_mm;
+    return at.x() > low.x() - robot_radius_mm && at.x() < high.x() + robot_radius_mm &&
+           at.y() > low.y() - robot_radius_mm && at.y() < high.y() + robot_radius_mm;
+  };
+  thread_local std::vector<const Polygon*> near;
+  near.clear();
+  for (const auto& c : world.cliffs)
+    if (!c.points.empty() && near_robot(c)) near.push_back(&c);
   for (std::size_t i = 0; i < cliff_sensor_mm.size(); ++i) {
     const Vec2 p = frame.to_world(cliff_sensor_mm[i]);
-    const bool over_drop =
-        std::any_of(world.cliffs.begin(), world.cliffs.end(),
-                    [&](const Polygon& c) { return inside_polygon(c.points, p); });
+    const bool over_drop = std::any_of(
+        near.begin(), near.end(), [&](const Polygon* c) { return inside_polygon(c->points, p); });
     double signal = over_drop ? world.cliff_drop_signal : world.cliff_floor_signal;
     if (world.noise.cliff_signal_sd > 0) signal += noise(rng);
     out.cliff[i] = over_drop;
@@ -88,6 +103,8 @@ DockBeams beams_at(const World& world, const std::vector<Segment>& occluders, co
   const Vec2 from_dock = position - emitter;
   const double distance = from_dock.norm();
   const Vec2 to_dock = -from_dock;
+  // Out of reach of every beam: nothing to see (and no occlusion test, the costly part).
+  if (distance > std::max(dock.buoy_range_mm, dock.force_field_radius_mm) * range_scale) return {};
   const double look = wrap_angle(std::atan2(to_dock.y(), to_dock.x()) - facing_rad);
   if (std::abs(look) > fov_rad / 2.0 && fov_rad < 2.0 * pi) return {};
   if (blocked(position, emitter, occluders)) return {};

@@ -1,4 +1,5 @@
 #pragma once
+#include <limits>
 // The Create 2's body in the world: differential-drive kinematics with acceleration-limited
 // wheels, collisions that stop it at walls, obstacles and the dock, and the bumper.
 #include <random>
@@ -45,13 +46,18 @@ class RobotBody {
 
  private:
   void update_bumper();
+  struct Nearest {
+    double distance_mm = std::numeric_limits<double>::infinity();
+    Vec2 away = Vec2::Zero();  // unit vector from the nearest solid point towards p
+  };
+  Nearest nearest_solid(const Vec2& p) const;
   double nearest_solid_mm(const Vec2& p) const;
-  Vec2 along_nearest_wall(const Vec2& step) const;
+  void check_cliffs_and_bumper();
 
   const World& world_;
   std::vector<Segment> solid_;
   Pose pose_;
-  double clearance_mm_;  // from the centre to the nearest solid edge
+  double clearance_mm_;  // from the centre to the nearest solid edge (at least this)
   double left_mm_s_ = 0, right_mm_s_ = 0;
   double target_left_ = 0, target_right_ = 0;
   double left_travel_ = 0, right_travel_ = 0;
