@@ -29,15 +29,5 @@ target_compile_definitions(behaved PRIVATE BEHAVE_VERSION="${PROJECT_VERSION}")
 behave_warnings(behaved)
 install(TARGETS behaved RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# The man page is generated from --help (help2man runs the built binary).
-find_program(HELP2MAN help2man)
-if(HELP2MAN)
-  add_custom_command(OUTPUT behaved.8
-    COMMAND ${HELP2MAN} --no-info --no-discard-stderr --section 8
-            --name "behaviour-based control daemon for the iRobot Create 2"
-            --output behaved.8 $<TARGET_FILE:behaved>
-    DEPENDS behaved
-    COMMENT "Generating the behaved man page")
-  add_custom_target(behaved_man ALL DEPENDS behaved.8)
-  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/behaved.8 DESTINATION ${CMAKE_INSTALL_MANDIR}/man8)
-endif()
+include(${PROJECT_SOURCE_DIR}/cmake/ManPage.cmake)
+behave_man_page(behaved 8 "behaviour-based control daemon for the iRobot Create 2")
