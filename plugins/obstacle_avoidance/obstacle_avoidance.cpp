@@ -69,14 +69,7 @@ class ObstacleAvoidance : public behave::Behaviour {
       return propose(DriveCommand::stop(), "hold_wheel_drop");
     }
     if (preempted) phase_ = Phase::idle;  // a higher behaviour took over: start afresh
-    // A new hazard starts a manoeuvre; one that persists through the back-off (wedged in a
-    // narrow corner, the bumper stays pressed) does not restart it, or the robot would back
-    // off for ever: the rotation is what moves the contact off the bumper.
     const auto side = hazard_side(ctx.frame);
-    if (side && (phase_ == Phase::idle || !hazard_last_)) {
-      if (phase_ != Phase::back_off) start(*side, ctx);
-    }
-    hazard_last_ = side.has_value();
     if (phase_ == Phase::back_off && ctx.now >= phase_end_) {
       // Still pressed after backing off: pinched (a wedge narrower behind than ahead), so
       // the next back-off goes the other way.
@@ -89,6 +82,14 @@ class ObstacleAvoidance : public behave::Behaviour {
       phase_ = Phase::idle;
       last_end_ = ctx.now;
     }
+    // A new hazard starts a manoeuvre, and so does one still there when the last has ended;
+    // one that persists through the back-off (wedged in a narrow corner, the bumper stays
+    // pressed) does not restart it, or the robot would back off for ever: the rotation is
+    // what moves the contact off the bumper.
+    if (side && (phase_ == Phase::idle || !hazard_last_)) {
+      if (phase_ != Phase::back_off) start(*side, ctx);
+    }
+    hazard_last_ = side.has_value();
     switch (phase_) {
       case Phase::back_off:
         return propose(DriveCommand::straight(back_sign_ * s_.back_off_speed_mm_s),

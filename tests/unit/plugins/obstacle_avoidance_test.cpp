@@ -114,6 +114,7 @@ TEST(ObstacleAvoidance, ABumperStillPressedAfterBackingOffPushesOutForwardsNextT
   std::vector<std::string> actions;
   for (int i = 0; i < 600; ++i) {
     const auto p = rig.step(pinched);
+    ASSERT_TRUE(p) << "no opinion at tick " << i << " with the bumper pressed";
     const std::string a(p->action.view());
     if (actions.empty() || actions.back() != a) actions.push_back(a);
   }
