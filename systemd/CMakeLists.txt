@@ -4,15 +4,11 @@
 # The unit names the binaries by absolute path: written at install time for the prefix it is
 # installed to, and once here for the build tree so systemd-analyze can check it.
 set(unit_template ${CMAKE_CURRENT_SOURCE_DIR}/behaved.service.in)
-install(CODE "
-  if(CMAKE_INSTALL_PREFIX STREQUAL \"/usr\")
-    set(behave_config \"/etc/behaved/behaved.toml\")
-  else()
-    set(behave_config \"\${CMAKE_INSTALL_PREFIX}/etc/behaved/behaved.toml\")
-  endif()
+include(${PROJECT_SOURCE_DIR}/cmake/InstallEtc.cmake)
+install(CODE "${BEHAVE_INSTALL_ETC_CODE}
   file(READ \"${unit_template}\" unit)
   string(REPLACE \"@BINDIR@\" \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}\" unit \"\${unit}\")
-  string(REPLACE \"@CONFIG@\" \"\${behave_config}\" unit \"\${unit}\")
+  string(REPLACE \"@CONFIG@\" \"\${behave_etc}/behaved/behaved.toml\" unit \"\${unit}\")
   file(WRITE \"${CMAKE_CURRENT_BINARY_DIR}/installed/behaved.service\" \"\${unit}\")
   file(INSTALL DESTINATION \"\${CMAKE_INSTALL_PREFIX}/lib/systemd/system\" TYPE FILE
        FILES \"${CMAKE_CURRENT_BINARY_DIR}/installed/behaved.service\")

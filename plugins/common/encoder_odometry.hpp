@@ -10,10 +10,6 @@
 
 namespace behave::plugins {
 
-inline double wrap_rad(double a) {
-  return std::remainder(a, 2.0 * std::numbers::pi);
-}
-
 class EncoderOdometry {
  public:
   void update(const SensorFrame& f) {

@@ -25,6 +25,7 @@
 #include <optional>
 
 #include "../common/encoder_odometry.hpp"
+#include "../common/units.hpp"
 #include "behave/behaviour.hpp"
 
 namespace behave::plugins {
@@ -113,10 +114,6 @@ class Lineup {
     back_off
   };
 
-  static std::chrono::nanoseconds seconds(double s) {
-    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(s));
-  }
-  static double rad(double deg) { return deg * std::numbers::pi / 180.0; }
   double heading() const { return odometry_.heading_rad(); }
   double travelled() const { return odometry_.travelled_mm(); }
 
@@ -127,6 +124,11 @@ class Lineup {
     phase_ = Phase::rest;
     rest_until_ = ctx.now + seconds(s_.rest_s);
     return std::nullopt;
+  }
+  // Stops for this tick and starts a new sweep from here.
+  Proposal sweep_again(Label action) {
+    start_sweep();
+    return Proposal{DriveCommand::stop(), action, true};
   }
   void start_sweep() {
     ++sweeps_;
@@ -205,8 +207,8 @@ class Lineup {
       return turn_then(bearing_, Phase::close_in, "close_in");
     }
     // Each arc's middle is side_yaw off the emitter; with both, their mean cancels the yaw.
-    const double left_mid = std::atan2(left_y_, left_x_) + rad(s_.side_yaw_deg);
-    const double right_mid = std::atan2(right_y_, right_x_) - rad(s_.side_yaw_deg);
+    const double left_mid = std::atan2(left_y_, left_x_) + radians(s_.side_yaw_deg);
+    const double right_mid = std::atan2(right_y_, right_x_) - radians(s_.side_yaw_deg);
     double b = left_arc ? left_mid : right_mid;
     if (left_arc && right_arc)
       b = std::atan2(std::sin(left_mid) + std::sin(right_mid),
@@ -219,14 +221,14 @@ class Lineup {
   // Turns on the spot to `target`, slowing near it; then enters `next`.
   std::optional<Proposal> turn_then(double target, Phase next, Label action) {
     const double error = wrap_rad(target - heading());
-    if (std::abs(error) < rad(2.0)) {
+    if (std::abs(error) < radians(2.0)) {
       phase_ = next;
       samples_ = 0;
       colour_ = {};
       mark_ = travelled();
       return Proposal{DriveCommand::stop(), action, true};
     }
-    const double speed = std::clamp(std::abs(error) / rad(20.0), 0.25, 1.0) * s_.turn_mm_s;
+    const double speed = std::clamp(std::abs(error) / radians(20.0), 0.25, 1.0) * s_.turn_mm_s;
     return Proposal{DriveCommand::spin(error > 0 ? speed : -speed), action, true};
   }
 
@@ -261,7 +263,7 @@ class Lineup {
     // Across the line, but not square to the emitter: an omni receiver that sees less than
     // all round (create2-oi.md §5) would lose the dock behind it. An orbit starts square.
     const double off_deg = crossing_to_line_ ? s_.cross_angle_deg : 90.0;
-    cross_heading_ = heading() + cross_dir_ * rad(off_deg);
+    cross_heading_ = heading() + cross_dir_ * radians(off_deg);
     phase_ = Phase::turn_to_cross;
     return turn_then(cross_heading_, crossing_to_line_ ? Phase::cross : Phase::orbit,
                      "turn_to_line");
@@ -269,8 +271,7 @@ class Lineup {
 
   std::optional<Proposal> close_in() {
     if (travelled() - mark_ > s_.close_in_mm) {
-      start_sweep();
-      return Proposal{DriveCommand::stop(), "close_in", true};
+      return sweep_again("close_in");
     }
     return hold_heading(approach_heading_, s_.approach_mm_s, "close_in");
   }
@@ -288,8 +289,7 @@ class Lineup {
       return cross();
     }
     if (mark_ - travelled() > s_.max_cross_mm / 3.0) {
-      start_sweep();
-      return Proposal{DriveCommand::stop(), "cross_to_line", true};
+      return sweep_again("cross_to_line");
     }
     return hold_heading(cross_heading_, -s_.back_mm_s, "cross_to_line");
   }
@@ -324,8 +324,7 @@ class Lineup {
       return recentre();
     }
     if (travelled() - mark_ > s_.max_cross_mm) {
-      start_sweep();
-      return Proposal{DriveCommand::stop(), "cross_to_line", true};
+      return sweep_again("cross_to_line");
     }
     return hold_heading(cross_heading_, s_.cross_mm_s, "cross_to_line");
   }
@@ -333,8 +332,7 @@ class Lineup {
   std::optional<Proposal> recentre() {
     const double to_go_mm = recentre_to_mm_ - travelled();
     if (std::abs(to_go_mm) < 5.0) {
-      start_sweep();
-      return Proposal{DriveCommand::stop(), "centre_on_line", true};
+      return sweep_again("centre_on_line");
     }
     const double v = std::clamp(to_go_mm * 2.0, -s_.back_mm_s, s_.cross_mm_s);
     return hold_heading(cross_heading_, v, "centre_on_line");
@@ -342,8 +340,8 @@ class Lineup {
 
   std::optional<Proposal> approach() {
     double lean = 0.0;
-    if (omni_.red_buoy && !omni_.green_buoy) lean = rad(s_.lean_deg);  // right of the line
-    if (omni_.green_buoy && !omni_.red_buoy) lean = -rad(s_.lean_deg);
+    if (omni_.red_buoy && !omni_.green_buoy) lean = radians(s_.lean_deg);  // right of the line
+    if (omni_.green_buoy && !omni_.red_buoy) lean = -radians(s_.lean_deg);
     const bool close = omni_.force_field || left_.force_field || right_.force_field;
     return hold_heading(approach_heading_ + lean, close ? s_.close_mm_s : s_.approach_mm_s,
                         lean == 0.0 ? "approach_on_line" : "approach_to_line");
@@ -358,8 +356,8 @@ class Lineup {
       orbit_until_mm_ = travelled() + s_.omni_forward_mm + 50.0;
     const bool in_beam = orbit_until_mm_ >= 0 && travelled() >= orbit_until_mm_;
     if (in_beam || travelled() - mark_ > s_.orbit_mm) {
-      start_sweep();  // in a beam at last (or far enough round): find the line from here
-      return Proposal{DriveCommand::stop(), "orbit_dock", true};
+      // in a beam at last (or far enough round): find the line from here
+      return sweep_again("orbit_dock");
     }
     const double radius_mm = s_.orbit_radius_mm * (omni_.force_field ? 1.5 : 0.6);
     const double omega = -cross_dir_ * s_.cross_mm_s / radius_mm;  // curving back round
@@ -369,8 +367,7 @@ class Lineup {
 
   std::optional<Proposal> back_off() {
     if (mark_ - travelled() >= s_.back_off_mm) {
-      start_sweep();
-      return Proposal{DriveCommand::stop(), "drive_back", true};
+      return sweep_again("drive_back");
     }
     return Proposal{DriveCommand::straight(-s_.back_mm_s), "drive_back", true};
   }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <numbers>
 
+#include "../common/units.hpp"
 #include "behave/geometry.hpp"
 #include "behave/plugin.hpp"
 
@@ -15,8 +16,9 @@ using behave::Context;
 using behave::DriveCommand;
 using behave::Proposal;
 using behave::TimePoint;
-using std::chrono::duration;
-using std::chrono::duration_cast;
+using behave::plugins::radians;
+using behave::plugins::seconds;
+using behave::plugins::turn_time;
 using std::chrono::nanoseconds;
 
 enum class Side { left, right, both };
@@ -113,8 +115,7 @@ class ObstacleAvoidance : public behave::Behaviour {
   // θ / ω seconds, ω = 2v / b.
   void start(Side side, const Context& ctx) {
     const bool repeat =
-        ctx.now - last_end_ < duration_cast<nanoseconds>(duration<double>(s_.repeat_window_s)) &&
-        last_end_ != TimePoint{};
+        ctx.now - last_end_ < seconds(s_.repeat_window_s) && last_end_ != TimePoint{};
     repeats_ = repeat ? repeats_ + 1 : 0;
     if (!repeat) {
       // Away from the side hit: a hit on the left turns clockwise.
@@ -126,11 +127,9 @@ class ObstacleAvoidance : public behave::Behaviour {
     std::uniform_real_distribution<double> angle(s_.min_turn_deg, s_.max_turn_deg);
     const double turn_deg = std::min(180.0, angle(ctx.rng) + repeats_ * s_.widen_deg);
     const double omega = behave::create2::spin_rate_rad_s(s_.spin_speed_mm_s);
-    rotate_time_ =
-        duration_cast<nanoseconds>(duration<double>(turn_deg * std::numbers::pi / 180.0 / omega));
+    rotate_time_ = turn_time(radians(turn_deg), omega);
     phase_ = Phase::back_off;
-    phase_end_ = ctx.now + duration_cast<nanoseconds>(
-                               duration<double>(s_.back_off_mm / s_.back_off_speed_mm_s));
+    phase_end_ = ctx.now + seconds(s_.back_off_mm / s_.back_off_speed_mm_s);
   }
 
   Settings s_;

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "../common/encoder_odometry.hpp"
+#include "../common/units.hpp"
 #include "behave/geometry.hpp"
 #include "behave/plugin.hpp"
 #include "pid.hpp"
@@ -21,9 +22,10 @@ using behave::Proposal;
 using behave::TimePoint;
 using behave::plugins::Pid;
 using behave::plugins::PidGains;
-using std::chrono::duration;
-using std::chrono::duration_cast;
-using std::chrono::nanoseconds;
+using behave::plugins::radians;
+using behave::plugins::seconds;
+using behave::plugins::turn_time;
+using behave::plugins::wrap_rad;
 
 struct Settings {
   bool left_side = false;        // side: "right" (default) or "left"
@@ -208,8 +210,7 @@ class WallFollowing : public behave::Behaviour {
       return turn(-toward * s_.max_turn_rad_s * 0.75, 0.0, "turn_in_narrows");
     if (detect_oscillation(omega, ctx.now)) {
       const double omega_escape = s_.max_turn_rad_s * 0.75;
-      escape_until_ = ctx.now + duration_cast<nanoseconds>(duration<double>(
-                                    s_.escape_deg * std::numbers::pi / 180.0 / omega_escape));
+      escape_until_ = ctx.now + turn_time(radians(s_.escape_deg), omega_escape);
       return turn(-toward * omega_escape, 0.0, "escape_corner");
     }
     // Slow down in proportion to how hard it turns, so tight corners stay tight; with a wall
@@ -222,8 +223,6 @@ class WallFollowing : public behave::Behaviour {
   }
 
  private:
-  static nanoseconds seconds(double s) { return duration_cast<nanoseconds>(duration<double>(s)); }
-
   std::optional<Proposal> drive(DriveCommand d, behave::Label action) {
     return Proposal{d, action, false};
   }
@@ -234,7 +233,7 @@ class WallFollowing : public behave::Behaviour {
 
   std::optional<Proposal> turn_along_cliff(double toward) {
     const double target = cliff_heading_rad_ - toward * std::numbers::pi / 2.0;
-    const double error = std::remainder(target - odometry_.heading_rad(), 2.0 * std::numbers::pi);
+    const double error = wrap_rad(target - odometry_.heading_rad());
     if (std::abs(error) < 0.05) {
       turning_along_cliff_ = false;
       leaving_ = true;
@@ -267,8 +266,7 @@ class WallFollowing : public behave::Behaviour {
   }
   std::optional<Proposal> turn_away_and_seek(const Context& ctx, double toward, double angle_deg) {
     const double omega = s_.max_turn_rad_s * 0.75;
-    escape_until_ = ctx.now + duration_cast<nanoseconds>(
-                                  duration<double>(angle_deg * std::numbers::pi / 180.0 / omega));
+    escape_until_ = ctx.now + turn_time(radians(angle_deg), omega);
     leaving_ = true;
     lost_old_wall_ = false;
     start_following(ctx.now);

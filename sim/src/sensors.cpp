@@ -1,6 +1,7 @@
 #include "behave/sim/sensors.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -54,33 +55,38 @@ LightBumpReading read_light_bumps(const World& world, const RobotBody& body, std
   return out;
 }
 
+namespace {
+
+bool robot_over_box(const Polygon& c, const Vec2& centre) {
+  if (c.points.empty()) return false;
+  Vec2 low = c.points.front(), high = c.points.front();
+  for (const auto& q : c.points) {
+    low = low.cwiseMin(q);
+    high = high.cwiseMax(q);
+  }
+  return centre.x() > low.x() - robot_radius_mm && centre.x() < high.x() + robot_radius_mm &&
+         centre.y() > low.y() - robot_radius_mm && centre.y() < high.y() + robot_radius_mm;
+}
+
+}  // namespace
+
 CliffReading read_cliffs(const World& world, const Pose& pose, std::mt19937_64& rng) {
   CliffReading out;
   std::normal_distribution<double> noise(0.0, std::max(world.noise.cliff_signal_sd, 1e-9));
   const PlacedFrame frame = pose.placed();
-  // Read every millisecond: skip the cliffs whose bounding box the robot is not over (the
-  // cliff sensors are all within its radius), which is nearly all of them nearly always.
-  const auto near_robot = [&](const Polygon& c) {
-    Vec2 low = c.points.front(), high = c.points.front();
-    for (const auto& q : c.points) {
-      low = low.cwiseMin(q);
-      high = high.cwiseMax(q);
-    }
-    const Vec2 at = pose.position_mm;
-    return at.x() > low.x() - robot_radius_mm && at.x() < high.x() + robot_radius_mm &&
-           at.y() > low.y() - robot_radius_mm && at.y() < high.y() + robot_radius_mm;
-  };
-  thread_local std::vector<const Polygon*> near;
-  near.clear();
-  for (const auto& c : world.cliffs)
-    if (!c.points.empty() && near_robot(c)) near.push_back(&c);
-  for (std::size_t i = 0; i < cliff_sensor_mm.size(); ++i) {
-    const Vec2 p = frame.to_world(cliff_sensor_mm[i]);
-    const bool over_drop = std::any_of(
-        near.begin(), near.end(), [&](const Polygon* c) { return inside_polygon(c->points, p); });
-    double signal = over_drop ? world.cliff_drop_signal : world.cliff_floor_signal;
+  std::array<Vec2, cliff_sensor_mm.size()> at;
+  for (std::size_t i = 0; i < at.size(); ++i)
+    at[i] = frame.to_world(cliff_sensor_mm[i]);
+  // Read every millisecond: only a cliff whose bounding box the robot is over (its cliff
+  // sensors are all within its radius) is tested, which is nearly none nearly always.
+  for (const auto& c : world.cliffs) {
+    if (!robot_over_box(c, pose.position_mm)) continue;
+    for (std::size_t i = 0; i < at.size(); ++i)
+      out.cliff[i] = out.cliff[i] || inside_polygon(c.points, at[i]);
+  }
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    double signal = out.cliff[i] ? world.cliff_drop_signal : world.cliff_floor_signal;
     if (world.noise.cliff_signal_sd > 0) signal += noise(rng);
-    out.cliff[i] = over_drop;
     out.signal[i] = clamp_signal(signal);
   }
   return out;
