@@ -11,9 +11,12 @@ include(GNUInstallDirs)
 # tests include it.
 add_library(behave_io STATIC
   io/src/api_server.cpp
+  io/src/control_api.cpp
   io/src/control_loop.cpp
   io/src/daemon.cpp
+  io/src/event_log.cpp
   io/src/fatal_signals.cpp
+  io/src/housekeeping.cpp
   io/src/log.cpp
   io/src/notify.cpp
   io/src/serial_link.cpp

@@ -1,5 +1,7 @@
 #include "behave/oi/commands.hpp"
 
+#include "behave/oi/command.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -29,7 +31,44 @@ Bytes id_list(Opcode op, std::span<const std::uint8_t> packet_ids) {
   return out;
 }
 
+Command one_byte(Opcode op) {
+  Command c;
+  c.bytes[0] = byte(op);
+  c.size = 1;
+  return c;
+}
+
+void put_i16(Command& c, int value) {
+  const auto word = static_cast<std::uint16_t>(static_cast<std::int16_t>(value));
+  c.bytes[c.size++] = static_cast<std::uint8_t>(word >> 8);
+  c.bytes[c.size++] = static_cast<std::uint8_t>(word & 0xFF);
+}
+
+Bytes bytes_of(const Command& c) {
+  return {c.view().begin(), c.view().end()};
+}
+
 }  // namespace
+
+Command start_command() {
+  return one_byte(Opcode::start);
+}
+Command safe_command() {
+  return one_byte(Opcode::safe);
+}
+Command full_command() {
+  return one_byte(Opcode::full);
+}
+Command stop_command() {
+  return one_byte(Opcode::stop);
+}
+
+Command drive_direct_command(const DriveCommand& drive) {
+  Command c = one_byte(Opcode::drive_direct);
+  put_i16(c, clamp_wheel_mm_s(drive.right_mm_s));
+  put_i16(c, clamp_wheel_mm_s(drive.left_mm_s));
+  return c;
+}
 
 void append_i16(Bytes& out, int value) {
   const auto word = static_cast<std::uint16_t>(static_cast<std::int16_t>(value));
@@ -46,19 +85,19 @@ std::int16_t read_i16(std::span<const std::uint8_t> bytes, std::size_t offset) {
 }
 
 Bytes encode_start() {
-  return single(Opcode::start);
+  return bytes_of(start_command());
 }
 Bytes encode_reset() {
   return single(Opcode::reset);
 }
 Bytes encode_stop() {
-  return single(Opcode::stop);
+  return bytes_of(stop_command());
 }
 Bytes encode_safe() {
-  return single(Opcode::safe);
+  return bytes_of(safe_command());
 }
 Bytes encode_full() {
-  return single(Opcode::full);
+  return bytes_of(full_command());
 }
 Bytes encode_seek_dock() {
   return single(Opcode::seek_dock);
@@ -73,10 +112,7 @@ Bytes encode_drive(int velocity_mm_s, int radius_mm) {
 }
 
 Bytes encode_drive_direct(const DriveCommand& command) {
-  Bytes out{byte(Opcode::drive_direct)};
-  append_i16(out, clamp_wheel_mm_s(command.right_mm_s));
-  append_i16(out, clamp_wheel_mm_s(command.left_mm_s));
-  return out;
+  return bytes_of(drive_direct_command(command));
 }
 
 Bytes encode_drive_pwm(WheelPwm pwm) {

@@ -6,8 +6,7 @@
 #include <numbers>
 
 #include "behave/core/behaviour_set.hpp"
-#include "behave/oi/decode.hpp"
-#include "behave/oi/stream_parser.hpp"
+#include "behave/oi/sensor_stream.hpp"
 #include "behave/sim/svg.hpp"
 
 namespace behave::sim {
@@ -21,20 +20,6 @@ std::chrono::nanoseconds sim_now() {
 
 double seconds(SimDuration d) {
   return std::chrono::duration<double>(d).count();
-}
-
-oi::Bytes oi_command_bytes(core::OiCommand command) {
-  switch (command) {
-    case core::OiCommand::start:
-      return oi::encode_start();
-    case core::OiCommand::safe:
-      return oi::encode_safe();
-    case core::OiCommand::full:
-      return oi::encode_full();
-    case core::OiCommand::none:
-      break;
-  }
-  return {};
 }
 
 // Gap between the bumper and the nearest wall or obstacle on the follower's side, when that
@@ -98,7 +83,7 @@ Result<TrialResult> run_trial(const RunSetup& setup, const TrialOptions& options
   core::Controller controller(core::controller_config(setup.config, options.seed),
                               std::move(*behaviours), sim_now);
   Simulation sim(setup.world, {options.seed, options.start_index, {}});
-  oi::StreamParser parser(setup.config.stream_packets);
+  oi::SensorStream stream(setup.config.stream_packets);
   sim.receive(oi::encode_start());  // what the serial link sends on open
   sim.receive(oi::encode_stream(setup.config.stream_packets));
 
@@ -124,15 +109,13 @@ Result<TrialResult> run_trial(const RunSetup& setup, const TrialOptions& options
   Vec2 last_position = sim.body().pose().position_mm;
   while (sim.now() < limit) {
     sim.step(period);
-    for (const auto& f : parser.feed(sim.take_output())) {
-      SensorFrame decoded;
-      decoded.stamp = TimePoint(sim.now());
-      if (oi::decode_stream_payload(f.payload(), decoded)) frame = decoded;
-    }
+    stream.feed(sim.take_output(), TimePoint(sim.now()),
+                [&frame](const SensorFrame& decoded) { frame = decoded; });
     sim_clock = sim.now();
+    // The tick's whole effect, sent as the daemon sends it.
     const auto out = controller.step(frame, TimePoint(sim.now()));
-    if (out.oi_command != core::OiCommand::none) sim.receive(oi_command_bytes(out.oi_command));
-    if (out.send_drive) sim.receive(oi::encode_drive_direct(out.drive));
+    for (const auto& command : out.commands)
+      sim.receive(command.view());
     const std::string who = out.winner >= 0 ? names[static_cast<std::size_t>(out.winner)]
                                             : std::string(out.action.view());
     in_control[who] += seconds(period);

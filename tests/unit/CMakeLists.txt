@@ -68,3 +68,7 @@ target_link_libraries(unit_behaviour_guards PRIVATE behave_sim_runner)
 target_compile_definitions(unit_behaviour_guards PRIVATE
   BEHAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BEHAVE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins")
 add_dependencies(unit_behaviour_guards docking obstacle_avoidance wall_following)
+
+# The I/O side's thread handoff types.
+behave_unit_test(unit_io io/mailbox_test.cpp)
+target_link_libraries(unit_io PRIVATE behave_io)

@@ -1,5 +1,8 @@
 #include "behave/core/controller.hpp"
 
+#include <algorithm>
+#include <utility>
+
 namespace behave::core {
 
 Controller::Controller(ControllerConfig config, std::vector<GuardedBehaviour> behaviours,
@@ -17,6 +20,7 @@ std::vector<GuardedBehaviour> Controller::replace_behaviours(std::vector<Guarded
   std::swap(behaviours_, next);
   quarantine_reported_.assign(behaviours_.size(), false);
   set_running(running);
+  set_replaced_ = true;
   return next;
 }
 
@@ -36,50 +40,54 @@ void Controller::report_quarantines(EventList& events) {
   }
 }
 
-ModeRequest Controller::take(std::span<const ControlRequest> requests) {
-  ModeRequest mode = ModeRequest::none;
-  for (const auto& r : requests) {
-    switch (r.kind) {
-      case ControlRequest::Kind::mode:
-        mode = r.mode;
+// Requests apply in the order they came, so a drive right after "mode manual" is taken.
+RequestReply Controller::apply(const ControlRequest& r, bool on_contacts, TimePoint now,
+                               EventList& events) {
+  RequestReply reply;
+  reply.ticket = r.ticket;
+  switch (r.kind) {
+    case ControlRequest::Kind::mode:
+      reply.refusal = modes_.request(r.mode, on_contacts, now, events);
+      break;
+    case ControlRequest::Kind::enable:
+    case ControlRequest::Kind::disable: {
+      if (r.behaviour < 0 || static_cast<std::size_t>(r.behaviour) >= behaviours_.size()) {
+        reply.refusal = Refusal::no_such_behaviour;
         break;
-      case ControlRequest::Kind::enable:
-      case ControlRequest::Kind::disable:
-        if (r.behaviour >= 0 && static_cast<std::size_t>(r.behaviour) < behaviours_.size()) {
-          auto& b = behaviours_[static_cast<std::size_t>(r.behaviour)];
-          b.set_enabled(r.kind == ControlRequest::Kind::enable);
-          if (!running_) b.deactivate();
-        }
+      }
+      auto& b = behaviours_[static_cast<std::size_t>(r.behaviour)];
+      b.set_enabled(r.kind == ControlRequest::Kind::enable);
+      if (!running_) b.deactivate();
+      reply.behaviour = r.behaviour;
+      reply.enabled = b.enabled();
+      break;
+    }
+    case ControlRequest::Kind::drive: {
+      if (modes_.mode() != DaemonMode::manual) {
+        reply.refusal = Refusal::not_manual;
         break;
-      case ControlRequest::Kind::drive:
-        manual_drive_ = r.drive;
-        manual_until_ = r.drive_until;
-        break;
+      }
+      // The dead-man: a drive lapses after manual_timeout unless renewed, however long asked.
+      const auto lasts = r.drive_for.count() < 0 ? config_.manual_timeout
+                                                 : std::min(r.drive_for, config_.manual_timeout);
+      manual_drive_ = r.drive;
+      manual_until_ = now + lasts;
+      break;
     }
   }
-  return mode;
+  return reply;
 }
 
-ControlOutput Controller::step(const SensorFrame& frame, TimePoint now,
-                               std::span<const ControlRequest> requests) {
-  ControlOutput out;
-  const auto period = ticked_ ? now - last_tick_ : std::chrono::nanoseconds(0);
-  last_tick_ = now;
-  ticked_ = true;
-  // A frame that carried no packets is no frame at all (nothing received yet).
-  out.fresh = frame.present.bits != 0 && now - frame.stamp <= config_.stale_after;
-  if (out.fresh != was_fresh_) {
-    out.events.push({out.fresh ? EventKind::sensors_fresh : EventKind::stale_sensors});
-  }
-  was_fresh_ = out.fresh;
-  out.frame_stamp = frame.stamp;
+void Controller::take(std::span<const ControlRequest> requests, bool on_contacts, TimePoint now,
+                      ControlOutput& out) {
+  const auto taken = std::min(requests.size(), max_requests_per_tick);
+  for (std::size_t i = 0; i < taken; ++i)
+    out.replies.push(apply(requests[i], on_contacts, now, out.events));
+}
 
-  const ModeRequest request = take(requests);
-  const ModeDecision decision = modes_.update(frame, out.fresh, request, now, out.events);
-  out.mode = decision.mode;
-  out.oi_command = decision.oi_command;
-  set_running(decision.behaviours_run);
-
+DriveCommand Controller::choose_drive(const ModeDecision& decision, const SensorFrame& frame,
+                                      TimePoint now, std::chrono::nanoseconds period,
+                                      ControlOutput& out) {
   DriveCommand drive = DriveCommand::stop();
   out.action = "stop";
   if (decision.behaviours_run && out.fresh) {
@@ -100,11 +108,64 @@ ControlOutput Controller::step(const SensorFrame& frame, TimePoint now,
     out.action = "undock";
     drive = decision.undock;
   }
+  return drive;
+}
+
+void Controller::add_commands(const ModeDecision& decision, ControlOutput& out) {
+  switch (decision.oi_command) {
+    case OiCommand::start:
+      out.commands.push(oi::start_command());
+      break;
+    case OiCommand::safe:
+      out.commands.push(oi::safe_command());
+      break;
+    case OiCommand::full:
+      out.commands.push(oi::full_command());
+      break;
+    case OiCommand::none:
+      break;
+  }
+  if (out.send_drive) {
+    out.commands.push(oi::drive_direct_command(out.drive));
+    drove_ = !out.drive.is_stop();
+    idle_ticks_ = 0;
+    return;
+  }
+  // Not driving: make sure the wheels are stopped, and say so again now and then in case a
+  // byte was lost. The robot is never left driving uncommanded.
+  if (drove_ || ++idle_ticks_ % config_.idle_stop_every_ticks == 0)
+    out.commands.push(oi::drive_direct_command(DriveCommand::stop()));
+  drove_ = false;
+}
+
+ControlOutput Controller::step(const SensorFrame& frame, TimePoint now,
+                               std::span<const ControlRequest> requests) {
+  ControlOutput out;
+  const auto period = ticked_ ? now - last_tick_ : std::chrono::nanoseconds(0);
+  last_tick_ = now;
+  ticked_ = true;
+  // A frame that carried no packets is no frame at all (nothing received yet).
+  out.fresh = frame.present.bits != 0 && now - frame.stamp <= config_.stale_after;
+  if (out.fresh != was_fresh_) {
+    out.events.push({out.fresh ? EventKind::sensors_fresh : EventKind::stale_sensors});
+  }
+  was_fresh_ = out.fresh;
+  out.frame_stamp = frame.stamp;
+  out.new_behaviour_set = std::exchange(set_replaced_, false);
+
+  take(requests, out.fresh && on_dock_contacts(frame), now, out);
+  const ModeDecision decision = modes_.update(frame, out.fresh, now, out.events);
+  out.mode = decision.mode;
+  set_running(decision.behaviours_run);
+  const DriveCommand drive = choose_drive(decision, frame, now, period, out);
   report_quarantines(out.events);
   // Safety: nothing moves unless the mode allows it; every wheel within the limit.
   out.send_drive = decision.may_drive;
   out.drive =
       decision.may_drive ? drive.clamped(config_.max_wheel_speed_mm_s) : DriveCommand::stop();
+  add_commands(decision, out);
+  for (auto& reply : out.replies)
+    reply.mode = out.mode;
   return out;
 }
 

@@ -3,15 +3,15 @@
 namespace behave::core {
 namespace {
 
-bool on_contacts(const SensorFrame& f) {
-  return f.charging_sources.any() || f.is_charging();
-}
-
 bool drives(OiMode mode) {
   return mode == OiMode::safe || mode == OiMode::full;
 }
 
 }  // namespace
+
+bool on_dock_contacts(const SensorFrame& f) {
+  return f.charging_sources.any() || f.is_charging();
+}
 
 ModeManager::ModeManager(ModePolicy policy, DaemonMode start_mode)
     : policy_(policy), mode_(start_mode) {}
@@ -22,29 +22,31 @@ void ModeManager::change(DaemonMode mode, EventList& events) {
   events.push({EventKind::mode_changed});
 }
 
-void ModeManager::apply(ModeRequest request, bool contacts, TimePoint now) {
-  // On the dock only undock is taken: anything else would stop the charge or roll it off.
+Refusal ModeManager::request(ModeRequest request, bool contacts, TimePoint now, EventList& events) {
+  if (request == ModeRequest::none) return Refusal::none;
   if (mode_ == DaemonMode::docked || contacts) {
-    if (request == ModeRequest::undock) {
-      mode_ = DaemonMode::undocking;
-      undock_started_ = now;
-    }
-    return;
+    if (request != ModeRequest::undock) return Refusal::docked_only_undock;
+    undock_started_ = now;
+    change(DaemonMode::undocking, events);
+    return Refusal::none;
   }
   switch (request) {
     case ModeRequest::idle:
-      mode_ = DaemonMode::idle;
+      change(DaemonMode::idle, events);
       break;
     case ModeRequest::automatic:
     case ModeRequest::dock:
-      mode_ = DaemonMode::automatic;
+      change(DaemonMode::automatic, events);
       break;
     case ModeRequest::manual:
-      mode_ = DaemonMode::manual;
+      change(DaemonMode::manual, events);
       break;
-    default:
+    case ModeRequest::undock:
+      return Refusal::not_docked;
+    case ModeRequest::none:
       break;
   }
+  return Refusal::none;
 }
 
 OiCommand ModeManager::steer(OiMode reported, OiMode wanted, TimePoint now) {
@@ -57,12 +59,9 @@ OiCommand ModeManager::steer(OiMode reported, OiMode wanted, TimePoint now) {
   return wanted == OiMode::full ? OiCommand::full : OiCommand::safe;
 }
 
-ModeDecision ModeManager::update(const SensorFrame& frame, bool fresh, ModeRequest request,
-                                 TimePoint now, EventList& events) {
-  const DaemonMode before = mode_;
-  const bool contacts = fresh && on_contacts(frame);
-  apply(request, contacts, now);
-  if (mode_ != before) events.push({EventKind::mode_changed});
+ModeDecision ModeManager::update(const SensorFrame& frame, bool fresh, TimePoint now,
+                                 EventList& events) {
+  const bool contacts = fresh && on_dock_contacts(frame);
   ModeDecision d;
   if (!fresh) {
     d.mode = mode_;

@@ -106,17 +106,20 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
     input_.consume(n);
     line.pop_back();
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (!line.empty()) handle(line);
+    // A change is answered once it took effect; the next line waits for that answer, so
+    // replies come in request order.
+    if (!line.empty() && !handle(line)) return;
     if (!closed_) read();
   }
 
-  void handle(const std::string& line) {
+  // False while a change is under way (reading resumes when it is answered).
+  bool handle(const std::string& line) {
     ++server_.counters_.requests;
     auto request = core::parse_api_request(line);
     if (!request) {
       ++server_.counters_.errors;
       send(error_reply(request.error()));
-      return;
+      return true;
     }
     if (request->changes() && !server_.may_change(uid_, gid_)) {
       ++server_.counters_.denied;
@@ -126,43 +129,38 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
       send(
           error_reply("permission denied: uid " + std::to_string(uid_) + " may read but not change",
                       request->id));
-      return;
+      return true;
+    }
+    if (request->changes()) {
+      change(*request);
+      return false;
     }
     send(answer(*request));
+    return true;
   }
 
   json answer(const core::ApiRequest& r) {
     using Kind = core::ApiRequest::Kind;
     auto& backend = server_.backend_;
-    std::string refused;
-    switch (r.kind) {
-      case Kind::status:
-        return with_id(backend.status(), r.id);
-      case Kind::stats:
-        return with_id(backend.stats(), r.id);
-      case Kind::watch:
-        return watch(r);
-      case Kind::mode:
-        refused = backend.change_mode(r.mode);
-        break;
-      case Kind::enable:
-        refused = backend.set_enabled(r.name, true);
-        break;
-      case Kind::disable:
-        refused = backend.set_enabled(r.name, false);
-        break;
-      case Kind::drive:
-        refused = backend.drive({r.left_mm_s, r.right_mm_s}, r.for_s);
-        break;
-      case Kind::reload:
-        refused = backend.reload();
-        break;
-    }
-    if (!refused.empty()) {
-      ++server_.counters_.errors;
-      return error_reply(std::string(core::name(r.kind)) + ": " + refused, r.id);
-    }
-    return with_id(json{{"class", "OK"}, {"request", std::string(core::name(r.kind))}}, r.id);
+    if (r.kind == Kind::watch) return watch(r);
+    return with_id(r.kind == Kind::stats ? backend.stats() : backend.status(), r.id);
+  }
+
+  void change(const core::ApiRequest& r) {
+    server_.backend_.change(
+        r, [weak = weak_from_this(), kind = r.kind, id = r.id](ChangeResult result) {
+          auto self = weak.lock();
+          if (!self || self->closed_) return;
+          if (!result.refused.empty()) {
+            ++self->server_.counters_.errors;
+            self->send(error_reply(std::string(core::name(kind)) + ": " + result.refused, id));
+          } else {
+            json ok{{"class", "OK"}, {"request", std::string(core::name(kind))}};
+            ok.update(result.state);
+            self->send(with_id(std::move(ok), id));
+          }
+          if (!self->closed_) self->read();
+        });
   }
 
   static json with_id(json reply, const std::string& id) {

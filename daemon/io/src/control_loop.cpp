@@ -86,11 +86,13 @@ TimePoint ControlLoop::aligned(TimePoint deadline) const {
 }
 
 void ControlLoop::swap_in_new_set() {
-  auto* next = channels_.next_set.exchange(nullptr);
-  if (!next) return;
-  // Moving vectors swaps pointers; the old set goes back to the I/O thread to be destroyed.
+  // The old set goes back to the I/O thread to be destroyed (dlclose is no real-time call).
+  if (retiring_ && !channels_.retired_set.push(std::move(retiring_))) return;
+  std::unique_ptr<BehaviourSet> next;
+  if (!channels_.next_set.pop(next)) return;
+  // Moving vectors swaps pointers: no allocation here.
   *next = controller_.replace_behaviours(std::move(*next));
-  channels_.retired_set.store(next);
+  if (!channels_.retired_set.push(std::move(next))) retiring_ = std::move(next);
 }
 
 void ControlLoop::tick(TimePoint now) {
@@ -105,7 +107,7 @@ void ControlLoop::tick(TimePoint now) {
   if (out.fresh) stats_.sensor_age.record(now - frame_.stamp);
   ++stats_.ticks;
   publish_status(now, out);  // before the output, so the I/O thread sees both together
-  channels_.outputs.push(out);
+  if (!channels_.outputs.push(out)) ++stats_.outputs_dropped;
   const std::uint64_t one = 1;
   [[maybe_unused]] const auto written = ::write(channels_.wake_io_fd, &one, sizeof one);
 }

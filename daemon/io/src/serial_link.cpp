@@ -6,7 +6,6 @@
 #include <fstream>
 
 #include "behave/io/log.hpp"
-#include "behave/oi/decode.hpp"
 
 namespace behave::io {
 
@@ -20,7 +19,7 @@ SerialLink::SerialLink(asio::io_context& io, LinkSettings settings, FrameHandler
       reopen_timer_(io),
       watchdog_(io),
       brc_timer_(io) {
-  parser_.expect(settings_.stream_packets);
+  stream_.expect(settings_.stream_packets);
 }
 
 void SerialLink::set_state(LinkState state, const std::string& why) {
@@ -54,7 +53,7 @@ void SerialLink::open() {
   if (settings_.set_latency_timer) set_latency_timer();
   backoff_ = std::chrono::milliseconds(100);
   retries_ = 0;
-  parser_.expect(settings_.stream_packets);
+  stream_.expect(settings_.stream_packets);
   last_frame_ = Clock::now();
   request_stream();
   read();
@@ -104,18 +103,15 @@ void SerialLink::read() {
           return;
         }
         counters_.bytes_read += n;
-        const auto frames = parser_.feed(std::span(buffer_.data(), n));
-        if (!frames.empty()) {
-          last_frame_ = Clock::now();
+        const auto arrived = Clock::now();
+        const auto frames = stream_.feed(std::span(buffer_.data(), n), arrived,
+                                         [this](const SensorFrame& f) { on_frame_(f); });
+        if (frames > 0) {
+          last_frame_ = arrived;
           retries_ = 0;
           set_state(LinkState::streaming, "streaming");
         }
-        for (const auto& frame : frames) {
-          SensorFrame decoded;
-          decoded.stamp = last_frame_;
-          if (oi::decode_stream_payload(frame.payload(), decoded)) on_frame_(decoded);
-        }
-        counters_.parser = parser_.stats();
+        counters_.parser = stream_.stats();
         read();
       });
 }

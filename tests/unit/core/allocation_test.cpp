@@ -60,7 +60,7 @@ TEST(ControlThread, ASteadyStateTickAllocatesNothing) {
   for (int t = 10; t < 2010; ++t) {
     frame.stamp = TimePoint(std::chrono::milliseconds(15 * t));
     frame.bump_left = t % 50 < 5;
-    const ControlRequest request{ControlRequest::Kind::mode, ModeRequest::none, -1, {}, {}};
+    const ControlRequest request{};  // a mode request for no change
     auto out = controller.step(frame, frame.stamp, std::span(&request, 1));
     (void)out;
   }

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include "support/core_fixtures.hpp"
 
 namespace behave::core {
@@ -18,6 +20,36 @@ Controller make(std::vector<GuardedBehaviour> behaviours,
   ControllerConfig config;
   config.start_mode = start;
   return Controller(config, std::move(behaviours), test::fake_now);
+}
+
+ControlRequest drive_for(DriveCommand drive, std::chrono::nanoseconds lasts,
+                         std::uint32_t ticket = 1) {
+  ControlRequest r;
+  r.kind = ControlRequest::Kind::drive;
+  r.drive = drive;
+  r.drive_for = lasts;
+  r.ticket = ticket;
+  return r;
+}
+
+ControlRequest mode_request(ModeRequest mode, std::uint32_t ticket = 1) {
+  ControlRequest r;
+  r.kind = ControlRequest::Kind::mode;
+  r.mode = mode;
+  r.ticket = ticket;
+  return r;
+}
+
+ControlRequest enable_request(bool enable, int behaviour, std::uint32_t ticket = 1) {
+  ControlRequest r;
+  r.kind = enable ? ControlRequest::Kind::enable : ControlRequest::Kind::disable;
+  r.behaviour = behaviour;
+  r.ticket = ticket;
+  return r;
+}
+
+oi::Command drive_direct(DriveCommand d) {
+  return oi::drive_direct_command(d);
 }
 
 std::vector<GuardedBehaviour> two_behaviours() {
@@ -78,7 +110,7 @@ TEST(Controller, ANeverReceivedFrameIsStale) {
 
 TEST(Controller, ManualDriveRunsUntilItsDeadManDeadline) {
   auto c = make(two_behaviours(), DaemonMode::manual);
-  ControlRequest drive{ControlRequest::Kind::drive, ModeRequest::none, -1, {150, 50}, at(500ms)};
+  const auto drive = drive_for({150, 50}, 500ms);
   auto out = c.step(frame_at(at(0ms)), at(0ms), std::span(&drive, 1));
   EXPECT_EQ(out.action.view(), "manual");
   EXPECT_EQ(out.drive, (DriveCommand{150, 50}));
@@ -90,7 +122,7 @@ TEST(Controller, ManualDriveRunsUntilItsDeadManDeadline) {
 
 TEST(Controller, ObstacleAvoidancePreemptsManualDriving) {
   auto c = make(two_behaviours(), DaemonMode::manual);
-  ControlRequest drive{ControlRequest::Kind::drive, ModeRequest::none, -1, {150, 150}, at(5s)};
+  const auto drive = drive_for({150, 150}, 5s);
   c.step(frame_at(at(0ms)), at(0ms), std::span(&drive, 1));
   auto bumped = frame_at(at(15ms));
   bumped.bump_right = true;
@@ -108,9 +140,14 @@ TEST(Controller, FollowingDoesNotPreemptManualDriving) {
 
 TEST(Controller, DisableAndEnableABehaviourByIndex) {
   auto c = make(two_behaviours());
-  ControlRequest off{ControlRequest::Kind::disable, ModeRequest::none, 1, {}, {}};
-  EXPECT_EQ(c.step(frame_at(at(0ms)), at(0ms), std::span(&off, 1)).winner, -1);
-  ControlRequest on{ControlRequest::Kind::enable, ModeRequest::none, 1, {}, {}};
+  const auto off = enable_request(false, 1, 7);
+  const auto out = c.step(frame_at(at(0ms)), at(0ms), std::span(&off, 1));
+  EXPECT_EQ(out.winner, -1);
+  ASSERT_EQ(out.replies.size(), 1U);
+  EXPECT_EQ(out.replies.begin()->ticket, 7U);
+  EXPECT_EQ(out.replies.begin()->behaviour, 1);
+  EXPECT_FALSE(out.replies.begin()->enabled);
+  const auto on = enable_request(true, 1);
   EXPECT_EQ(c.step(frame_at(at(15ms)), at(15ms), std::span(&on, 1)).winner, 1);
 }
 
@@ -147,7 +184,10 @@ TEST(Controller, ReplacingTheBehavioursSwapsAtATickBoundary) {
   next.push_back(scripted("only", {{"action", std::string("new")}}));
   auto old = c.replace_behaviours(std::move(next));
   EXPECT_EQ(old.size(), 2U);
-  EXPECT_EQ(c.step(frame_at(at(15ms)), at(15ms)).action.view(), "new");
+  const auto out = c.step(frame_at(at(15ms)), at(15ms));
+  EXPECT_EQ(out.action.view(), "new");
+  EXPECT_TRUE(out.new_behaviour_set);  // the reload is answered from this tick
+  EXPECT_FALSE(c.step(frame_at(at(30ms)), at(30ms)).new_behaviour_set);
 }
 
 TEST(Controller, SameFramesSameClockSameSeedSameOutputs) {
@@ -162,6 +202,88 @@ TEST(Controller, SameFramesSameClockSameSeedSameOutputs) {
     return drives;
   };
   EXPECT_EQ(run(), run());
+}
+
+TEST(Controller, ADriveOutsideManualIsRefusedWithTheMode) {
+  auto c = make(two_behaviours());
+  const auto drive = drive_for({100, 100}, 1s, 3);
+  const auto out = c.step(frame_at(at(0ms)), at(0ms), std::span(&drive, 1));
+  ASSERT_EQ(out.replies.size(), 1U);
+  EXPECT_EQ(out.replies.begin()->ticket, 3U);
+  EXPECT_EQ(out.replies.begin()->refusal, Refusal::not_manual);
+  EXPECT_EQ(out.replies.begin()->mode, DaemonMode::automatic);
+  EXPECT_NE(out.action.view(), "manual");
+}
+
+TEST(Controller, ManualThenDriveInOneTickIsTakenInOrder) {
+  auto c = make(two_behaviours());
+  const std::array requests{mode_request(ModeRequest::manual, 1), drive_for({80, 80}, 1s, 2)};
+  const auto out = c.step(frame_at(at(0ms)), at(0ms), requests);
+  ASSERT_EQ(out.replies.size(), 2U);
+  for (const auto& reply : out.replies) {
+    EXPECT_EQ(reply.refusal, Refusal::none);
+    EXPECT_EQ(reply.mode, DaemonMode::manual);
+  }
+  EXPECT_EQ(out.drive, DriveCommand::straight(80));
+}
+
+TEST(Controller, TheDeadManCapsALongerDrive) {
+  auto c = make(two_behaviours(), DaemonMode::manual);  // manual_timeout is 500 ms
+  const auto drive = drive_for({150, 50}, 10s);
+  c.step(frame_at(at(0ms)), at(0ms), std::span(&drive, 1));
+  EXPECT_EQ(c.step(frame_at(at(495ms)), at(495ms)).drive, (DriveCommand{150, 50}));
+  EXPECT_TRUE(c.step(frame_at(at(505ms)), at(505ms)).drive.is_stop());
+}
+
+TEST(Controller, ARefusedModeRequestSaysWhyAndChangesNothing) {
+  auto c = make(two_behaviours());
+  const auto undock = mode_request(ModeRequest::undock, 9);
+  const auto out = c.step(frame_at(at(0ms)), at(0ms), std::span(&undock, 1));
+  ASSERT_EQ(out.replies.size(), 1U);
+  EXPECT_EQ(out.replies.begin()->refusal, Refusal::not_docked);
+  EXPECT_EQ(out.mode, DaemonMode::automatic);
+}
+
+TEST(Controller, ADrivingTickSendsExactlyItsDrive) {
+  auto c = make(two_behaviours());
+  const auto out = c.step(frame_at(at(0ms)), at(0ms));
+  ASSERT_EQ(out.commands.size(), 1U);
+  EXPECT_EQ(out.commands[0], drive_direct(DriveCommand::straight(200)));
+}
+
+TEST(Controller, TheModeCommandComesBeforeTheDrive) {
+  auto c = make(two_behaviours());
+  const auto out = c.step(frame_at(at(0ms), OiMode::off), at(0ms));
+  ASSERT_GE(out.commands.size(), 1U);
+  EXPECT_EQ(out.commands[0], oi::start_command());
+  EXPECT_FALSE(out.send_drive);
+}
+
+TEST(Controller, NotDrivingStopsOnceAtOnceThenRepeatsTheStopEvery16Ticks) {
+  auto c = make(two_behaviours());
+  c.step(frame_at(at(0ms)), at(0ms));  // driving at 200 mm/s
+  const auto idle = mode_request(ModeRequest::idle);
+  auto out = c.step(frame_at(at(15ms)), at(15ms), std::span(&idle, 1));
+  EXPECT_TRUE(out.commands.contains_opcode(145));  // the stop right after driving
+  std::vector<int> stop_ticks;
+  for (int t = 2; t < 40; ++t) {
+    const auto now = at(std::chrono::milliseconds(15 * t));
+    out = c.step(frame_at(now, OiMode::passive), now);
+    for (const auto& command : out.commands) {
+      if (command.opcode() == 145) {
+        EXPECT_EQ(command, drive_direct(DriveCommand::stop()));
+        stop_ticks.push_back(t);
+      }
+    }
+  }
+  EXPECT_EQ(stop_ticks, (std::vector<int>{17, 33}));
+}
+
+TEST(Controller, AtMostMaxRequestsPerTickAreAnswered) {
+  auto c = make(two_behaviours());
+  std::vector<ControlRequest> many(max_requests_per_tick + 4, mode_request(ModeRequest::automatic));
+  const auto out = c.step(frame_at(at(0ms)), at(0ms), many);
+  EXPECT_EQ(out.replies.size(), max_requests_per_tick);
 }
 
 }  // namespace

@@ -15,10 +15,12 @@ using namespace std::chrono_literals;
 struct Rig {
   ModeManager modes{ModePolicy{}, DaemonMode::automatic};
   EventList events;
+  Refusal refusal = Refusal::none;  // of the last request
   ModeDecision update(const SensorFrame& f, TimePoint now, ModeRequest r = ModeRequest::none,
                       bool fresh = true) {
     events = {};
-    return modes.update(f, fresh, r, now, events);
+    refusal = modes.request(r, fresh && on_dock_contacts(f), now, events);
+    return modes.update(f, fresh, now, events);
   }
 };
 
@@ -58,8 +60,7 @@ TEST(ModeManager, FullModeByConfigIsWhatItSteersTo) {
   policy.drive_mode = OiMode::full;
   ModeManager modes(policy, DaemonMode::automatic);
   EventList events;
-  EXPECT_EQ(modes.update(frame_at(at(0ms), OiMode::safe), true, ModeRequest::none, at(0ms), events)
-                .oi_command,
+  EXPECT_EQ(modes.update(frame_at(at(0ms), OiMode::safe), true, at(0ms), events).oi_command,
             OiCommand::full);
 }
 
@@ -110,6 +111,9 @@ TEST(ModeManager, NeverSafeOrFullWhileChargingWithoutAnUndock) {
                          : t == 3000 ? ModeRequest::manual
                                      : ModeRequest::none;
     const auto d = rig.update(f, at(std::chrono::milliseconds(t)), request);
+    if (request != ModeRequest::none) {
+      EXPECT_EQ(rig.refusal, Refusal::docked_only_undock) << t;
+    }
     EXPECT_NE(d.oi_command, OiCommand::safe) << t;
     EXPECT_NE(d.oi_command, OiCommand::full) << t;
     EXPECT_EQ(d.mode, DaemonMode::docked);
@@ -165,6 +169,23 @@ TEST(ModeManager, ManualAndDockRequestsChangeTheMode) {
   EXPECT_EQ(rig.update(frame_at(at(0ms)), at(0ms), ModeRequest::manual).mode, DaemonMode::manual);
   EXPECT_EQ(rig.update(frame_at(at(15ms)), at(15ms), ModeRequest::dock).mode,
             DaemonMode::automatic);
+}
+
+TEST(ModeManager, UndockOffTheDockIsRefusedAndChangesNothing) {
+  Rig rig;
+  const auto d = rig.update(frame_at(at(0ms)), at(0ms), ModeRequest::undock);
+  EXPECT_EQ(rig.refusal, Refusal::not_docked);
+  EXPECT_EQ(d.mode, DaemonMode::automatic);
+  EXPECT_FALSE(rig.events.contains(EventKind::mode_changed));
+}
+
+TEST(ModeManager, OnTheContactsBeforeDockedShowsOnlyUndockIsTaken) {
+  Rig rig;  // the very tick the contacts appear: still auto, but the charge must not stop
+  rig.update(on_dock(at(0ms)), at(0ms), ModeRequest::idle);
+  EXPECT_EQ(rig.refusal, Refusal::docked_only_undock);
+  rig.update(on_dock(at(15ms)), at(15ms), ModeRequest::undock);
+  EXPECT_EQ(rig.refusal, Refusal::none);
+  EXPECT_EQ(rig.modes.mode(), DaemonMode::undocking);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 #pragma once
-// One control tick, pure: the newest sensor frame, the time and the API's requests in; a
-// drive command, OI mode commands and events out. Deterministic for a given frame sequence,
-// clock and seed. The daemon, the tests and the simulator's lockstep runner all call it.
+// One control tick, pure: the newest sensor frame, the time and the API's requests in; the
+// tick's whole effect on the robot out, as complete OI commands, with events and one reply
+// per request. Deterministic for a given frame sequence, clock and seed. The daemon, the
+// tests and the simulator's lockstep runner all call it and only send what it returns.
 #include <chrono>
 #include <cstdint>
 #include <random>
@@ -12,6 +13,8 @@
 #include "behave/core/events.hpp"
 #include "behave/core/guarded_behaviour.hpp"
 #include "behave/core/mode_manager.hpp"
+#include "behave/core/requests.hpp"
+#include "behave/oi/command.hpp"
 
 namespace behave::core {
 
@@ -19,30 +22,25 @@ struct ControllerConfig {
   ModePolicy modes;
   DaemonMode start_mode = DaemonMode::automatic;
   double max_wheel_speed_mm_s = 350.0;
-  std::chrono::nanoseconds stale_after{std::chrono::milliseconds(60)};  // 4 stream periods
+  std::chrono::nanoseconds stale_after{std::chrono::milliseconds(60)};      // 4 stream periods
+  std::chrono::nanoseconds manual_timeout{std::chrono::milliseconds(500)};  // the dead-man
+  // Not driving, a stop is repeated every this many ticks in case one was lost on the wire.
+  int idle_stop_every_ticks = 16;
   std::uint64_t seed = 1;
 };
 
-// A request from the API, carried to the control thread by value.
-struct ControlRequest {
-  enum class Kind : std::uint8_t { mode, enable, disable, drive };
-  Kind kind = Kind::mode;
-  ModeRequest mode = ModeRequest::none;
-  int behaviour = -1;       // enable/disable
-  DriveCommand drive;       // manual drive
-  TimePoint drive_until{};  // the dead-man deadline
-};
-
 struct ControlOutput {
+  oi::CommandList commands;  // what the robot is sent this tick, in order, each whole
   DaemonMode mode = DaemonMode::idle;
-  OiCommand oi_command = OiCommand::none;
-  bool send_drive = false;  // the robot is in Safe/Full and should get `drive`
+  bool send_drive = false;  // the robot is in Safe/Full and `drive` is among the commands
   DriveCommand drive;
   int winner = -1;          // the behaviour in control, -1 if none
   Label action;             // its action, or "manual", "undock", "stop"
   bool fresh = false;       // the frame was fresh enough to act on
   TimePoint frame_stamp{};  // when the frame it acted on arrived (sense-to-act latency)
   EventList events;
+  ReplyList replies;               // one per request taken this tick
+  bool new_behaviour_set = false;  // the first tick of a set swapped in by a reload
 };
 
 class Controller {
@@ -61,7 +59,13 @@ class Controller {
   const ControllerConfig& config() const { return config_; }
 
  private:
-  ModeRequest take(std::span<const ControlRequest> requests);
+  void take(std::span<const ControlRequest> requests, bool on_contacts, TimePoint now,
+            ControlOutput& out);
+  RequestReply apply(const ControlRequest& request, bool on_contacts, TimePoint now,
+                     EventList& events);
+  DriveCommand choose_drive(const ModeDecision& decision, const SensorFrame& frame, TimePoint now,
+                            std::chrono::nanoseconds period, ControlOutput& out);
+  void add_commands(const ModeDecision& decision, ControlOutput& out);
   void report_quarantines(EventList& events);
   void set_running(bool running);
 
@@ -74,9 +78,12 @@ class Controller {
   bool ticked_ = false;
   bool was_fresh_ = false;
   bool running_ = false;
+  bool set_replaced_ = false;
   std::vector<bool> quarantine_reported_;
   DriveCommand manual_drive_;
   TimePoint manual_until_{};
+  bool drove_ = false;  // the last drive sent was not a stop
+  int idle_ticks_ = 0;  // ticks since the last drive or stop was sent
 };
 
 }  // namespace behave::core

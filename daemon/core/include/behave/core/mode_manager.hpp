@@ -6,6 +6,7 @@
 
 #include "behave/core/events.hpp"
 #include "behave/core/modes.hpp"
+#include "behave/core/requests.hpp"
 #include "behave/drive_command.hpp"
 #include "behave/sensor_frame.hpp"
 
@@ -28,16 +29,20 @@ struct ModeDecision {
   DriveCommand undock;
 };
 
+// Powered contacts or charging: the robot is on its dock.
+bool on_dock_contacts(const SensorFrame& frame);
+
 class ModeManager {
  public:
   ModeManager(ModePolicy policy, DaemonMode start_mode);
 
-  ModeDecision update(const SensorFrame& frame, bool fresh, ModeRequest request, TimePoint now,
-                      EventList& events);
+  // A mode asked for through the API, applied at once or refused. On the dock only undock
+  // is taken: anything else would stop the charge or roll the robot off.
+  Refusal request(ModeRequest request, bool on_contacts, TimePoint now, EventList& events);
+  ModeDecision update(const SensorFrame& frame, bool fresh, TimePoint now, EventList& events);
   DaemonMode mode() const { return mode_; }
 
  private:
-  void apply(ModeRequest request, bool on_contacts, TimePoint now);
   void change(DaemonMode mode, EventList& events);
   // The command that brings `reported` to `wanted`, at most once per oi_retry.
   OiCommand steer(OiMode reported, OiMode wanted, TimePoint now);

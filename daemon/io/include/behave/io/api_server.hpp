@@ -4,6 +4,7 @@
 // not read is dropped, never waited for; changes only from permitted peers (SO_PEERCRED).
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -36,16 +37,23 @@ struct ApiCounters {
   std::uint64_t clients = 0;
 };
 
-// What the server asks of the daemon; each change returns "" or why it was refused.
+// The answer to a change: refused (and why), or done with the state that resulted, which
+// the OK reply carries.
+struct ChangeResult {
+  std::string refused;
+  nlohmann::json state = nlohmann::json::object();
+};
+using ChangeDone = std::function<void(ChangeResult)>;
+
+// What the server asks of the daemon.
 class ApiBackend {
  public:
   virtual ~ApiBackend() = default;
   virtual nlohmann::json status() = 0;
   virtual nlohmann::json stats() = 0;
-  virtual std::string change_mode(core::ModeRequest mode) = 0;
-  virtual std::string set_enabled(const std::string& behaviour, bool enabled) = 0;
-  virtual std::string drive(DriveCommand drive, std::optional<double> for_s) = 0;
-  virtual std::string reload() = 0;
+  // mode, enable, disable, drive, reload: `done` is called once, on the I/O thread, after
+  // the change took effect or was refused; a status asked for after it shows the change.
+  virtual void change(const core::ApiRequest& request, ChangeDone done) = 0;
 };
 
 class ApiSession;

@@ -4,6 +4,7 @@
 // thread. It never allocates, locks, logs or throws in steady state.
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -31,9 +32,10 @@ struct BehaviourStatus {
 struct LoopStats {
   std::uint64_t ticks = 0;
   std::uint64_t missed_cycles = 0;
-  core::Histogram wake_lateness;  // how late each wake-up was against its deadline
-  core::Histogram tick_time;      // Controller::step
-  core::Histogram sensor_age;     // frame age when the decision was taken
+  std::uint64_t outputs_dropped = 0;  // the I/O thread fell 64 ticks behind (never expected)
+  core::Histogram wake_lateness;      // how late each wake-up was against its deadline
+  core::Histogram tick_time;          // Controller::step
+  core::Histogram sensor_age;         // frame age when the decision was taken
 };
 
 // What the API and the notify STATUS line show; values, no strings.
@@ -46,13 +48,15 @@ struct StatusSnapshot {
   LoopStats stats;
 };
 
+using BehaviourSet = std::vector<core::GuardedBehaviour>;
+
 struct LoopChannels {
-  LatestValue<SensorFrame> frames;                                         // I/O → control
-  SpscQueue<core::ControlRequest, 64> requests;                            // I/O → control
-  SpscQueue<core::ControlOutput, 64> outputs;                              // control → I/O
-  LatestValue<StatusSnapshot> status;                                      // control → I/O
-  std::atomic<std::vector<core::GuardedBehaviour>*> next_set{nullptr};     // I/O → control
-  std::atomic<std::vector<core::GuardedBehaviour>*> retired_set{nullptr};  // control → I/O
+  LatestValue<SensorFrame> frames;                          // I/O → control
+  SpscQueue<core::ControlRequest, 64> requests;             // I/O → control
+  SpscQueue<core::ControlOutput, 64> outputs;               // control → I/O
+  LatestValue<StatusSnapshot> status;                       // control → I/O
+  SpscQueue<std::unique_ptr<BehaviourSet>, 2> next_set;     // I/O → control: a reload
+  SpscQueue<std::unique_ptr<BehaviourSet>, 2> retired_set;  // control → I/O: to destroy there
   int wake_io_fd = -1;  // eventfd the control thread writes after pushing outputs
 };
 
@@ -90,7 +94,8 @@ class ControlLoop {
   std::atomic<bool> running_{false};
   std::atomic<std::int64_t> heartbeat_ns_{0};
   SensorFrame frame_;
-  std::array<core::ControlRequest, 64> requests_{};
+  std::array<core::ControlRequest, core::max_requests_per_tick> requests_{};
+  std::unique_ptr<BehaviourSet> retiring_;  // waiting for room in retired_set
   LoopStats stats_;
   StatusSnapshot snapshot_;
 };

@@ -1,14 +1,19 @@
 #pragma once
-// behaved itself: the I/O thread (serial link, signals, notify, reload) around the control
-// thread. main() builds one and runs it.
+// behaved itself: wiring. The I/O thread (serial link, API, signals, housekeeping) around
+// the control thread; the tick's effect comes whole from the control thread and is only
+// carried to the robot here. main() builds one and runs it.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "behave/core/config.hpp"
 #include "behave/core/controller.hpp"
 #include "behave/io/api_server.hpp"
 #include "behave/io/asio.hpp"
+#include "behave/io/control_api.hpp"
 #include "behave/io/control_loop.hpp"
+#include "behave/io/event_log.hpp"
+#include "behave/io/housekeeping.hpp"
 #include "behave/io/notify.hpp"
 #include "behave/io/serial_link.hpp"
 
@@ -19,10 +24,10 @@ struct DaemonOptions {
   std::string plugin_dir;  // the command line's or the built-in default
 };
 
-class Daemon : public ApiBackend {
+class Daemon {
  public:
   Daemon(core::Config config, DaemonOptions options);
-  ~Daemon() override;
+  ~Daemon();
 
   // Loads and configures the behaviours; nothing touches the robot before this succeeds.
   Status init();
@@ -30,25 +35,21 @@ class Daemon : public ApiBackend {
   int run();
 
  private:
-  // ApiBackend: answers built here, on the I/O thread.
-  nlohmann::json status() override;
-  nlohmann::json stats() override;
-  std::string change_mode(core::ModeRequest mode) override;
-  std::string set_enabled(const std::string& behaviour, bool enabled) override;
-  std::string drive(DriveCommand drive, std::optional<double> for_s) override;
-  std::string reload() override;
-  std::string push(const core::ControlRequest& request);
+  Status open_api();
+  void start_link();
+  void start_loop();
+  void wait_for_signals();
   void wait_for_reload_signal();
   void on_frame(const SensorFrame& frame);
   void on_link(LinkState state, const std::string& why);
   void wait_for_outputs();
   void drain_outputs();
   void act(const core::ControlOutput& out);
-  void log_events(const core::ControlOutput& out);
+  void reload(ChangeDone done);
+  void reload_took_effect();
+  nlohmann::json stats() const;
   void shutdown();
-  void log_statistics();
-  void arm_housekeeping();
-  std::string behaviour_name(int index) const;
+  void log_statistics() const;
 
   core::Config config_;
   DaemonOptions options_;
@@ -56,28 +57,24 @@ class Daemon : public ApiBackend {
   asio::signal_set stop_signals_{io_, SIGTERM, SIGINT};
   asio::signal_set reload_signal_{io_, SIGHUP};
   asio::posix::stream_descriptor wake_;
-  asio::steady_timer housekeeping_{io_};
+  std::uint64_t wake_count_ = 0;
   std::unique_ptr<core::Controller> controller_;
   LoopChannels channels_;
   std::unique_ptr<ControlLoop> loop_;
   std::unique_ptr<SerialLink> link_;
+  std::unique_ptr<ControlApi> control_api_;
   std::unique_ptr<ApiServer> api_;
-  LinkState link_state_ = LinkState::closed;
+  std::unique_ptr<EventLog> events_;
+  std::unique_ptr<Housekeeping> housekeeping_;
   Notifier notifier_;
-  std::uint64_t wake_count_ = 0;
-  std::vector<std::string> names_;
-  core::Histogram sense_to_act_;  // frame arrival to its drive command being written
-  StatusSnapshot status_;         // the newest the control thread published
-  core::DaemonMode mode_ = core::DaemonMode::idle;
-  core::ModeRequest asked_mode_ = core::ModeRequest::none;  // accepted, not yet ticked
-  int outputs_since_ask_ = 0;
+  LinkState link_state_ = LinkState::closed;
   bool ready_sent_ = false;
-  std::string last_link_error_;
-  bool drove_ = false;  // the last drive sent was not a stop
-  int idle_ticks_ = 0;
-  Clock::time_point last_brc_{};
-  bool brc_warned_ = false;
-  Clock::time_point last_watchdog_{};
+  std::vector<std::string> names_;
+  std::vector<core::ControlOutput> drained_;  // one drain's outputs, reused
+  core::Histogram sense_to_act_;              // frame arrival to its drive being written
+  StatusSnapshot status_;                     // the newest the control thread published
+  ChangeDone reload_done_;                    // a reload waiting for its set to run
+  std::vector<std::string> reload_names_;
 };
 
 }  // namespace behave::io

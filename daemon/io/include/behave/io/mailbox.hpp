@@ -1,10 +1,11 @@
 #pragma once
-// What crosses between the I/O thread and the control thread: latest-value mailboxes and a
-// single-producer single-consumer queue. Wait-free, no locks, no allocation after start.
+// What crosses between the I/O thread and the control thread: a latest-value mailbox and a
+// bounded single-producer single-consumer queue. Wait-free, no locks; each owns its storage,
+// so nothing is allocated after start and nothing crosses as a raw pointer.
 #include <array>
 #include <atomic>
 #include <cstdint>
-#include <optional>
+#include <utility>
 
 namespace behave::io {
 
@@ -14,12 +15,14 @@ class LatestValue {
  public:
   void publish(const T& value) {
     slots_[back_] = value;
-    back_ = middle_.exchange(static_cast<std::uint8_t>(back_ | fresh_bit)) & index_mask;
+    back_ =
+        middle_.exchange(static_cast<std::uint8_t>(back_ | fresh_bit), std::memory_order_acq_rel) &
+        index_mask;
   }
   // Copies the newest value into `out` if one was published since the last take.
   bool take(T& out) {
     if ((middle_.load(std::memory_order_relaxed) & fresh_bit) == 0) return false;
-    front_ = middle_.exchange(front_) & index_mask;
+    front_ = middle_.exchange(front_, std::memory_order_acq_rel) & index_mask;
     out = slots_[front_];
     return true;
   }
@@ -33,26 +36,32 @@ class LatestValue {
   std::uint8_t front_ = 2;  // the reader's
 };
 
-// A bounded ring; push fails (returns false) when full rather than wait.
+// A bounded ring; push fails (returns false, and the value stays with the caller) when full
+// rather than wait. Move-only values (a behaviour set being handed over) move through it.
 template <class T, std::size_t Capacity>
 class SpscQueue {
   static_assert((Capacity & (Capacity - 1)) == 0, "capacity must be a power of two");
 
  public:
-  bool push(const T& value) {
+  bool push(T&& value) {
     const auto head = head_.load(std::memory_order_relaxed);
     if (head - tail_.load(std::memory_order_acquire) == Capacity) return false;
-    slots_[head & (Capacity - 1)] = value;
+    slots_[head & (Capacity - 1)] = std::move(value);
     head_.store(head + 1, std::memory_order_release);
     return true;
+  }
+  bool push(const T& value) {
+    T copy = value;
+    return push(std::move(copy));
   }
   bool pop(T& out) {
     const auto tail = tail_.load(std::memory_order_relaxed);
     if (tail == head_.load(std::memory_order_acquire)) return false;
-    out = slots_[tail & (Capacity - 1)];
+    out = std::move(slots_[tail & (Capacity - 1)]);
     tail_.store(tail + 1, std::memory_order_release);
     return true;
   }
+  static constexpr std::size_t capacity() { return Capacity; }
 
  private:
   std::array<T, Capacity> slots_{};

@@ -10,7 +10,7 @@
 
 #include "behave/io/asio.hpp"
 #include "behave/oi/commands.hpp"
-#include "behave/oi/stream_parser.hpp"
+#include "behave/oi/sensor_stream.hpp"
 #include "behave/sensor_frame.hpp"
 
 namespace behave::io {
@@ -78,7 +78,7 @@ class SerialLink {
   std::array<std::uint8_t, 1024> buffer_{};
   std::deque<oi::Bytes> writes_;
   bool writing_ = false;
-  oi::StreamParser parser_;
+  oi::SensorStream stream_;
   LinkState state_ = LinkState::closed;
   Clock::time_point last_frame_{};
   int retries_ = 0;

@@ -1,0 +1,138 @@
+#include "behave/io/control_api.hpp"
+
+#include <algorithm>
+
+#include "behave/io/status_json.hpp"
+
+namespace behave::io {
+
+using nlohmann::json;
+
+ControlApi::ControlApi(asio::io_context& io, LoopChannels& channels, ApiSources sources,
+                       std::chrono::milliseconds answer_within)
+    : channels_(channels),
+      sources_(std::move(sources)),
+      answer_within_(answer_within),
+      expiry_(io) {}
+
+json ControlApi::status() {
+  return status_json(sources_.status, sources_.names, sources_.link);
+}
+
+json ControlApi::stats() {
+  return sources_.stats();
+}
+
+int ControlApi::behaviour_index(const std::string& name) const {
+  const auto& names = sources_.names;
+  const auto it = std::find(names.begin(), names.end(), name);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+
+void ControlApi::change(const core::ApiRequest& r, ChangeDone done) {
+  using Kind = core::ApiRequest::Kind;
+  core::ControlRequest request;
+  switch (r.kind) {
+    case Kind::mode:
+      request.kind = core::ControlRequest::Kind::mode;
+      request.mode = r.mode;
+      break;
+    case Kind::enable:
+    case Kind::disable:
+      request.kind = r.kind == Kind::enable ? core::ControlRequest::Kind::enable
+                                            : core::ControlRequest::Kind::disable;
+      request.behaviour = behaviour_index(r.name);
+      if (request.behaviour < 0) {
+        std::string known;
+        for (const auto& n : sources_.names)
+          known += (known.empty() ? "" : ", ") + n;
+        done({"no behaviour '" + r.name + "' (" + known + ")"});
+        return;
+      }
+      break;
+    case Kind::drive:
+      request.kind = core::ControlRequest::Kind::drive;
+      request.drive = {r.left_mm_s, r.right_mm_s};
+      // The core caps it at the dead-man timeout; an hour keeps the conversion in range.
+      if (r.for_s)
+        request.drive_for = std::chrono::duration_cast<std::chrono::nanoseconds>(
+            std::chrono::duration<double>(std::min(*r.for_s, 3600.0)));
+      break;
+    case Kind::reload:
+      sources_.reload(std::move(done));
+      return;
+    default:
+      done({"not a change"});
+      return;
+  }
+  submit(request, std::move(done));
+}
+
+void ControlApi::submit(core::ControlRequest request, ChangeDone done) {
+  request.ticket = next_ticket_++;
+  if (next_ticket_ == 0) next_ticket_ = 1;
+  if (!channels_.requests.push(request)) {
+    done({"the control thread is busy; try again"});
+    return;
+  }
+  pending_[request.ticket] = {std::move(done), Clock::now()};
+  arm_expiry();
+}
+
+std::string ControlApi::refusal_text(const core::RequestReply& reply) const {
+  std::string text(core::explain(reply.refusal));
+  if (reply.refusal == core::Refusal::not_manual)
+    text += " (mode is " + std::string(core::name(reply.mode)) + ")";
+  return text;
+}
+
+json ControlApi::state_of(const core::RequestReply& reply) const {
+  json state{{"mode", std::string(core::name(reply.mode))}};
+  if (reply.behaviour >= 0 && static_cast<std::size_t>(reply.behaviour) < sources_.names.size()) {
+    state["behaviour"] = sources_.names[static_cast<std::size_t>(reply.behaviour)];
+    state["enabled"] = reply.enabled;
+  }
+  return state;
+}
+
+void ControlApi::answer(const core::ReplyList& replies) {
+  for (const auto& reply : replies) {
+    const auto it = pending_.find(reply.ticket);
+    if (it == pending_.end()) continue;  // already refused as unanswered
+    auto done = std::move(it->second.done);
+    pending_.erase(it);
+    if (reply.refusal != core::Refusal::none) {
+      done({refusal_text(reply)});
+    } else {
+      done({"", state_of(reply)});
+    }
+  }
+}
+
+void ControlApi::arm_expiry() {
+  if (expiry_armed_ || pending_.empty()) return;
+  expiry_armed_ = true;
+  expiry_.expires_after(answer_within_ / 4);
+  expiry_.async_wait([this](const boost::system::error_code& ec) {
+    expiry_armed_ = false;
+    if (ec) return;
+    expire();
+    arm_expiry();
+  });
+}
+
+void ControlApi::expire() {
+  const auto now = Clock::now();
+  for (auto it = pending_.begin(); it != pending_.end();) {
+    if (now - it->second.asked < answer_within_) {
+      ++it;
+      continue;
+    }
+    auto done = std::move(it->second.done);
+    it = pending_.erase(it);
+    done({"the control thread did not answer within " + std::to_string(answer_within_.count()) +
+          " ms"});
+  }
+}
+
+}  // namespace behave::io
