@@ -16,6 +16,7 @@ option(BEHAVE_BUILD_TESTS "Build the unit and integration tests" ON)
 option(BEHAVE_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(BEHAVE_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 option(BEHAVE_SANITIZE "Build everything with address and undefined sanitizers" OFF)
+option(BEHAVE_SANITIZE_THREAD "Build everything with ThreadSanitizer" OFF)
 
 include(cmake/Warnings.cmake)
 include(cmake/Sanitizers.cmake)

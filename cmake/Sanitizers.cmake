@@ -5,3 +5,13 @@ if(BEHAVE_SANITIZE)
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# BEHAVE_SANITIZE_THREAD builds it with ThreadSanitizer, for the tests whose code crosses
+# threads (the mailboxes, the control loop, the daemon and its API). Run them with
+# TSAN_OPTIONS=halt_on_error=1 so a race ends the process that has it.
+if(BEHAVE_SANITIZE_THREAD)
+  if(BEHAVE_SANITIZE)
+    message(FATAL_ERROR "BEHAVE_SANITIZE and BEHAVE_SANITIZE_THREAD cannot be combined")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()

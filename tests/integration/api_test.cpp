@@ -99,11 +99,56 @@ TEST(Api, ModeChangesAreTakenAndWatchersSeeTheEvent) {
   EXPECT_THAT((*undock)["message"].get<std::string>(), HasSubstr("not docked"));
 }
 
+// A change is answered after the control thread applied it: the status that follows an OK
+// always shows it (before, about half of these statuses still said "auto").
+TEST(Api, AStatusAfterAnOkAlwaysShowsTheChangeOverAThousandAlternations) {
+  ApiRig api;
+  auto c = api.client();
+  api.streaming_status(*c);
+  int stale = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const std::string mode = i % 2 == 0 ? "idle" : "auto";
+    const auto ok = c->request({{"class", "mode"}, {"mode", mode}, {"id", std::to_string(i)}});
+    ASSERT_TRUE(ok) << i;
+    ASSERT_EQ((*ok)["class"], "OK") << ok->dump();
+    EXPECT_EQ((*ok)["id"], std::to_string(i));
+    EXPECT_EQ((*ok)["mode"], mode);  // the reply carries the resulting state
+    const auto status = c->request({{"class", "status"}});
+    ASSERT_TRUE(status) << i;
+    stale += (*status)["mode"] != mode;
+  }
+  EXPECT_EQ(stale, 0);
+}
+
+TEST(Api, PipelinedRequestsAreAnsweredInOrder) {
+  ApiRig api;
+  auto c = api.client();
+  api.streaming_status(*c);
+  std::string burst;
+  for (int i = 0; i < 20; ++i) {
+    const json r{{"class", i % 2 ? "status" : "mode"}, {"mode", "idle"}, {"id", std::to_string(i)}};
+    burst += r.dump() + "\n";
+  }
+  ASSERT_TRUE(c->send_raw(burst));
+  for (int i = 0; i < 20; ++i) {
+    std::optional<json> reply;
+    while ((reply = c->receive()) && (*reply)["class"] == "EVENT") {
+    }
+    ASSERT_TRUE(reply) << i;
+    EXPECT_EQ((*reply)["id"], std::to_string(i)) << reply->dump();
+    EXPECT_EQ((*reply)["class"], i % 2 ? "STATUS" : "OK");
+  }
+}
+
 TEST(Api, DisableStopsABehaviourAndEnableBringsItBack) {
   ApiRig api;
   auto c = api.client();
   api.streaming_status(*c);
-  EXPECT_EQ((*c->request({{"class", "disable"}, {"name", "drive"}}))["class"], "OK");
+  const auto disabled = c->request({{"class", "disable"}, {"name", "drive"}});
+  EXPECT_EQ((*disabled)["class"], "OK");
+  EXPECT_EQ((*disabled)["behaviour"], "drive");
+  EXPECT_EQ((*disabled)["enabled"], false);
+  EXPECT_EQ((*c->request({{"class", "status"}}))["behaviours"][0]["enabled"], false);
   EXPECT_TRUE(api.rig.wait_for([](const Rx& rx) { return drives(rx, {0, 0, 0, 0}); }));
   EXPECT_EQ((*c->request({{"class", "enable"}, {"name", "drive"}}))["class"], "OK");
   EXPECT_TRUE(api.rig.wait_for([](const Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));

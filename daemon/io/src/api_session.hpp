@@ -1,0 +1,224 @@
+#pragma once
+// One client of the socket API (api/PROTOCOL.md): reads request lines, answers each in order
+// (a change once it took effect), streams STATUS to a watcher, and closes a client that does
+// not read. Private to api_server.cpp.
+#include <sys/socket.h>
+
+#include <deque>
+#include <memory>
+#include <string>
+
+#include "behave/io/api_server.hpp"
+#include "behave/io/log.hpp"
+
+namespace behave::io {
+
+using nlohmann::json;
+using Local = asio::local::stream_protocol;
+
+namespace {
+
+inline json error_reply(const std::string& message, const std::string& id = {}) {
+  json reply{{"class", "ERROR"}, {"message", message}};
+  if (!id.empty()) reply["id"] = id;
+  return reply;
+}
+
+inline std::string line_of(const json& j) {
+  // Replace invalid UTF-8 rather than throw: a reply must always be sent.
+  return j.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
+}
+
+}  // namespace
+
+class ApiSession : public std::enable_shared_from_this<ApiSession> {
+ public:
+  ApiSession(ApiServer& server, Local::socket socket)
+      : server_(server),
+        socket_(std::move(socket)),
+        input_(server.settings_.max_line_bytes + 1),
+        watch_timer_(socket_.get_executor()) {
+    ucred cred{};
+    socklen_t length = sizeof cred;
+    if (::getsockopt(socket_.native_handle(), SOL_SOCKET, SO_PEERCRED, &cred, &length) == 0) {
+      uid_ = cred.uid;
+      gid_ = cred.gid;
+    }
+  }
+
+  void start() {
+    send(json{{"class", "VERSION"},
+              {"release", BEHAVE_VERSION},
+              {"proto_major", core::protocol_major},
+              {"proto_minor", core::protocol_minor}});
+    read();
+  }
+
+  void send(const json& message) {
+    if (closed_) return;
+    auto text = line_of(message);
+    queued_bytes_ += text.size();
+    if (queued_bytes_ > server_.settings_.max_queued_bytes) {
+      ++server_.counters_.dropped_slow;
+      spdlog::warn("api: dropping client uid {}: it is not reading ({} bytes queued)", uid_,
+                   queued_bytes_);
+      close();
+      return;
+    }
+    writes_.push_back(std::move(text));
+    if (writes_.size() == 1) write_next();
+  }
+
+  bool watching() const { return watching_; }
+  void close() {
+    if (closed_) return;
+    closed_ = true;
+    boost::system::error_code ignored;
+    watch_timer_.cancel();
+    socket_.close(ignored);
+    server_.forget(this);
+  }
+
+ private:
+  void read() {
+    asio::async_read_until(socket_, input_, '\n',
+                           [self = shared_from_this()](const boost::system::error_code& ec,
+                                                       std::size_t n) { self->on_line(ec, n); });
+  }
+
+  void on_line(const boost::system::error_code& ec, std::size_t n) {
+    if (closed_) return;
+    if (ec == asio::error::not_found) {  // the buffer filled without a newline
+      ++server_.counters_.errors;
+      send(error_reply("request line longer than " +
+                       std::to_string(server_.settings_.max_line_bytes) + " bytes; closing"));
+      shutdown_after_writes_ = true;
+      if (writes_.empty()) close();
+      return;
+    }
+    if (ec) {
+      close();
+      return;
+    }
+    std::string line(asio::buffers_begin(input_.data()),
+                     asio::buffers_begin(input_.data()) + static_cast<long>(n));
+    input_.consume(n);
+    line.pop_back();
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    // A change is answered once it took effect; the next line waits for that answer, so
+    // replies come in request order.
+    if (!line.empty() && !handle(line)) return;
+    if (!closed_) read();
+  }
+
+  // False while a change is under way (reading resumes when it is answered).
+  bool handle(const std::string& line) {
+    ++server_.counters_.requests;
+    auto request = core::parse_api_request(line);
+    if (!request) {
+      ++server_.counters_.errors;
+      send(error_reply(request.error()));
+      return true;
+    }
+    if (request->changes() && !server_.may_change(uid_, gid_)) {
+      ++server_.counters_.denied;
+      spdlog::warn(
+          "api: refused '{}' from uid {}: not root, the daemon's user or in the control group",
+          core::name(request->kind), uid_);
+      send(
+          error_reply("permission denied: uid " + std::to_string(uid_) + " may read but not change",
+                      request->id));
+      return true;
+    }
+    if (request->changes()) {
+      change(*request);
+      return false;
+    }
+    send(answer(*request));
+    return true;
+  }
+
+  json answer(const core::ApiRequest& r) {
+    using Kind = core::ApiRequest::Kind;
+    auto& backend = server_.backend_;
+    if (r.kind == Kind::watch) return watch(r);
+    return with_id(r.kind == Kind::stats ? backend.stats() : backend.status(), r.id);
+  }
+
+  void change(const core::ApiRequest& r) {
+    server_.backend_.change(
+        r, [weak = weak_from_this(), kind = r.kind, id = r.id](ChangeResult result) {
+          auto self = weak.lock();
+          if (!self || self->closed_) return;
+          if (!result.refused.empty()) {
+            ++self->server_.counters_.errors;
+            self->send(error_reply(std::string(core::name(kind)) + ": " + result.refused, id));
+          } else {
+            json ok{{"class", "OK"}, {"request", std::string(core::name(kind))}};
+            ok.update(result.state);
+            self->send(with_id(std::move(ok), id));
+          }
+          if (!self->closed_) self->read();
+        });
+  }
+
+  static json with_id(json reply, const std::string& id) {
+    if (!id.empty()) reply["id"] = id;
+    return reply;
+  }
+
+  json watch(const core::ApiRequest& r) {
+    watching_ = r.watch_on;
+    watch_timer_.cancel();
+    const double rate = std::min(r.rate_hz, server_.settings_.max_watch_rate_hz);
+    if (watching_) {
+      period_ = std::chrono::duration_cast<std::chrono::nanoseconds>(
+          std::chrono::duration<double>(1.0 / rate));
+      tick_watch();
+    }
+    return with_id(
+        json{{"class", "WATCH"}, {"enable", watching_}, {"rate_hz", watching_ ? rate : 0.0}}, r.id);
+  }
+
+  void tick_watch() {
+    watch_timer_.expires_after(period_);
+    watch_timer_.async_wait([self = shared_from_this()](const boost::system::error_code& ec) {
+      if (ec || self->closed_ || !self->watching_) return;
+      self->send(self->server_.backend_.status());
+      self->tick_watch();
+    });
+  }
+
+  void write_next() {
+    asio::async_write(
+        socket_, asio::buffer(writes_.front()),
+        [self = shared_from_this()](const boost::system::error_code& ec, std::size_t n) {
+          if (self->closed_) return;
+          if (ec) {
+            self->close();
+            return;
+          }
+          self->queued_bytes_ -= n;
+          self->writes_.pop_front();
+          if (!self->writes_.empty()) {
+            self->write_next();
+          } else if (self->shutdown_after_writes_) {
+            self->close();
+          }
+        });
+  }
+
+  ApiServer& server_;
+  Local::socket socket_;
+  asio::streambuf input_;
+  asio::steady_timer watch_timer_;
+  std::deque<std::string> writes_;
+  std::size_t queued_bytes_ = 0;
+  std::chrono::nanoseconds period_{0};
+  unsigned uid_ = 65534, gid_ = 65534;
+  bool watching_ = false;
+  bool closed_ = false;
+  bool shutdown_after_writes_ = false;
+};
+
+}  // namespace behave::io
