@@ -37,6 +37,7 @@ set(BEHAVE_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test-plugins)
 
 add_subdirectory(api)
 add_subdirectory(oi)
+add_subdirectory(toml)
 add_subdirectory(daemon)
 add_subdirectory(sim)
 add_subdirectory(cli)

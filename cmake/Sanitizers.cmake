@@ -12,6 +12,7 @@ if(BEHAVE_SANITIZE_THREAD)
   if(BEHAVE_SANITIZE)
     message(FATAL_ERROR "BEHAVE_SANITIZE and BEHAVE_SANITIZE_THREAD cannot be combined")
   endif()
-  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  # Asio's fenced blocks draw -Wtsan; its handlers are ordered by its own mutexes too.
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -Wno-tsan)
   add_link_options(-fsanitize=thread)
 endif()

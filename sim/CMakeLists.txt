@@ -14,7 +14,7 @@ add_library(behave_sim STATIC
   src/world_loader.cpp)
 add_library(behave::sim ALIAS behave_sim)
 target_include_directories(behave_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(behave_sim PUBLIC behave::oi behave::core_config Eigen3::Eigen)
+target_link_libraries(behave_sim PUBLIC behave::oi behave::toml Eigen3::Eigen)
 behave_warnings(behave_sim)
 
 # The lockstep runner: the real control core and plugins against the simulated robot.

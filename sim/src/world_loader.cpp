@@ -1,12 +1,10 @@
 #include "behave/sim/world_loader.hpp"
 
-#include "behave/core/toml_fields.hpp"
+#include "behave/toml/toml_fields.hpp"
 
 namespace behave::sim {
 namespace {
 
-using core::TomlErrors;
-using core::TomlFields;
 
 std::optional<Vec2> read_point(const toml::node& node) {
   const auto* pair = node.as_array();
@@ -161,7 +159,7 @@ Status apply_override(toml::table& root, const std::string& text) {
 }  // namespace
 
 Result<World> load_world(const std::string& path, const std::vector<std::string>& overrides) {
-  auto parsed = core::parse_toml_file(path);
+  auto parsed = parse_toml_file(path);
   if (!parsed) return Error{parsed.error()};
   for (const auto& o : overrides) {
     if (auto applied = apply_override(*parsed, o); !applied) return Error{applied.error()};

@@ -1,10 +1,10 @@
 #pragma once
-// Loads behaviour plugins (.so) through dlopen and checks their ABI version.
+// A loaded behaviour: the instance and the library its code lives in, which the tick's guard
+// holds. Loading (dlopen) is the plugin host's job (plugin_loader.hpp).
 #include <memory>
 #include <string>
 
 #include "behave/plugin.hpp"
-#include "behave/result.hpp"
 
 namespace behave::core {
 
@@ -27,10 +27,5 @@ class LoadedPlugin {
   std::unique_ptr<Behaviour, void (*)(Behaviour*)> instance_;
   std::string path_;
 };
-
-// `plugin` is a name (found as <plugin_dir>/<name>.so) or a path containing '/'.
-std::string resolve_plugin_path(const std::string& plugin, const std::string& plugin_dir);
-
-Result<LoadedPlugin> load_plugin(const std::string& plugin, const std::string& plugin_dir);
 
 }  // namespace behave::core

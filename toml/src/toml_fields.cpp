@@ -1,8 +1,8 @@
-#include "behave/core/toml_fields.hpp"
+#include "behave/toml/toml_fields.hpp"
 
 #include <sstream>
 
-namespace behave::core {
+namespace behave {
 
 void TomlErrors::add(const toml::source_region& where, std::string_view key,
                      std::string_view what) {
@@ -126,4 +126,4 @@ Result<toml::table> parse_toml_file(const std::string& path) {
   }
 }
 
-}  // namespace behave::core
+}  // namespace behave

@@ -10,7 +10,7 @@
 
 #include "behave/result.hpp"
 
-namespace behave::core {
+namespace behave {
 
 struct TomlErrors {
   std::string file;
@@ -56,4 +56,4 @@ class TomlFields {
 // Parses a file, reporting syntax errors with their position.
 Result<toml::table> parse_toml_file(const std::string& path);
 
-}  // namespace behave::core
+}  // namespace behave

@@ -6,11 +6,6 @@
 
 namespace behave::core {
 
-LoadedPlugin::LoadedPlugin(std::shared_ptr<void> library, const PluginDescriptor* descriptor)
-    : library_(std::move(library)),
-      descriptor_(descriptor),
-      instance_(descriptor->create(), descriptor->destroy) {}
-
 std::string resolve_plugin_path(const std::string& plugin, const std::string& plugin_dir) {
   if (plugin.find('/') != std::string::npos) return plugin;
   return (std::filesystem::path(plugin_dir) / (plugin + ".so")).string();

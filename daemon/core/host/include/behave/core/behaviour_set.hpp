@@ -6,6 +6,7 @@
 #include "behave/core/config.hpp"
 #include "behave/core/controller.hpp"
 #include "behave/core/guarded_behaviour.hpp"
+#include "behave/core/plugin_loader.hpp"
 
 namespace behave::core {
 

@@ -9,7 +9,7 @@
 #include <string_view>
 
 #include "behave/behaviour.hpp"
-#include "behave/core/plugin_loader.hpp"
+#include "behave/core/loaded_plugin.hpp"
 
 namespace behave::core {
 

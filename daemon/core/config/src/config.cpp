@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "behave/core/modes.hpp"
-#include "behave/core/toml_fields.hpp"
+#include "behave/toml/toml_fields.hpp"
 #include "behave/oi/packets.hpp"
 
 namespace behave::core {
