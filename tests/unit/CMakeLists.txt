@@ -6,6 +6,7 @@ target_link_libraries(unit_sdk PRIVATE behave::sdk)
 
 behave_unit_test(unit_oi
   oi/packets_test.cpp
+  oi/packet_fields_test.cpp
   oi/commands_test.cpp
   oi/command_reader_test.cpp
   oi/stream_parser_test.cpp

@@ -1,18 +1,32 @@
 #pragma once
-// The OI's sensor packets 7..58 and groups 0..6, 100..107 (create2-oi.md §4.1, §4.2).
+// The OI's sensor packets 7..58 and groups 0..6, 100..107 (create2-oi.md §4.1, §4.2): the
+// one table of each packet's id, size, sign, unit and SensorFrame field, from which both
+// decoding and encoding are made.
 #include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
 #include <string_view>
+#include <type_traits>
+
+#include "behave/sensor_frame.hpp"
 
 namespace behave::oi {
+
+// How a packet's value (1 or 2 bytes, sign-extended if the packet is signed) is written into
+// its SensorFrame field and read back. Decoding and the simulator's encoding both use it.
+struct FieldCodec {
+  void (*write)(SensorFrame& frame, int raw) = nullptr;  // nullptr: an unused packet
+  int (*read)(const SensorFrame& frame) = nullptr;
+};
 
 struct PacketInfo {
   std::uint8_t id = 0;
   std::uint8_t size_bytes = 0;
   bool is_signed = false;
   std::string_view name;
+  std::string_view unit;  // of the raw value
+  FieldCodec field;
 };
 
 // A group is a contiguous run of packet ids, answered in id order.
@@ -26,59 +40,151 @@ struct GroupInfo {
 inline constexpr std::uint8_t first_packet_id = 7;
 inline constexpr std::uint8_t last_packet_id = 58;
 
+namespace field {
+
+// A plain value: the field takes the raw value as its own type.
+template <auto Member>
+constexpr FieldCodec value() {
+  return {[](SensorFrame& f, int raw) {
+            using T = std::remove_cvref_t<decltype(f.*Member)>;
+            f.*Member = static_cast<T>(raw);
+          },
+          [](const SensorFrame& f) { return static_cast<int>(f.*Member); }};
+}
+
+// An IR character byte (17, 52, 53).
+template <auto Member>
+constexpr FieldCodec ir() {
+  return {[](SensorFrame& f, int raw) { (f.*Member).code = static_cast<std::uint8_t>(raw); },
+          [](const SensorFrame& f) { return static_cast<int>((f.*Member).code); }};
+}
+
+constexpr bool bit(int raw, int n) {
+  return ((raw >> n) & 1) != 0;
+}
+constexpr int flag(bool on, int n) {
+  return on ? 1 << n : 0;
+}
+
+// The bit packets, each with its layout written once.
+inline void write_bumps(SensorFrame& f, int b) {  // 7
+  f.bump_right = bit(b, 0);
+  f.bump_left = bit(b, 1);
+  f.wheel_drop_right = bit(b, 2);
+  f.wheel_drop_left = bit(b, 3);
+}
+inline int read_bumps(const SensorFrame& f) {
+  return flag(f.bump_right, 0) | flag(f.bump_left, 1) | flag(f.wheel_drop_right, 2) |
+         flag(f.wheel_drop_left, 3);
+}
+inline void write_overcurrents(SensorFrame& f, int b) {  // 14; bit 1 is unused
+  f.overcurrents = {bit(b, 0), bit(b, 2), bit(b, 3), bit(b, 4)};
+}
+inline int read_overcurrents(const SensorFrame& f) {
+  const auto& o = f.overcurrents;
+  return flag(o.side_brush, 0) | flag(o.main_brush, 2) | flag(o.right_wheel, 3) |
+         flag(o.left_wheel, 4);
+}
+inline void write_buttons(SensorFrame& f, int b) {  // 18
+  f.buttons = {bit(b, 0), bit(b, 1), bit(b, 2), bit(b, 3),
+               bit(b, 4), bit(b, 5), bit(b, 6), bit(b, 7)};
+}
+inline int read_buttons(const SensorFrame& f) {
+  const auto& b = f.buttons;
+  return flag(b.clean, 0) | flag(b.spot, 1) | flag(b.dock, 2) | flag(b.minute, 3) |
+         flag(b.hour, 4) | flag(b.day, 5) | flag(b.schedule, 6) | flag(b.clock, 7);
+}
+inline void write_charging_sources(SensorFrame& f, int b) {  // 34
+  f.charging_sources = {bit(b, 0), bit(b, 1)};
+}
+inline int read_charging_sources(const SensorFrame& f) {
+  return flag(f.charging_sources.internal_charger, 0) | flag(f.charging_sources.home_base, 1);
+}
+inline void write_light_bumper(SensorFrame& f, int b) {  // 45
+  f.light_bumper = {bit(b, 0), bit(b, 1), bit(b, 2), bit(b, 3), bit(b, 4), bit(b, 5)};
+}
+inline int read_light_bumper(const SensorFrame& f) {
+  const auto& l = f.light_bumper;
+  return flag(l.left, 0) | flag(l.front_left, 1) | flag(l.centre_left, 2) |
+         flag(l.centre_right, 3) | flag(l.front_right, 4) | flag(l.right, 5);
+}
+inline void write_stasis(SensorFrame& f, int b) {  // 58
+  f.stasis = {bit(b, 0), bit(b, 1)};
+}
+inline int read_stasis(const SensorFrame& f) {
+  return flag(f.stasis.forward_progress, 0) | flag(f.stasis.disabled, 1);
+}
+
+}  // namespace field
+
+using F = SensorFrame;
 inline constexpr std::array<PacketInfo, 52> packet_table{{
-    {7, 1, false, "bumps_wheel_drops"},
-    {8, 1, false, "wall"},
-    {9, 1, false, "cliff_left"},
-    {10, 1, false, "cliff_front_left"},
-    {11, 1, false, "cliff_front_right"},
-    {12, 1, false, "cliff_right"},
-    {13, 1, false, "virtual_wall"},
-    {14, 1, false, "overcurrents"},
-    {15, 1, false, "dirt_detect"},
-    {16, 1, false, "unused_16"},
-    {17, 1, false, "ir_omni"},
-    {18, 1, false, "buttons"},
-    {19, 2, true, "distance"},
-    {20, 2, true, "angle"},
-    {21, 1, false, "charging_state"},
-    {22, 2, false, "voltage"},
-    {23, 2, true, "current"},
-    {24, 1, true, "temperature"},
-    {25, 2, false, "battery_charge"},
-    {26, 2, false, "battery_capacity"},
-    {27, 2, false, "wall_signal"},
-    {28, 2, false, "cliff_left_signal"},
-    {29, 2, false, "cliff_front_left_signal"},
-    {30, 2, false, "cliff_front_right_signal"},
-    {31, 2, false, "cliff_right_signal"},
-    {32, 1, false, "unused_32"},
-    {33, 2, false, "unused_33"},
-    {34, 1, false, "charging_sources"},
-    {35, 1, false, "oi_mode"},
-    {36, 1, false, "song_number"},
-    {37, 1, false, "song_playing"},
-    {38, 1, false, "stream_packet_count"},
-    {39, 2, true, "requested_velocity"},
-    {40, 2, true, "requested_radius"},
-    {41, 2, true, "requested_right_velocity"},
-    {42, 2, true, "requested_left_velocity"},
-    {43, 2, false, "left_encoder_counts"},
-    {44, 2, false, "right_encoder_counts"},
-    {45, 1, false, "light_bumper"},
-    {46, 2, false, "light_bump_left_signal"},
-    {47, 2, false, "light_bump_front_left_signal"},
-    {48, 2, false, "light_bump_centre_left_signal"},
-    {49, 2, false, "light_bump_centre_right_signal"},
-    {50, 2, false, "light_bump_front_right_signal"},
-    {51, 2, false, "light_bump_right_signal"},
-    {52, 1, false, "ir_left"},
-    {53, 1, false, "ir_right"},
-    {54, 2, true, "left_motor_current"},
-    {55, 2, true, "right_motor_current"},
-    {56, 2, true, "main_brush_current"},
-    {57, 2, true, "side_brush_current"},
-    {58, 1, false, "stasis"},
+    {7, 1, false, "bumps_wheel_drops", "bits", {field::write_bumps, field::read_bumps}},
+    {8, 1, false, "wall", "bool", field::value<&F::wall>()},
+    {9, 1, false, "cliff_left", "bool", field::value<&F::cliff_left>()},
+    {10, 1, false, "cliff_front_left", "bool", field::value<&F::cliff_front_left>()},
+    {11, 1, false, "cliff_front_right", "bool", field::value<&F::cliff_front_right>()},
+    {12, 1, false, "cliff_right", "bool", field::value<&F::cliff_right>()},
+    {13, 1, false, "virtual_wall", "bool", field::value<&F::virtual_wall>()},
+    {14, 1, false, "overcurrents", "bits", {field::write_overcurrents, field::read_overcurrents}},
+    {15, 1, false, "dirt_detect", "count", field::value<&F::dirt_detect>()},
+    {16, 1, false, "unused_16", "", {}},
+    {17, 1, false, "ir_omni", "IR character", field::ir<&F::ir_omni>()},
+    {18, 1, false, "buttons", "bits", {field::write_buttons, field::read_buttons}},
+    {19, 2, true, "distance", "mm", field::value<&F::distance_mm>()},
+    {20, 2, true, "angle", "deg", field::value<&F::angle_deg>()},
+    {21, 1, false, "charging_state", "state", field::value<&F::charging_state>()},
+    {22, 2, false, "voltage", "mV", field::value<&F::voltage_mv>()},
+    {23, 2, true, "current", "mA", field::value<&F::current_ma>()},
+    {24, 1, true, "temperature", "degC", field::value<&F::temperature_c>()},
+    {25, 2, false, "battery_charge", "mAh", field::value<&F::battery_charge_mah>()},
+    {26, 2, false, "battery_capacity", "mAh", field::value<&F::battery_capacity_mah>()},
+    {27, 2, false, "wall_signal", "0..1023", field::value<&F::wall_signal>()},
+    {28, 2, false, "cliff_left_signal", "0..4095", field::value<&F::cliff_left_signal>()},
+    {29, 2, false, "cliff_front_left_signal", "0..4095",
+     field::value<&F::cliff_front_left_signal>()},
+    {30, 2, false, "cliff_front_right_signal", "0..4095",
+     field::value<&F::cliff_front_right_signal>()},
+    {31, 2, false, "cliff_right_signal", "0..4095", field::value<&F::cliff_right_signal>()},
+    {32, 1, false, "unused_32", "", {}},
+    {33, 2, false, "unused_33", "", {}},
+    {34,
+     1,
+     false,
+     "charging_sources",
+     "bits",
+     {field::write_charging_sources, field::read_charging_sources}},
+    {35, 1, false, "oi_mode", "mode", field::value<&F::oi_mode>()},
+    {36, 1, false, "song_number", "song", field::value<&F::song_number>()},
+    {37, 1, false, "song_playing", "bool", field::value<&F::song_playing>()},
+    {38, 1, false, "stream_packet_count", "count", field::value<&F::stream_packet_count>()},
+    {39, 2, true, "requested_velocity", "mm/s", field::value<&F::requested_velocity_mm_s>()},
+    {40, 2, true, "requested_radius", "mm", field::value<&F::requested_radius_mm>()},
+    {41, 2, true, "requested_right_velocity", "mm/s",
+     field::value<&F::requested_right_velocity_mm_s>()},
+    {42, 2, true, "requested_left_velocity", "mm/s",
+     field::value<&F::requested_left_velocity_mm_s>()},
+    {43, 2, false, "left_encoder_counts", "counts", field::value<&F::left_encoder_counts>()},
+    {44, 2, false, "right_encoder_counts", "counts", field::value<&F::right_encoder_counts>()},
+    {45, 1, false, "light_bumper", "bits", {field::write_light_bumper, field::read_light_bumper}},
+    {46, 2, false, "light_bump_left_signal", "0..4095", field::value<&F::light_bump_left_signal>()},
+    {47, 2, false, "light_bump_front_left_signal", "0..4095",
+     field::value<&F::light_bump_front_left_signal>()},
+    {48, 2, false, "light_bump_centre_left_signal", "0..4095",
+     field::value<&F::light_bump_centre_left_signal>()},
+    {49, 2, false, "light_bump_centre_right_signal", "0..4095",
+     field::value<&F::light_bump_centre_right_signal>()},
+    {50, 2, false, "light_bump_front_right_signal", "0..4095",
+     field::value<&F::light_bump_front_right_signal>()},
+    {51, 2, false, "light_bump_right_signal", "0..4095",
+     field::value<&F::light_bump_right_signal>()},
+    {52, 1, false, "ir_left", "IR character", field::ir<&F::ir_left>()},
+    {53, 1, false, "ir_right", "IR character", field::ir<&F::ir_right>()},
+    {54, 2, true, "left_motor_current", "mA", field::value<&F::left_motor_current_ma>()},
+    {55, 2, true, "right_motor_current", "mA", field::value<&F::right_motor_current_ma>()},
+    {56, 2, true, "main_brush_current", "mA", field::value<&F::main_brush_current_ma>()},
+    {57, 2, true, "side_brush_current", "mA", field::value<&F::side_brush_current_ma>()},
+    {58, 1, false, "stasis", "bits", {field::write_stasis, field::read_stasis}},
 }};
 
 inline constexpr std::array<GroupInfo, 11> group_table{{
