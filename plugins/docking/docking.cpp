@@ -228,7 +228,7 @@ class Docking : public behave::Behaviour {
         d = DriveCommand::stop();
         break;
     }
-    return Proposal{d, label(a), a != Action::await && a != Action::terminate};
+    return Proposal{d, label(a)};
   }
 
   Settings s_;
@@ -244,4 +244,5 @@ class Docking : public behave::Behaviour {
 
 }  // namespace
 
-BEHAVE_PLUGIN(Docking, "docking", "the original program's IR decision table, until charging")
+BEHAVE_PLUGIN(Docking, "docking",
+              "dock on the IR buoys until charging: lineup (default) or the original table (seed)")

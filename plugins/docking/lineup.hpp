@@ -62,7 +62,7 @@ class Lineup {
     odometry_.update(f);
     if (f.is_charging()) {
       phase_ = Phase::idle;
-      return Proposal{DriveCommand::stop(), "charging", false};
+      return Proposal{DriveCommand::stop(), "charging"};
     }
     omni_ = f.ir_omni.dock();
     left_ = f.ir_left.dock();
@@ -128,7 +128,7 @@ class Lineup {
   // Stops for this tick and starts a new sweep from here.
   Proposal sweep_again(Label action) {
     start_sweep();
-    return Proposal{DriveCommand::stop(), action, true};
+    return Proposal{DriveCommand::stop(), action};
   }
   void start_sweep() {
     ++sweeps_;
@@ -193,7 +193,7 @@ class Lineup {
       ++omni_ticks_;
     }
     if (h - sweep_from_ < 2.0 * std::numbers::pi)
-      return Proposal{DriveCommand::spin(s_.sweep_mm_s), "sweep_for_dock", true};
+      return Proposal{DriveCommand::spin(s_.sweep_mm_s), "sweep_for_dock"};
     const bool left_arc = left_x_ != 0.0 || left_y_ != 0.0;
     const bool right_arc = right_x_ != 0.0 || right_y_ != 0.0;
     if (!left_arc && !right_arc) {
@@ -226,15 +226,15 @@ class Lineup {
       samples_ = 0;
       colour_ = {};
       mark_ = travelled();
-      return Proposal{DriveCommand::stop(), action, true};
+      return Proposal{DriveCommand::stop(), action};
     }
     const double speed = std::clamp(std::abs(error) / radians(20.0), 0.25, 1.0) * s_.turn_mm_s;
-    return Proposal{DriveCommand::spin(error > 0 ? speed : -speed), action, true};
+    return Proposal{DriveCommand::spin(error > 0 ? speed : -speed), action};
   }
 
   std::optional<Proposal> sample() {
     colour_ = fuse(colour_, omni_);
-    if (++samples_ < s_.samples) return Proposal{DriveCommand::stop(), "sample_dock", true};
+    if (++samples_ < s_.samples) return Proposal{DriveCommand::stop(), "sample_dock"};
     approach_heading_ = heading();
     if (!colour_.any()) {
       // Facing the dock and seeing nothing: at the edge of the beams' range. Close in along
@@ -362,21 +362,21 @@ class Lineup {
     const double radius_mm = s_.orbit_radius_mm * (omni_.force_field ? 1.5 : 0.6);
     const double omega = -cross_dir_ * s_.cross_mm_s / radius_mm;  // curving back round
     const double half = omega * create2::wheelbase_mm / 2.0;
-    return Proposal{DriveCommand{s_.cross_mm_s - half, s_.cross_mm_s + half}, "orbit_dock", true};
+    return Proposal{DriveCommand{s_.cross_mm_s - half, s_.cross_mm_s + half}, "orbit_dock"};
   }
 
   std::optional<Proposal> back_off() {
     if (mark_ - travelled() >= s_.back_off_mm) {
       return sweep_again("drive_back");
     }
-    return Proposal{DriveCommand::straight(-s_.back_mm_s), "drive_back", true};
+    return Proposal{DriveCommand::straight(-s_.back_mm_s), "drive_back"};
   }
 
   // Drives at `v` (negative: backwards) steering to `target` heading.
   Proposal hold_heading(double target, double v, Label action) const {
     const double omega = std::clamp(s_.heading_gain * wrap_rad(target - heading()), -0.6, 0.6);
     const double half = omega * create2::wheelbase_mm / 2.0;
-    return Proposal{DriveCommand{v - half, v + half}, action, true};
+    return Proposal{DriveCommand{v - half, v + half}, action};
   }
 
   LineupSettings s_;

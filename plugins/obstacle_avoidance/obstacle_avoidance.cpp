@@ -64,8 +64,7 @@ class ObstacleAvoidance : public behave::Behaviour {
   void on_deactivate() override { phase_ = Phase::idle; }
 
   std::optional<Proposal> step(const Context& ctx) override {
-    const bool preempted = proposed_last_ && !ctx.won_last_tick;
-    proposed_last_ = false;
+    const bool preempted = ctx.preempted;
     if (ctx.frame.any_wheel_drop()) {  // unsafe: nothing moves until the wheels are down
       phase_ = Phase::idle;
       return propose(DriveCommand::stop(), "hold_wheel_drop");
@@ -107,8 +106,7 @@ class ObstacleAvoidance : public behave::Behaviour {
 
  private:
   std::optional<Proposal> propose(DriveCommand drive, behave::Label action) {
-    proposed_last_ = true;
-    return Proposal{drive, action, true};
+    return Proposal{drive, action};
   }
 
   // A turn of a random angle in [min, max] (widened on repeats) at the spin speed takes
@@ -139,7 +137,6 @@ class ObstacleAvoidance : public behave::Behaviour {
   nanoseconds rotate_time_{0};
   double turn_sign_ = 1.0;
   int repeats_ = 0;
-  bool proposed_last_ = false;
   bool hazard_last_ = false;
   double back_sign_ = -1.0;  // -1 backs off; +1 pushes out forwards when pinched
 };

@@ -137,8 +137,7 @@ class WallFollowing : public behave::Behaviour {
       cliff_heading_rad_ = odometry_.heading_rad();
     }
     note_bump(f.any_bump(), ctx.now);
-    if (proposed_last_ && !ctx.won_last_tick) reset();  // preempted: start afresh
-    proposed_last_ = true;
+    if (ctx.preempted) reset();  // a higher behaviour took over: start afresh
     // Signals on the followed side; `toward` turns towards that side (CCW is positive).
     // Light-bump signals, low-passed (one pole) so sensor noise does not reach the PID's
     // derivative or trip the thresholds; at the default weight the lag is about one tick.
@@ -224,7 +223,7 @@ class WallFollowing : public behave::Behaviour {
 
  private:
   std::optional<Proposal> drive(DriveCommand d, behave::Label action) {
-    return Proposal{d, action, false};
+    return Proposal{d, action};
   }
   std::optional<Proposal> turn(double omega_rad_s, double v_mm_s, behave::Label action) {
     const double half = omega_rad_s * behave::create2::wheelbase_mm / 2.0;
@@ -317,7 +316,6 @@ class WallFollowing : public behave::Behaviour {
   }
   void reset() {
     reset_controllers();
-    proposed_last_ = false;
     leaving_ = false;
     turning_along_cliff_ = false;
     flip_count_ = 0;
@@ -344,7 +342,6 @@ class WallFollowing : public behave::Behaviour {
   std::array<TimePoint, 16> flips_{};
   std::size_t flip_count_ = 0;
   int last_sign_ = 0;
-  bool proposed_last_ = false;
 };
 
 }  // namespace

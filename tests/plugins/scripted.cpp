@@ -1,6 +1,8 @@
 // A behaviour whose conduct is set by its params, for the host's and the arbiter's tests:
 //   fault = "none" | "throw" | "nan" | "too_fast" | "overrun" | "throw_configure" | "refuse"
 //   propose = always | on_bump | never; left_mm_s, right_mm_s, action; overrun_us
+// Its action says what the host told it: "fresh_start" (on_bump, had not won the last
+// tick), "told_preempted" (Context::preempted).
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -36,11 +38,12 @@ class Scripted : public behave::Behaviour {
     }
     const bool wants = propose_ == "always" || (propose_ == "on_bump" && ctx.frame.any_bump());
     if (!wants) return std::nullopt;
-    behave::Proposal p{drive_, action_, false};
+    behave::Proposal p{drive_, action_};
     if (fault_ == "nan") p.drive.left_mm_s = std::numeric_limits<double>::quiet_NaN();
     if (fault_ == "too_fast") p.drive.right_mm_s = 900;
     // Report what the host told it, so tests can see won_last_tick through the action.
     if (propose_ == "on_bump" && !ctx.won_last_tick) p.action = "fresh_start";
+    if (ctx.preempted) p.action = "told_preempted";
     return p;
   }
 

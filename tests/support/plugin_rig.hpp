@@ -28,7 +28,7 @@ class PluginRig {
   // (unless `preempted`), as the arbiter would when nothing outranks it.
   std::optional<Proposal> step(const SensorFrame& frame, bool preempted = false) {
     const bool won = last_.has_value() && !preempted;
-    const Context ctx{frame, now_, 15ms, won, rng_};
+    const Context ctx{frame, now_, 15ms, won, rng_, last_.has_value() && !won};
     last_ = behaviour_->step(ctx, fake_now);
     now_ += 15ms;
     return last_;

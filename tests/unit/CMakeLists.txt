@@ -59,6 +59,7 @@ behave_unit_test(unit_plugins plugins/docking_test.cpp plugins/docking_lineup_te
                  plugins/wall_following_test.cpp)
 target_link_libraries(unit_plugins PRIVATE behave::core)
 target_compile_definitions(unit_plugins PRIVATE BEHAVE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins"
+                                                BEHAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                 BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")
 add_dependencies(unit_plugins docking obstacle_avoidance wall_following)
 

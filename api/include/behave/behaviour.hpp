@@ -36,7 +36,6 @@ class Label {
 struct Proposal {
   DriveCommand drive;
   Label action;
-  bool holding = false;  // a timed manoeuvre is under way (for status only)
 };
 
 // What a behaviour sees each tick.
@@ -46,6 +45,9 @@ struct Context {
   std::chrono::nanoseconds period;  // measured since the last tick
   bool won_last_tick;               // false after it was preempted (or never won)
   std::mt19937_64& rng;             // seeded: runs are reproducible
+  // It proposed last tick and lost it (a higher behaviour took over, or it may not win in
+  // manual mode): a timed manoeuvre or an integrator should start afresh.
+  bool preempted = false;
 };
 
 class Behaviour {

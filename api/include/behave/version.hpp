@@ -5,6 +5,6 @@
 
 namespace behave {
 
-inline constexpr std::uint32_t sdk_abi_version = 1;
+inline constexpr std::uint32_t sdk_abi_version = 2;  // 2: Context::preempted, no Proposal::holding
 
 }  // namespace behave

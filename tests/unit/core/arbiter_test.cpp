@@ -69,6 +69,21 @@ TEST(Arbiter, AHigherBehaviourPreemptsAtOnceAndTheLoserIsTold) {
   EXPECT_EQ(rig.tick().proposal.action.view(), "back_off");
 }
 
+TEST(Arbiter, TheHostTellsABehaviourItWasPreemptedOnlyAfterItLost) {
+  Rig rig;
+  rig.behaviours.push_back(scripted("avoid", {{"propose", std::string("on_bump")}}));
+  rig.behaviours.push_back(scripted("follow", {{"action", std::string("follow")}}));
+  rig.tick();  // follow wins
+  rig.frame.bump_left = true;
+  rig.tick();  // avoid takes over: follow proposed and lost
+  EXPECT_EQ(rig.behaviours[1].last_proposal()->action.view(), "follow");
+  rig.frame.bump_left = false;
+  const auto back = rig.tick();  // follow wins again, and is told it had been preempted
+  EXPECT_EQ(back.winner, 1);
+  EXPECT_EQ(back.proposal.action.view(), "told_preempted");
+  EXPECT_EQ(rig.tick().proposal.action.view(), "follow");  // and only once
+}
+
 TEST(Arbiter, AQuarantinedBehaviourDropsOutAndTheTickGoesOn) {
   Rig rig;
   rig.behaviours.push_back(scripted("bad", {{"fault", std::string("throw")}}));

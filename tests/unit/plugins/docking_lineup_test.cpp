@@ -5,9 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 
+#include "behave/core/behaviour_set.hpp"
 #include "support/plugin_rig.hpp"
+#include "support/scratch_file.hpp"
 
 namespace behave {
 namespace {
@@ -198,6 +202,30 @@ TEST(DockingLineup, RefusesImpossibleSettingsAndTheOtherStrategysParams) {
   EXPECT_FALSE(PluginRig("docking", {{"sweep_mm_s", 0.0}}).status());
   EXPECT_FALSE(PluginRig("docking", {{"max_sweeps", std::int64_t{0}}}).status());
   EXPECT_TRUE(PluginRig("docking", {{"strategy", std::string("seed")}}).status());
+  // A lineup param given to the seed strategy is reported, not silently ignored.
+  const auto other =
+      PluginRig("docking", {{"strategy", std::string("seed")}, {"side_yaw_deg", 35.0}}).status();
+  ASSERT_FALSE(other);
+  EXPECT_NE(other.error().find("side_yaw_deg"), std::string::npos) << other.error();
+}
+
+// The shipped config switches strategy by its one `strategy` line.
+TEST(DockingLineup, EitherStrategyIsOneLineOfTheShippedConfig) {
+  std::ifstream in(std::string(BEHAVE_SOURCE_DIR) + "/config/behaved.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string shipped = text.str();
+  const std::string line = "strategy = \"lineup\"";
+  const auto at = shipped.find(line);
+  ASSERT_NE(at, std::string::npos);
+  for (const std::string strategy : {"lineup", "seed"}) {
+    auto edited = shipped;
+    edited.replace(at, line.size(), "strategy = \"" + strategy + "\"");
+    const auto config = core::load_config(test::scratch_file("behaved", edited));
+    ASSERT_TRUE(config) << config.error();
+    const auto set = core::build_behaviours(*config, BEHAVE_PLUGIN_DIR);
+    EXPECT_TRUE(set) << strategy << ": " << set.error();
+  }
 }
 
 }  // namespace

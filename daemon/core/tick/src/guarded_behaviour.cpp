@@ -105,6 +105,7 @@ void GuardedBehaviour::deactivate() {
   if (!active_) return;
   active_ = false;
   won_last_tick_ = false;
+  last_proposal_.reset();  // back in the set, it starts as if new: not preempted
   try {
     plugin_.behaviour().on_deactivate();
   } catch (...) {

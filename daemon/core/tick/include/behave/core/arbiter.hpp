@@ -22,7 +22,8 @@ Arbitration arbitrate(std::span<GuardedBehaviour> behaviours, const SensorFrame&
   Arbitration result;
   for (std::size_t i = 0; i < behaviours.size(); ++i) {
     auto& b = behaviours[i];
-    const Context context{frame, now, period, b.won_last_tick(), rng};
+    const bool preempted = b.last_proposal().has_value() && !b.won_last_tick();
+    const Context context{frame, now, period, b.won_last_tick(), rng, preempted};
     auto proposal = b.step(context, clock);
     if (proposal && result.winner < 0 && eligible(i)) {
       result.winner = static_cast<int>(i);
