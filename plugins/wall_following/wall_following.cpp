@@ -27,6 +27,21 @@ using behave::plugins::seconds;
 using behave::plugins::turn_time;
 using behave::plugins::wrap_rad;
 
+// Turns on the spot (escapes, narrows, leaving a wall, turning along a cliff) use this share
+// of max_turn_rad_s: fast enough to get out, with headroom so the wheels stay under the
+// speed limit while the turn is timed from in-place kinematics.
+constexpr double spot_turn_share = 0.75;
+// Slowing down in turns: at full turn rate the speed drops by this share, never below
+// min_speed_share, so tight corners stay tight and the robot keeps moving.
+constexpr double turn_slowdown = 0.7;
+constexpr double min_speed_share = 0.3;
+// A turn faster than this share of max_turn_rad_s counts as a hard turn, whose reversals
+// are the corner oscillation.
+constexpr double hard_turn_share = 0.4;
+// Turning along a cliff: heading gain (rad/s per rad) and when the heading is reached.
+constexpr double cliff_heading_gain = 3.0;
+constexpr double cliff_heading_done_rad = 0.05;
+
 struct Settings {
   bool left_side = false;        // side: "right" (default) or "left"
   double speed_mm_s = 200.0;     // speed_mm_s: along a straight wall
@@ -154,7 +169,7 @@ class WallFollowing : public behave::Behaviour {
     }
     if (turning_along_cliff_) return turn_along_cliff(toward);
     if (ctx.now < escape_until_)
-      return turn(-toward * s_.max_turn_rad_s * 0.75, 0.0,
+      return turn(-toward * s_.max_turn_rad_s * spot_turn_share, 0.0,
                   leaving_ ? "leave_wall" : "escape_corner");
     const bool wall = side > s_.wall_seen || front > s_.front_seen || front_side > s_.wall_seen;
     // Leaving ends at the next wall: one ahead, or one near after the old one was lost (a
@@ -206,9 +221,9 @@ class WallFollowing : public behave::Behaviour {
     // pinch the robot between them, so turn on the spot away from the followed wall.
     const double far_side = s_.left_side ? lights_.right : lights_.left;
     if (far_side > s_.narrow_signal && side > s_.wall_seen)
-      return turn(-toward * s_.max_turn_rad_s * 0.75, 0.0, "turn_in_narrows");
+      return turn(-toward * s_.max_turn_rad_s * spot_turn_share, 0.0, "turn_in_narrows");
     if (detect_oscillation(omega, ctx.now)) {
-      const double omega_escape = s_.max_turn_rad_s * 0.75;
+      const double omega_escape = s_.max_turn_rad_s * spot_turn_share;
       escape_until_ = ctx.now + turn_time(radians(s_.escape_deg), omega_escape);
       return turn(-toward * omega_escape, 0.0, "escape_corner");
     }
@@ -217,7 +232,8 @@ class WallFollowing : public behave::Behaviour {
     const double v =
         front > s_.front_stop
             ? 0.0
-            : s_.speed_mm_s * std::clamp(1.0 - std::abs(omega) / s_.max_turn_rad_s * 0.7, 0.3, 1.0);
+            : s_.speed_mm_s * std::clamp(1.0 - std::abs(omega) / s_.max_turn_rad_s * turn_slowdown,
+                                         min_speed_share, 1.0);
     return turn(omega, v, action);
   }
 
@@ -233,13 +249,15 @@ class WallFollowing : public behave::Behaviour {
   std::optional<Proposal> turn_along_cliff(double toward) {
     const double target = cliff_heading_rad_ - toward * std::numbers::pi / 2.0;
     const double error = wrap_rad(target - odometry_.heading_rad());
-    if (std::abs(error) < 0.05) {
+    if (std::abs(error) < cliff_heading_done_rad) {
       turning_along_cliff_ = false;
       leaving_ = true;
       lost_old_wall_ = false;
       return drive(DriveCommand::straight(s_.speed_mm_s), "seek_wall");
     }
-    const double omega = std::clamp(3.0 * error, -s_.max_turn_rad_s, s_.max_turn_rad_s) * 0.75;
+    const double omega =
+        std::clamp(cliff_heading_gain * error, -s_.max_turn_rad_s, s_.max_turn_rad_s) *
+        spot_turn_share;
     return turn(omega, 0.0, "turn_along_cliff");
   }
 
@@ -264,7 +282,7 @@ class WallFollowing : public behave::Behaviour {
     return turn_away_and_seek(ctx, toward, angle_deg);
   }
   std::optional<Proposal> turn_away_and_seek(const Context& ctx, double toward, double angle_deg) {
-    const double omega = s_.max_turn_rad_s * 0.75;
+    const double omega = s_.max_turn_rad_s * spot_turn_share;
     escape_until_ = ctx.now + turn_time(radians(angle_deg), omega);
     leaving_ = true;
     lost_old_wall_ = false;
@@ -290,9 +308,9 @@ class WallFollowing : public behave::Behaviour {
 
   // Counts reversals of a hard turn; too many in the window is the corner oscillation.
   bool detect_oscillation(double omega, TimePoint now) {
-    const int sign = omega > 0.4 * s_.max_turn_rad_s    ? 1
-                     : omega < -0.4 * s_.max_turn_rad_s ? -1
-                                                        : 0;
+    const int sign = omega > hard_turn_share * s_.max_turn_rad_s    ? 1
+                     : omega < -hard_turn_share * s_.max_turn_rad_s ? -1
+                                                                    : 0;
     if (sign != 0 && sign != last_sign_) {
       if (last_sign_ != 0) {
         flips_[flip_count_ % flips_.size()] = now;
