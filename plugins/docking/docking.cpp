@@ -29,7 +29,9 @@
 //                      not in that one either. (With the left/right fusion instead, row 7
 //                      could never be reached: a centre there always means forward first.)
 #include <optional>
+#include <string>
 
+#include "behave/param_binder.hpp"
 #include "behave/plugin.hpp"
 #include "lineup.hpp"
 
@@ -89,12 +91,12 @@ class Docking : public behave::Behaviour {
  public:
   // Each strategy reads only its own params, so one meant for the other is reported unused.
   behave::Status configure(const behave::Params& p) override {
-    const auto strategy = p.text("strategy", "lineup");
-    if (strategy != "seed" && strategy != "lineup")
-      return behave::Error{"strategy must be \"lineup\" or \"seed\" (the original table)"};
+    std::string strategy = "lineup";
+    int samples = s_.samples;
+    behave::ParamBinder bind(p);
+    bind.choice("strategy", strategy, {"lineup", "seed"}).integer("samples", samples, 1, 100);
+    if (const auto status = bind.status(); !status) return status;
     lineup_ = strategy == "lineup";
-    const int samples = static_cast<int>(p.integer("samples", s_.samples));
-    if (samples < 1 || samples > 100) return behave::Error{"samples must be 1..100"};
     return lineup_ ? configure_lineup(p, samples) : configure_seed(p, samples);
   }
   void on_deactivate() override { reset(); }
@@ -132,49 +134,44 @@ class Docking : public behave::Behaviour {
 
   behave::Status configure_seed(const behave::Params& p, int samples) {
     s_.samples = samples;
-    s_.forward_mm_s = p.number("forward_mm_s", s_.forward_mm_s);
-    s_.close_forward_mm_s = p.number("close_forward_mm_s", s_.close_forward_mm_s);
-    s_.back_mm_s = p.number("back_mm_s", s_.back_mm_s);
-    s_.rotate_mm_s = p.number("rotate_mm_s", s_.rotate_mm_s);
-    if (s_.forward_mm_s <= 0 || s_.close_forward_mm_s <= 0 || s_.back_mm_s <= 0 ||
-        s_.rotate_mm_s <= 0)
-      return behave::Error{"speeds must be positive"};
-    return {};
+    behave::ParamBinder bind(p);
+    bind.number("forward_mm_s", s_.forward_mm_s, speed)
+        .number("close_forward_mm_s", s_.close_forward_mm_s, speed)
+        .number("back_mm_s", s_.back_mm_s, speed)
+        .number("rotate_mm_s", s_.rotate_mm_s, speed);
+    return bind.status();
   }
 
   behave::Status configure_lineup(const behave::Params& p, int samples) {
     behave::plugins::LineupSettings l;
     l.samples = samples;
-    l.approach_mm_s = p.number("forward_mm_s", l.approach_mm_s);
-    l.close_mm_s = p.number("close_forward_mm_s", l.close_mm_s);
-    l.back_mm_s = p.number("back_mm_s", l.back_mm_s);
-    l.turn_mm_s = p.number("rotate_mm_s", l.turn_mm_s);
-    l.sweep_mm_s = p.number("sweep_mm_s", l.sweep_mm_s);
-    l.cross_mm_s = p.number("cross_mm_s", l.cross_mm_s);
-    l.back_off_mm = p.number("back_off_mm", l.back_off_mm);
-    l.orbit_mm = p.number("orbit_mm", l.orbit_mm);
-    l.orbit_radius_mm = p.number("orbit_radius_mm", l.orbit_radius_mm);
-    l.max_cross_mm = p.number("max_cross_mm", l.max_cross_mm);
-    l.close_in_mm = p.number("close_in_mm", l.close_in_mm);
-    l.side_yaw_deg = p.number("side_yaw_deg", l.side_yaw_deg);
-    l.omni_forward_mm = p.number("omni_forward_mm", l.omni_forward_mm);
-    l.cross_angle_deg = p.number("cross_angle_deg", l.cross_angle_deg);
-    if (l.cross_angle_deg < 30 || l.cross_angle_deg > 90)
-      return behave::Error{"cross_angle_deg must be 30..90"};
-    l.lean_deg = p.number("lean_deg", l.lean_deg);
-    l.heading_gain = p.number("heading_gain", l.heading_gain);
-    l.lost_after_s = p.number("lost_after_s", l.lost_after_s);
-    l.rest_s = p.number("rest_s", l.rest_s);
-    l.max_sweeps = static_cast<int>(p.integer("max_sweeps", l.max_sweeps));
-    for (double v : {l.approach_mm_s, l.close_mm_s, l.back_mm_s, l.turn_mm_s, l.sweep_mm_s,
-                     l.cross_mm_s, l.back_off_mm, l.orbit_mm, l.orbit_radius_mm, l.max_cross_mm,
-                     l.close_in_mm, l.heading_gain, l.lost_after_s}) {
-      if (!(v > 0)) return behave::Error{"lineup speeds, distances, gain and times must be > 0"};
-    }
-    if (l.max_sweeps < 1) return behave::Error{"max_sweeps must be at least 1"};
+    const behave::Bounds distance{.above = 0, .max = 10000};
+    behave::ParamBinder bind(p);
+    bind.number("forward_mm_s", l.forward_mm_s, speed)
+        .number("close_forward_mm_s", l.close_forward_mm_s, speed)
+        .number("back_mm_s", l.back_mm_s, speed)
+        .number("rotate_mm_s", l.rotate_mm_s, speed)
+        .number("sweep_mm_s", l.sweep_mm_s, speed)
+        .number("cross_mm_s", l.cross_mm_s, speed)
+        .number("back_off_mm", l.back_off_mm, distance)
+        .number("orbit_mm", l.orbit_mm, distance)
+        .number("orbit_radius_mm", l.orbit_radius_mm, distance)
+        .number("max_cross_mm", l.max_cross_mm, distance)
+        .number("close_in_mm", l.close_in_mm, distance)
+        .number("side_yaw_deg", l.side_yaw_deg, {.min = 0, .max = 90})
+        .number("omni_forward_mm", l.omni_forward_mm, {.min = 0, .max = 300})
+        .number("cross_angle_deg", l.cross_angle_deg, {.min = 30, .max = 90})
+        .number("lean_deg", l.lean_deg, {.min = 0, .max = 45})
+        .number("heading_gain", l.heading_gain, {.above = 0, .max = 100})
+        .number("lost_after_s", l.lost_after_s, {.above = 0, .max = 600})
+        .number("rest_s", l.rest_s, {.min = 0, .max = 3600})
+        .integer("max_sweeps", l.max_sweeps, 1, 100);
+    if (const auto status = bind.status(); !status) return status;
     lineup_strategy_ = behave::plugins::Lineup(l);
     return {};
   }
+
+  static constexpr behave::Bounds speed{.above = 0, .max = 500};  // mm/s, each wheel
 
   // The sampled rows, once `samples` characters are fused.
   void decide(const Context& ctx) {

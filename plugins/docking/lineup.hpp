@@ -31,26 +31,26 @@
 namespace behave::plugins {
 
 struct LineupSettings {
-  double sweep_mm_s = 120.0;       // sweep_mm_s: each wheel during the bearing sweep
-  double turn_mm_s = 100.0;        // rotate_mm_s: each wheel turning to a heading
-  double cross_mm_s = 120.0;       // cross_mm_s: driving onto the centre line
-  double approach_mm_s = 120.0;    // forward_mm_s
-  double close_mm_s = 60.0;        // close_forward_mm_s: inside the force field
-  double back_mm_s = 100.0;        // back_mm_s
-  double back_off_mm = 150.0;      // back_off_mm: after a bump
-  double orbit_mm = 1200.0;        // orbit_mm: at most this far round the dock per sweep
-  double orbit_radius_mm = 550.0;  // orbit_radius_mm: about the force field's radius
-  double max_cross_mm = 1500.0;    // max_cross_mm: no centre strip by then: start again
-  double close_in_mm = 500.0;      // close_in_mm: along the beam when lost crossing at range
-  double cross_angle_deg = 70.0;   // cross_angle_deg: crossing heading off the emitter's
-  double omni_forward_mm = 145.0;  // omni_forward_mm: the omni receiver ahead of the centre
-  double side_yaw_deg = 35.0;      // side_yaw_deg: the side receivers' yaw (one-arc bearing)
-  double lean_deg = 10.0;          // lean_deg: approach heading offset towards the strip
-  double heading_gain = 2.5;       // heading_gain: rad/s per rad of heading error
-  double lost_after_s = 1.5;       // lost_after_s: no IR this long ends the attempt
-  double rest_s = 5.0;             // rest_s: after a sweep that found no bearing
-  int samples = 3;                 // samples: omni characters fused for the colour
-  int max_sweeps = 4;              // max_sweeps: sweeps without reaching the line, then rest
+  double sweep_mm_s = 120.0;         // sweep_mm_s: each wheel during the bearing sweep
+  double rotate_mm_s = 100.0;        // rotate_mm_s: each wheel turning to a heading
+  double cross_mm_s = 120.0;         // cross_mm_s: driving onto the centre line
+  double forward_mm_s = 120.0;       // forward_mm_s: the approach
+  double close_forward_mm_s = 60.0;  // close_forward_mm_s: inside the force field
+  double back_mm_s = 100.0;          // back_mm_s
+  double back_off_mm = 150.0;        // back_off_mm: after a bump
+  double orbit_mm = 1200.0;          // orbit_mm: at most this far round the dock per sweep
+  double orbit_radius_mm = 550.0;    // orbit_radius_mm: about the force field's radius
+  double max_cross_mm = 1500.0;      // max_cross_mm: no centre strip by then: start again
+  double close_in_mm = 500.0;        // close_in_mm: along the beam when lost crossing at range
+  double cross_angle_deg = 70.0;     // cross_angle_deg: crossing heading off the emitter's
+  double omni_forward_mm = 145.0;    // omni_forward_mm: the omni receiver ahead of the centre
+  double side_yaw_deg = 35.0;        // side_yaw_deg: the side receivers' yaw (one-arc bearing)
+  double lean_deg = 10.0;            // lean_deg: approach heading offset towards the strip
+  double heading_gain = 2.5;         // heading_gain: rad/s per rad of heading error
+  double lost_after_s = 1.5;         // lost_after_s: no IR this long ends the attempt
+  double rest_s = 5.0;               // rest_s: after a sweep that found no bearing
+  int samples = 3;                   // samples: omni characters fused for the colour
+  int max_sweeps = 4;                // max_sweeps: sweeps without reaching the line, then rest
 };
 
 class Lineup {
@@ -228,7 +228,7 @@ class Lineup {
       mark_ = travelled();
       return Proposal{DriveCommand::stop(), action};
     }
-    const double speed = std::clamp(std::abs(error) / radians(20.0), 0.25, 1.0) * s_.turn_mm_s;
+    const double speed = std::clamp(std::abs(error) / radians(20.0), 0.25, 1.0) * s_.rotate_mm_s;
     return Proposal{DriveCommand::spin(error > 0 ? speed : -speed), action};
   }
 
@@ -273,7 +273,7 @@ class Lineup {
     if (travelled() - mark_ > s_.close_in_mm) {
       return sweep_again("close_in");
     }
-    return hold_heading(approach_heading_, s_.approach_mm_s, "close_in");
+    return hold_heading(approach_heading_, s_.forward_mm_s, "close_in");
   }
 
   // Facing across, the omni receiver sits omni_forward_mm nearer the line than when facing
@@ -343,7 +343,7 @@ class Lineup {
     if (omni_.red_buoy && !omni_.green_buoy) lean = radians(s_.lean_deg);  // right of the line
     if (omni_.green_buoy && !omni_.red_buoy) lean = -radians(s_.lean_deg);
     const bool close = omni_.force_field || left_.force_field || right_.force_field;
-    return hold_heading(approach_heading_ + lean, close ? s_.close_mm_s : s_.approach_mm_s,
+    return hold_heading(approach_heading_ + lean, close ? s_.close_forward_mm_s : s_.forward_mm_s,
                         lean == 0.0 ? "approach_on_line" : "approach_to_line");
   }
 

@@ -8,6 +8,7 @@
 
 #include "../common/units.hpp"
 #include "behave/geometry.hpp"
+#include "behave/param_binder.hpp"
 #include "behave/plugin.hpp"
 
 namespace {
@@ -47,19 +48,16 @@ std::optional<Side> hazard_side(const behave::SensorFrame& f) {
 class ObstacleAvoidance : public behave::Behaviour {
  public:
   behave::Status configure(const behave::Params& p) override {
-    s_.back_off_speed_mm_s = p.number("back_off_speed_mm_s", s_.back_off_speed_mm_s);
-    s_.back_off_mm = p.number("back_off_mm", s_.back_off_mm);
-    s_.spin_speed_mm_s = p.number("spin_speed_mm_s", s_.spin_speed_mm_s);
-    s_.min_turn_deg = p.number("min_turn_deg", s_.min_turn_deg);
-    s_.max_turn_deg = p.number("max_turn_deg", s_.max_turn_deg);
-    s_.widen_deg = p.number("widen_deg", s_.widen_deg);
-    s_.repeat_window_s = p.number("repeat_window_s", s_.repeat_window_s);
-    if (s_.back_off_speed_mm_s <= 0 || s_.spin_speed_mm_s <= 0)
-      return behave::Error{"speeds must be positive"};
-    if (s_.min_turn_deg <= 0 || s_.max_turn_deg < s_.min_turn_deg || s_.max_turn_deg > 360) {
-      return behave::Error{"need 0 < min_turn_deg <= max_turn_deg <= 360"};
-    }
-    return {};
+    behave::ParamBinder bind(p);
+    bind.number("back_off_speed_mm_s", s_.back_off_speed_mm_s, {.above = 0, .max = 500})
+        .number("back_off_mm", s_.back_off_mm, {.min = 0, .max = 1000})
+        .number("spin_speed_mm_s", s_.spin_speed_mm_s, {.above = 0, .max = 500})
+        .number("min_turn_deg", s_.min_turn_deg, {.above = 0, .max = 360})
+        .number("max_turn_deg", s_.max_turn_deg, {.above = 0, .max = 360})
+        .number("widen_deg", s_.widen_deg, {.min = 0, .max = 180})
+        .number("repeat_window_s", s_.repeat_window_s, {.min = 0, .max = 60})
+        .require(s_.min_turn_deg <= s_.max_turn_deg, "min_turn_deg must be <= max_turn_deg");
+    return bind.status();
   }
   void on_deactivate() override { phase_ = Phase::idle; }
 

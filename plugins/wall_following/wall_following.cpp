@@ -11,6 +11,7 @@
 #include "../common/encoder_odometry.hpp"
 #include "../common/units.hpp"
 #include "behave/geometry.hpp"
+#include "behave/param_binder.hpp"
 #include "behave/plugin.hpp"
 #include "pid.hpp"
 
@@ -95,45 +96,38 @@ struct LightBumps {
 class WallFollowing : public behave::Behaviour {
  public:
   behave::Status configure(const behave::Params& p) override {
-    const auto side = p.text("side", "right");
-    if (side != "right" && side != "left")
-      return behave::Error{"side must be \"right\" or \"left\""};
+    std::string side = s_.left_side ? "left" : "right";
+    behave::ParamBinder bind(p);
+    bind.choice("side", side, {"right", "left"})
+        .number("speed_mm_s", s_.speed_mm_s, {.above = 0, .max = 500})
+        .number("setpoint", s_.setpoint, {.above = 0, .max = 4095})
+        .number("wall_seen", s_.wall_seen, {.min = 0, .max = 4095})
+        .number("front_seen", s_.front_seen, {.min = 0, .max = 4095})
+        .number("front_stop", s_.front_stop, {.min = 0, .max = 4095})
+        .number("narrow_signal", s_.narrow_signal, {.min = 0, .max = 4095})
+        .number("signal_filter", s_.signal_filter, {.above = 0, .max = 1})
+        .number("search_turn_rad", s_.search_turn_rad, {.above = 0, .max = 100})
+        .number("max_turn_rad_s", s_.max_turn_rad_s, {.above = 0, .max = 10})
+        .number("seek_after_s", s_.seek_after_s, {.min = 0, .max = 3600})
+        .number("kp", s_.side.kp, {.min = 0, .max = 100})
+        .number("ki", s_.side.ki, {.min = 0, .max = 100})
+        .number("kd", s_.side.kd, {.min = 0, .max = 100})
+        .number("front_kp", s_.front.kp, {.min = 0, .max = 100})
+        .number("front_kd", s_.front.kd, {.min = 0, .max = 100})
+        .integer("oscillation_flips", s_.oscillation_flips, 2, 16)
+        .number("oscillation_window_s", s_.oscillation_window_s, {.above = 0, .max = 60})
+        .number("escape_deg", s_.escape_deg, {.above = 0, .max = 360})
+        .number("leave_after_s", s_.leave_after_s, {.min = 0, .max = 86400})
+        .number("island_min_mm", s_.island_min_mm, {.min = 0, .max = 1e6})
+        .number("island_closes_mm", s_.island_closes_mm, {.min = 0, .max = 1e5})
+        .integer("corner_bumps", s_.corner_bumps, 2, 8)
+        .number("corner_window_s", s_.corner_window_s, {.above = 0, .max = 600})
+        .number("corner_escape_deg", s_.corner_escape_deg, {.above = 0, .max = 360})
+        .number("leave_min_deg", s_.leave_min_deg, {.above = 0, .max = 360})
+        .number("leave_max_deg", s_.leave_max_deg, {.above = 0, .max = 360})
+        .require(s_.leave_min_deg <= s_.leave_max_deg, "leave_min_deg must be <= leave_max_deg");
+    if (const auto status = bind.status(); !status) return status;
     s_.left_side = side == "left";
-    s_.speed_mm_s = p.number("speed_mm_s", s_.speed_mm_s);
-    s_.setpoint = p.number("setpoint", s_.setpoint);
-    s_.wall_seen = p.number("wall_seen", s_.wall_seen);
-    s_.front_seen = p.number("front_seen", s_.front_seen);
-    s_.front_stop = p.number("front_stop", s_.front_stop);
-    s_.narrow_signal = p.number("narrow_signal", s_.narrow_signal);
-    s_.signal_filter = p.number("signal_filter", s_.signal_filter);
-    if (!(s_.signal_filter > 0 && s_.signal_filter <= 1))
-      return behave::Error{"signal_filter must be in (0, 1]"};
-    s_.search_turn_rad = p.number("search_turn_rad", s_.search_turn_rad);
-    s_.max_turn_rad_s = p.number("max_turn_rad_s", s_.max_turn_rad_s);
-    s_.seek_after_s = p.number("seek_after_s", s_.seek_after_s);
-    s_.side.kp = p.number("kp", s_.side.kp);
-    s_.side.ki = p.number("ki", s_.side.ki);
-    s_.side.kd = p.number("kd", s_.side.kd);
-    s_.front.kp = p.number("front_kp", s_.front.kp);
-    s_.front.kd = p.number("front_kd", s_.front.kd);
-    s_.oscillation_flips = static_cast<int>(p.integer("oscillation_flips", s_.oscillation_flips));
-    s_.oscillation_window_s = p.number("oscillation_window_s", s_.oscillation_window_s);
-    s_.escape_deg = p.number("escape_deg", s_.escape_deg);
-    s_.leave_after_s = p.number("leave_after_s", s_.leave_after_s);
-    s_.island_min_mm = p.number("island_min_mm", s_.island_min_mm);
-    s_.island_closes_mm = p.number("island_closes_mm", s_.island_closes_mm);
-    s_.corner_bumps = static_cast<int>(p.integer("corner_bumps", s_.corner_bumps));
-    s_.corner_window_s = p.number("corner_window_s", s_.corner_window_s);
-    s_.corner_escape_deg = p.number("corner_escape_deg", s_.corner_escape_deg);
-    if (s_.corner_bumps < 2 || s_.corner_bumps > 8)
-      return behave::Error{"corner_bumps must be 2..8"};
-    s_.leave_min_deg = p.number("leave_min_deg", s_.leave_min_deg);
-    s_.leave_max_deg = p.number("leave_max_deg", s_.leave_max_deg);
-    if (s_.leave_after_s < 0 || s_.leave_min_deg <= 0 || s_.leave_max_deg < s_.leave_min_deg)
-      return behave::Error{"need leave_after_s >= 0 and 0 < leave_min_deg <= leave_max_deg"};
-    if (s_.speed_mm_s <= 0 || s_.setpoint <= 0 || s_.max_turn_rad_s <= 0) {
-      return behave::Error{"speed_mm_s, setpoint and max_turn_rad_s must be positive"};
-    }
     s_.side.output_limit = s_.front.output_limit = s_.max_turn_rad_s;
     side_pid_ = Pid(s_.side);
     front_pid_ = Pid(s_.front);
