@@ -135,103 +135,142 @@ class WallFollowing : public behave::Behaviour {
   }
   void on_deactivate() override { reset(); }
 
+  // One tick: the phase decides, the timed turn (an escape or the start of leaving) runs
+  // on top of it, and following is the default.
   std::optional<Proposal> step(const Context& ctx) override {
     const auto& f = ctx.frame;
-    // A wall followed into a cliff (a stair edge the light bumps cannot see) would be
-    // followed straight back into it once obstacle avoidance has turned the robot away:
-    // leave that wall instead, as soon as this behaviour drives again.
     odometry_.update(f);
-    if (f.any_cliff() && !leave_when_back_) {
-      leave_when_back_ = true;
-      cliff_heading_rad_ = odometry_.heading_rad();
-    }
+    remember_cliff(f);
     note_bump(f.any_bump(), ctx.now);
     if (ctx.preempted) reset();  // a higher behaviour took over: start afresh
-    // Signals on the followed side; `toward` turns towards that side (CCW is positive).
     // Light-bump signals, low-passed (one pole) so sensor noise does not reach the PID's
     // derivative or trip the thresholds; at the default weight the lag is about one tick.
     lights_.update(f, s_.signal_filter);
-    const double side = s_.left_side ? lights_.left : lights_.right;
-    const double front_side = s_.left_side ? lights_.front_left : lights_.front_right;
-    const double front = std::max({front_side, lights_.centre_left, lights_.centre_right});
-    const double toward = s_.left_side ? 1.0 : -1.0;
-    const double dt = std::chrono::duration<double>(ctx.period).count();
-
+    const Sides sides = sides_seen();
     if (corner_escape_pending_ && ctx.won_last_tick && !f.any_bump()) {
       corner_escape_pending_ = false;
-      return turn_away_and_seek(ctx, toward, s_.corner_escape_deg);
+      return turn_away_and_seek(ctx, s_.corner_escape_deg);
     }
-    if (turning_along_cliff_) return turn_along_cliff(toward);
+    if (phase_ == Phase::cliff_turn) return turn_along_cliff();
     if (ctx.now < escape_until_)
-      return turn(-toward * s_.max_turn_rad_s * spot_turn_share, 0.0,
-                  leaving_ ? "leave_wall" : "escape_corner");
-    const bool wall = side > s_.wall_seen || front > s_.front_seen || front_side > s_.wall_seen;
-    // Leaving ends at the next wall: one ahead, or one near after the old one was lost (a
-    // glimpse of a far one would only start the search for it again).
-    if (leaving_ && !wall) lost_old_wall_ = true;
-    const bool near_wall = side > s_.setpoint / 2.0 || front_side > s_.setpoint / 2.0;
-    if (leaving_ && (front > s_.front_seen || (near_wall && lost_old_wall_))) leaving_ = false;
-    if (wall && !leaving_) {
-      if (ctx.now - last_wall_ > seconds(s_.seek_after_s)) start_following(ctx.now);
-      last_wall_ = ctx.now;
-    }
-    if (leaving_ || (!wall && ctx.now - last_wall_ > seconds(s_.seek_after_s))) {
-      reset_controllers();
-      return drive(DriveCommand::straight(s_.speed_mm_s), "seek_wall");
-    }
+      return turn(-toward() * spot_turn_rad_s(), 0.0,
+                  phase_ == Phase::leave ? "leave_wall" : "escape_corner");
+    if (auto seek = find_wall(ctx, sides)) return seek;
     if (went_round_an_island() ||
         (s_.leave_after_s > 0 && ctx.now - following_since_ > seconds(s_.leave_after_s)))
-      return leave_wall(ctx, toward);
+      return leave_wall(ctx);
     if (leave_when_back_ && ctx.won_last_tick && !f.any_cliff()) {
       // Treat the cliff as a wall ahead, which the light bumps cannot see: face 90° away
       // from the followed side of the heading it was hit at, then seek along its edge.
       leave_when_back_ = false;
-      turning_along_cliff_ = true;
-      return turn_along_cliff(toward);
+      phase_ = Phase::cliff_turn;
+      return turn_along_cliff();
     }
-    // Side PID on the signal normalised by the setpoint: too far (below 1) turns towards the
-    // wall, too close turns away; losing the wall round a convex corner turns towards it.
-    double omega = toward * side_pid_.update(1.0, side / s_.setpoint, dt);
+    return follow(ctx, sides);
+  }
+
+ private:
+  // follow: hold the wall. leave: drive straight until the next wall (after leaving one, or
+  // giving up on a lost one). cliff_turn: turn along a cliff's edge, then leave.
+  enum class Phase { follow, leave, cliff_turn };
+
+  // The filtered signals on the followed side and ahead.
+  struct Sides {
+    double side = 0, front_side = 0, front = 0, far_side = 0;
+    bool wall = false;  // a wall beside or ahead
+    bool near = false;  // one within about the followed distance
+  };
+  Sides sides_seen() const {
+    Sides v;
+    v.side = s_.left_side ? lights_.left : lights_.right;
+    v.front_side = s_.left_side ? lights_.front_left : lights_.front_right;
+    v.front = std::max({v.front_side, lights_.centre_left, lights_.centre_right});
+    v.far_side = s_.left_side ? lights_.right : lights_.left;
+    v.wall = v.side > s_.wall_seen || v.front > s_.front_seen || v.front_side > s_.wall_seen;
+    v.near = v.side > s_.setpoint / 2.0 || v.front_side > s_.setpoint / 2.0;
+    return v;
+  }
+  // Turns towards the followed side (CCW is positive).
+  double toward() const { return s_.left_side ? 1.0 : -1.0; }
+  double spot_turn_rad_s() const { return s_.max_turn_rad_s * spot_turn_share; }
+
+  // A wall followed into a cliff (a stair edge the light bumps cannot see) would be
+  // followed straight back into it once obstacle avoidance has turned the robot away:
+  // leave that wall instead, as soon as this behaviour drives again.
+  void remember_cliff(const behave::SensorFrame& f) {
+    if (f.any_cliff() && !leave_when_back_) {
+      leave_when_back_ = true;
+      cliff_heading_rad_ = odometry_.heading_rad();
+    }
+  }
+
+  // Leaving ends at the next wall: one ahead, or one near after the old one was lost (a
+  // glimpse of a far one would only start the search for it again). Seeks (drives
+  // straight) while leaving or with no wall for seek_after_s; nullopt: a wall to follow.
+  std::optional<Proposal> find_wall(const Context& ctx, const Sides& v) {
+    if (phase_ == Phase::leave) {
+      if (!v.wall) lost_old_wall_ = true;
+      if (v.front > s_.front_seen || (v.near && lost_old_wall_)) phase_ = Phase::follow;
+    }
+    if (v.wall && phase_ == Phase::follow) {
+      if (ctx.now - last_wall_ > seconds(s_.seek_after_s)) start_following(ctx.now);
+      last_wall_ = ctx.now;
+    }
+    if (phase_ == Phase::leave || (!v.wall && ctx.now - last_wall_ > seconds(s_.seek_after_s)))
+      return seek();
+    return std::nullopt;
+  }
+  std::optional<Proposal> seek() {
+    reset_controllers();
+    return drive(DriveCommand::straight(s_.speed_mm_s), "seek_wall");
+  }
+
+  // Side PID on the signal normalised by the setpoint: too far (below 1) turns towards the
+  // wall, too close turns away; losing the wall round a convex corner turns towards it. A
+  // wall ahead turns away harder (PD on the front signal); narrows and the corner
+  // oscillation turn on the spot.
+  std::optional<Proposal> follow(const Context& ctx, const Sides& v) {
+    const double dt = std::chrono::duration<double>(ctx.period).count();
+    double omega = toward() * side_pid_.update(1.0, v.side / s_.setpoint, dt);
+    if (gave_up_the_search(v)) return drive(DriveCommand::straight(s_.speed_mm_s), "seek_wall");
     const char* action = "follow_wall";
-    // Turning towards a wall that never comes back (a glimpse of one at an angle) circles
-    // on the spot: after most of a turn without the wall, go and seek one instead.
-    if (side > s_.setpoint / 2.0 || front > s_.front_seen) {
-      search_from_rad_ = odometry_.heading_rad();
-    } else if (std::abs(odometry_.heading_rad() - search_from_rad_) > s_.search_turn_rad) {
-      search_from_rad_ = odometry_.heading_rad();
-      leaving_ = true;
-      lost_old_wall_ = true;
-      return drive(DriveCommand::straight(s_.speed_mm_s), "seek_wall");
-    }
-    if (front > s_.front_seen) {
-      // PD on the front signal: the nearer the wall ahead, the harder it turns away.
-      const double turn_away = std::max(0.0, front_pid_.update(0.0, -front / s_.setpoint, dt));
-      omega = -toward * std::max(turn_away, -toward * omega);
+    if (v.front > s_.front_seen) {
+      const double turn_away = std::max(0.0, front_pid_.update(0.0, -v.front / s_.setpoint, dt));
+      omega = -toward() * std::max(turn_away, -toward() * omega);
       action = "turn_from_wall";
     } else {
       front_pid_.reset();
     }
     // Walls close on both sides (the narrowing part of an acute corner): going on would
     // pinch the robot between them, so turn on the spot away from the followed wall.
-    const double far_side = s_.left_side ? lights_.right : lights_.left;
-    if (far_side > s_.narrow_signal && side > s_.wall_seen)
-      return turn(-toward * s_.max_turn_rad_s * spot_turn_share, 0.0, "turn_in_narrows");
+    if (v.far_side > s_.narrow_signal && v.side > s_.wall_seen)
+      return turn(-toward() * spot_turn_rad_s(), 0.0, "turn_in_narrows");
     if (detect_oscillation(omega, ctx.now)) {
-      const double omega_escape = s_.max_turn_rad_s * spot_turn_share;
-      escape_until_ = ctx.now + turn_time(radians(s_.escape_deg), omega_escape);
-      return turn(-toward * omega_escape, 0.0, "escape_corner");
+      escape_until_ = ctx.now + turn_time(radians(s_.escape_deg), spot_turn_rad_s());
+      return turn(-toward() * spot_turn_rad_s(), 0.0, "escape_corner");
     }
     // Slow down in proportion to how hard it turns, so tight corners stay tight; with a wall
     // close ahead (the tip of an acute corner) turn on the spot rather than push into it.
-    const double v =
-        front > s_.front_stop
-            ? 0.0
-            : s_.speed_mm_s * std::clamp(1.0 - std::abs(omega) / s_.max_turn_rad_s * turn_slowdown,
-                                         min_speed_share, 1.0);
-    return turn(omega, v, action);
+    const double share = 1.0 - std::abs(omega) / s_.max_turn_rad_s * turn_slowdown;
+    const double v_mm_s =
+        v.front > s_.front_stop ? 0.0 : s_.speed_mm_s * std::clamp(share, min_speed_share, 1.0);
+    return turn(omega, v_mm_s, action);
   }
 
- private:
+  // Turning towards a wall that never comes back (a glimpse of one at an angle) circles on
+  // the spot: after most of a turn without the wall, go and seek one instead.
+  bool gave_up_the_search(const Sides& v) {
+    if (v.side > s_.setpoint / 2.0 || v.front > s_.front_seen) {
+      search_from_rad_ = odometry_.heading_rad();
+      return false;
+    }
+    if (std::abs(odometry_.heading_rad() - search_from_rad_) <= s_.search_turn_rad) return false;
+    search_from_rad_ = odometry_.heading_rad();
+    phase_ = Phase::leave;
+    lost_old_wall_ = true;
+    return true;
+  }
+
   std::optional<Proposal> drive(DriveCommand d, behave::Label action) {
     return Proposal{d, action};
   }
@@ -240,12 +279,11 @@ class WallFollowing : public behave::Behaviour {
     return drive({v_mm_s - half, v_mm_s + half}, action);
   }
 
-  std::optional<Proposal> turn_along_cliff(double toward) {
-    const double target = cliff_heading_rad_ - toward * std::numbers::pi / 2.0;
+  std::optional<Proposal> turn_along_cliff() {
+    const double target = cliff_heading_rad_ - toward() * std::numbers::pi / 2.0;
     const double error = wrap_rad(target - odometry_.heading_rad());
     if (std::abs(error) < cliff_heading_done_rad) {
-      turning_along_cliff_ = false;
-      leaving_ = true;
+      phase_ = Phase::leave;
       lost_old_wall_ = false;
       return drive(DriveCommand::straight(s_.speed_mm_s), "seek_wall");
     }
@@ -270,18 +308,17 @@ class WallFollowing : public behave::Behaviour {
   }
 
   // Turns away from the wall by a random angle, then seeks straight until another wall.
-  std::optional<Proposal> leave_wall(const Context& ctx, double toward) {
+  std::optional<Proposal> leave_wall(const Context& ctx) {
     const double angle_deg =
         std::uniform_real_distribution<double>(s_.leave_min_deg, s_.leave_max_deg)(ctx.rng);
-    return turn_away_and_seek(ctx, toward, angle_deg);
+    return turn_away_and_seek(ctx, angle_deg);
   }
-  std::optional<Proposal> turn_away_and_seek(const Context& ctx, double toward, double angle_deg) {
-    const double omega = s_.max_turn_rad_s * spot_turn_share;
-    escape_until_ = ctx.now + turn_time(radians(angle_deg), omega);
-    leaving_ = true;
+  std::optional<Proposal> turn_away_and_seek(const Context& ctx, double angle_deg) {
+    escape_until_ = ctx.now + turn_time(radians(angle_deg), spot_turn_rad_s());
+    if (phase_ != Phase::cliff_turn) phase_ = Phase::leave;  // a cliff turn leaves when done
     lost_old_wall_ = false;
     start_following(ctx.now);
-    return turn(-toward * omega, 0.0, "leave_wall");
+    return turn(-toward() * spot_turn_rad_s(), 0.0, "leave_wall");
   }
 
   // Obstacle avoidance turns away from the side bumped, this behaviour back towards its
@@ -328,8 +365,7 @@ class WallFollowing : public behave::Behaviour {
   }
   void reset() {
     reset_controllers();
-    leaving_ = false;
-    turning_along_cliff_ = false;
+    phase_ = Phase::follow;
     flip_count_ = 0;
     last_sign_ = 0;
   }
@@ -341,10 +377,9 @@ class WallFollowing : public behave::Behaviour {
   TimePoint following_since_{};
   double search_from_rad_ = 0.0;
   double loop_x_mm_ = 0.0, loop_y_mm_ = 0.0, loop_from_mm_ = 0.0;
-  bool leaving_ = false;
-  bool leave_when_back_ = false;
-  bool lost_old_wall_ = false;
-  bool turning_along_cliff_ = false;
+  Phase phase_ = Phase::follow;
+  bool leave_when_back_ = false;  // a cliff was met: leave along its edge once in control
+  bool lost_old_wall_ = false;    // leaving: the wall left behind is out of sight
   bool corner_escape_pending_ = false, bumped_ = false;
   std::array<TimePoint, 8> bump_times_{};
   std::size_t bump_count_ = 0;
