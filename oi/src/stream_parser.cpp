@@ -42,14 +42,14 @@ StreamParser::Candidate StreamParser::check_candidate(std::size_t at) const {
   return Candidate::good;
 }
 
-void StreamParser::skip(std::size_t count) {
+void StreamParser::count_skipped(std::size_t count) {
   stats_.bytes_skipped += count;
 }
 
 std::span<const StreamFrame> StreamParser::feed(std::span<const std::uint8_t> bytes) {
   frames_.clear();
   if (payload_size_ == 0) {
-    skip(bytes.size());
+    count_skipped(bytes.size());
     return {};
   }
   pending_.insert(pending_.end(), bytes.begin(), bytes.end());
@@ -59,14 +59,14 @@ std::span<const StreamFrame> StreamParser::feed(std::span<const std::uint8_t> by
       const auto next =
           std::find(pending_.begin() + static_cast<long>(at), pending_.end(), stream_header);
       const auto header = static_cast<std::size_t>(next - pending_.begin());
-      skip(header - at);
+      count_skipped(header - at);
       at = header;
       continue;
     }
     const Candidate candidate = check_candidate(at);
     if (candidate == Candidate::need_more) break;
     if (candidate == Candidate::bad) {
-      skip(1);
+      count_skipped(1);
       ++at;
       continue;
     }
@@ -75,7 +75,7 @@ std::span<const StreamFrame> StreamParser::feed(std::span<const std::uint8_t> by
     const auto payload = whole.subspan(2, payload_size_);
     if ((sum & 0xFFU) != 0 || !layout_matches(payload)) {
       ++((sum & 0xFFU) != 0 ? stats_.checksum_errors : stats_.layout_errors);
-      skip(1);
+      count_skipped(1);
       ++at;
       continue;
     }

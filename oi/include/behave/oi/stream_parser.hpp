@@ -41,7 +41,7 @@ class StreamParser {
   enum class Candidate { good, need_more, bad };
   Candidate check_candidate(std::size_t at) const;
   bool layout_matches(std::span<const std::uint8_t> payload) const;
-  void skip(std::size_t count);
+  void count_skipped(std::size_t count);  // the bytes themselves are passed over by the caller
 
   std::vector<std::uint8_t> ids_;
   std::vector<std::uint8_t> id_offsets_;  // where each id sits in the payload
