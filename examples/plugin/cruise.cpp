@@ -9,9 +9,11 @@ namespace {
 class Cruise : public behave::Behaviour {
  public:
   behave::Status configure(const behave::Params& params) override {
-    speed_mm_s_ = params.number("speed_mm_s", speed_mm_s_);
-    if (speed_mm_s_ <= 0 || speed_mm_s_ > 500) return behave::Error{"speed_mm_s: 0 < v <= 500"};
-    return {};
+    // Each key bound once to its field, with its bounds; NaN and out-of-range values are
+    // refused with the key's name.
+    behave::ParamBinder bind(params);
+    bind.number("speed_mm_s", speed_mm_s_, {.above = 0, .max = 500});
+    return bind.status();
   }
 
   std::optional<behave::Proposal> step(const behave::Context& context) override {

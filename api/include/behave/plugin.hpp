@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "behave/behaviour.hpp"
+#include "behave/param_binder.hpp"
 #include "behave/version.hpp"
 
 namespace behave {
