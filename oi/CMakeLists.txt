@@ -3,6 +3,7 @@ add_library(behave_oi STATIC
   src/commands.cpp
   src/command_reader.cpp
   src/decode.cpp
+  src/frame_check.cpp
   src/sensor_encode.cpp
   src/stream_parser.cpp)
 add_library(behave::oi ALIAS behave_oi)

@@ -109,8 +109,9 @@ Result<TrialResult> run_trial(const RunSetup& setup, const TrialOptions& options
   Vec2 last_position = sim.body().pose().position_mm;
   while (sim.now() < limit) {
     sim.step(period);
-    stream.feed(sim.take_output(), TimePoint(sim.now()),
-                [&frame](const SensorFrame& decoded) { frame = decoded; });
+    const auto fed = stream.feed(sim.take_output(), TimePoint(sim.now()),
+                                 [&frame](const SensorFrame& decoded) { frame = decoded; });
+    if (fed.hazard_claims > 0) sim.receive(oi::drive_direct_command(DriveCommand::stop()).view());
     sim_clock = sim.now();
     // The tick's whole effect, sent as the daemon sends it.
     const auto out = controller.step(frame, TimePoint(sim.now()));

@@ -4,6 +4,7 @@
 #include <poll.h>
 #include <signal.h>
 
+#include "behave/oi/packets.hpp"
 #include "support/daemon_rig.hpp"
 
 namespace behave {
@@ -36,7 +37,11 @@ TEST(Daemon, StartsTheRobotWithStartStreamThenSafeBeforeAnyDrive) {
   EXPECT_EQ(first->op, op_start);
   const auto stream = rig.wait_for_op(op_stream);
   ASSERT_TRUE(stream);
-  EXPECT_THAT(stream->data, ElementsAre(1, 100));
+  // The default list, each packet by its own id: N, then the ids.
+  std::vector<int> expected{static_cast<int>(oi::default_stream_packets.size())};
+  expected.insert(expected.end(), oi::default_stream_packets.begin(),
+                  oi::default_stream_packets.end());
+  EXPECT_EQ(stream->data, expected);
   const auto next =
       rig.wait_for([](const Rx& rx) { return rx.op == op_safe || rx.op == op_drive_direct; });
   ASSERT_TRUE(next);

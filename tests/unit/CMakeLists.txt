@@ -8,6 +8,7 @@ target_link_libraries(unit_sdk PRIVATE behave::sdk)
 behave_unit_test(unit_oi
   oi/packets_test.cpp
   oi/packet_fields_test.cpp
+  oi/frame_check_test.cpp
   oi/commands_test.cpp
   oi/command_reader_test.cpp
   oi/stream_parser_test.cpp

@@ -104,9 +104,16 @@ void SerialLink::read() {
         }
         counters_.bytes_read += n;
         const auto arrived = Clock::now();
-        const auto frames = stream_.feed(std::span(buffer_.data(), n), arrived,
-                                         [this](const SensorFrame& f) { on_frame_(f); });
-        if (frames > 0) {
+        const auto fed = stream_.feed(std::span(buffer_.data(), n), arrived,
+                                      [this](const SensorFrame& f) { on_frame_(f); });
+        // An unproven frame may not move the robot, but one that claims a hazard stops it
+        // at once: stopping never waits for proof.
+        if (fed.hazard_claims > 0) {
+          counters_.hazard_stops += fed.hazard_claims;
+          send(oi::encode_drive_direct(DriveCommand::stop()));
+        }
+        counters_.rejected = stream_.rejected();
+        if (fed.frames > 0) {
           last_frame_ = arrived;
           retries_ = 0;
           set_state(LinkState::streaming, "streaming");

@@ -1,5 +1,7 @@
 #include "behave/io/status_json.hpp"
 
+#include "behave/oi/packets.hpp"
+
 namespace behave::io {
 
 using nlohmann::json;
@@ -124,6 +126,19 @@ json status_json(const StatusSnapshot& s, const std::vector<std::string>& names,
           {"sensors", sensors_json(f)}};
 }
 
+// Why frames were rejected: the packet whose value was impossible, or the jump.
+json rejections_json(const oi::RejectionCounts& r) {
+  json out = json::object();
+  for (std::size_t id = 0; id < r.out_of_range.size(); ++id) {
+    if (r.out_of_range[id] == 0) continue;
+    const auto packet = oi::packet_info(static_cast<std::uint8_t>(id));
+    out[packet ? std::string(packet->name) : "packet_" + std::to_string(id)] = r.out_of_range[id];
+  }
+  if (r.encoder_jumps) out["encoder_jump"] = r.encoder_jumps;
+  if (r.charge_jumps) out["charge_jump"] = r.charge_jumps;
+  return out;
+}
+
 json histogram_json(const core::Histogram& h) {
   return {{"count", h.count()},
           {"p50_us", h.quantile_us(0.5)},
@@ -166,6 +181,9 @@ json stats_json(const StatusSnapshot& s, const std::vector<std::string>& names,
           {"link",
            {{"frames", link.parser.frames},
             {"checksum_errors", link.parser.checksum_errors},
+            {"frames_rejected", link.rejected.frames_rejected},
+            {"rejections", rejections_json(link.rejected)},
+            {"hazard_stops", link.hazard_stops},
             {"layout_errors", link.parser.layout_errors},
             {"bytes_skipped", link.parser.bytes_skipped},
             {"bytes_read", link.bytes_read},

@@ -1,47 +1,68 @@
 #pragma once
-// Bytes from the robot into SensorFrames: the stream parser and the decoder together. This
-// is the one path behaved's serial link and the simulator's lockstep runner both take, so
-// what the runner measures is what the daemon runs.
+// Bytes from the robot into proven SensorFrames: the stream parser (whole frames, checksum,
+// the packet ids of the requested list), the range check of every value, the decoder, and
+// plausibility against the last accepted frame. This is the one path behaved's serial link
+// and the simulator's lockstep runner both take, so what the runner measures is what the
+// daemon runs.
 #include <cstdint>
 #include <span>
 
 #include "behave/oi/decode.hpp"
+#include "behave/oi/frame_check.hpp"
 #include "behave/oi/stream_parser.hpp"
 #include "behave/sensor_frame.hpp"
 
 namespace behave::oi {
+
+struct FeedResult {
+  std::size_t frames = 0;         // proven frames handed on
+  std::size_t hazard_claims = 0;  // rejected frames that claim a bump, cliff or wheel drop
+};
 
 class SensorStream {
  public:
   SensorStream() = default;
   explicit SensorStream(std::span<const std::uint8_t> packet_ids) { expect(packet_ids); }
 
-  bool expect(std::span<const std::uint8_t> packet_ids) { return parser_.expect(packet_ids); }
+  bool expect(std::span<const std::uint8_t> packet_ids) {
+    plausibility_.reset();
+    return parser_.expect(packet_ids);
+  }
 
-  // Calls `on_frame(const SensorFrame&)` for each whole frame these bytes complete, stamped
-  // `stamp` (when the bytes arrived); returns how many.
+  // Calls `on_frame(const SensorFrame&)` for each proven frame these bytes complete,
+  // stamped `stamp` (when the bytes arrived). A rejected frame is counted; if it claims a
+  // hazard, the caller may stop the robot at once (stopping never waits for proof).
   template <class OnFrame>
-  std::size_t feed(std::span<const std::uint8_t> bytes, TimePoint stamp, OnFrame&& on_frame) {
-    std::size_t decoded_frames = 0;
+  FeedResult feed(std::span<const std::uint8_t> bytes, TimePoint stamp, OnFrame&& on_frame) {
+    FeedResult result;
     for (const auto& frame : parser_.feed(bytes)) {
       SensorFrame decoded;
       decoded.stamp = stamp;
-      if (!decode_stream_payload(frame.payload(), decoded)) {
-        ++undecodable_;
+      Rejection rejection = check_ranges(frame.payload());
+      if (!rejection && !decode_stream_payload(frame.payload(), decoded))
+        rejection = {RejectKind::out_of_range, 0};
+      if (!rejection) rejection = plausibility_.check(decoded);
+      if (rejection) {
+        rejected_.add(rejection);
+        result.hazard_claims += claims_hazard(frame.payload());
         continue;
       }
-      ++decoded_frames;
+      ++result.frames;
       on_frame(static_cast<const SensorFrame&>(decoded));
     }
-    return decoded_frames;
+    return result;
   }
 
   const StreamStats& stats() const { return parser_.stats(); }
-  std::uint64_t undecodable() const { return undecodable_; }
+  const RejectionCounts& rejected() const { return rejected_; }
 
  private:
+  // Whether the bump/wheel-drop or cliff packets, read alone, say there is a hazard.
+  static bool claims_hazard(std::span<const std::uint8_t> payload);
+
   StreamParser parser_;
-  std::uint64_t undecodable_ = 0;
+  Plausibility plausibility_;
+  RejectionCounts rejected_;
 };
 
 }  // namespace behave::oi

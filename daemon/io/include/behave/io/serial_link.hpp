@@ -18,7 +18,7 @@ namespace behave::io {
 struct LinkSettings {
   std::string device;
   unsigned baud = 115200;
-  std::vector<std::uint8_t> stream_packets{100};
+  std::vector<std::uint8_t> stream_packets;
   bool set_latency_timer = true;
   std::chrono::milliseconds stream_timeout{100};
   int stream_retries = 3;
@@ -33,6 +33,8 @@ struct LinkCounters {
   std::uint64_t bytes_read = 0;
   std::uint64_t commands_written = 0;
   oi::StreamStats parser;
+  oi::RejectionCounts rejected;    // checksum-valid frames the robot cannot have sent
+  std::uint64_t hazard_stops = 0;  // stops written for a rejected frame claiming a hazard
 };
 
 class SerialLink {

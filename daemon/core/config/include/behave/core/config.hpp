@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "behave/oi/packets.hpp"
 #include "behave/params.hpp"
 #include "behave/result.hpp"
 
@@ -25,7 +26,8 @@ struct Config {
   std::string device = "/dev/create2";            // robot.device
   int baud = 115200;                              // robot.baud
   std::string oi_mode = "safe";                   // robot.oi_mode: "safe" or "full"
-  std::vector<std::uint8_t> stream_packets{100};  // robot.stream_packets: must fit 172 bytes
+  std::vector<std::uint8_t> stream_packets{  // robot.stream_packets: must fit 172 bytes
+      oi::default_stream_packets.begin(), oi::default_stream_packets.end()};
   bool set_latency_timer = true;                  // robot.latency_timer: FTDI timer to 1 ms
   double stream_timeout_ms = 100.0;               // robot.stream_timeout_ms: re-request after
   int stream_retries = 3;                         // robot.stream_retries: then reopen the port
