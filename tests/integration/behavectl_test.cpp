@@ -23,8 +23,10 @@ struct Ctl {
                                    "mode = \"" + socket_mode + "\"\n");
     rig.start_daemon(config);
     up = test::wait_for_path(rig.socket_path(), true, 10s);
-    // The robot streams before the tests look at it.
-    rig.wait_for([](const test::Rx& rx) { return rx.op == 145; });
+    // The robot streams, in Safe and driving, before the tests look at it.
+    rig.wait_for([](const test::Rx& rx) {
+      return rx.op == 145 && rx.data != std::vector<int>{0, 0, 0, 0};
+    });
   }
   // Runs behavectl (optionally as another user) and returns its exit status and stdout.
   std::pair<int, std::string> run(std::vector<std::string> args, const std::string& as_user = "") {

@@ -42,8 +42,11 @@ TEST(Daemon, StartsTheRobotWithStartStreamThenSafeBeforeAnyDrive) {
   expected.insert(expected.end(), oi::default_stream_packets.begin(),
                   oi::default_stream_packets.end());
   EXPECT_EQ(stream->data, expected);
-  const auto next =
-      rig.wait_for([](const Rx& rx) { return rx.op == op_safe || rx.op == op_drive_direct; });
+  // Zero drives may come first (a stop is repeated while not driving); nothing moves
+  // before Safe.
+  const auto next = rig.wait_for([](const Rx& rx) {
+    return rx.op == op_safe || (rx.op == op_drive_direct && !is_zero_drive(rx));
+  });
   ASSERT_TRUE(next);
   EXPECT_EQ(next->op, op_safe);
   EXPECT_EQ(next->mode, "safe");

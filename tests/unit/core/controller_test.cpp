@@ -19,6 +19,7 @@ Controller make(std::vector<GuardedBehaviour> behaviours,
                 DaemonMode start = DaemonMode::automatic) {
   ControllerConfig config;
   config.start_mode = start;
+  config.modes.evidence_frames = 1;  // the N-frame rule is the mode manager's tests' subject
   return Controller(config, std::move(behaviours), test::fake_now);
 }
 

@@ -12,8 +12,18 @@ using test::at;
 using test::frame_at;
 using namespace std::chrono_literals;
 
+// One frame is evidence enough here, so each test is about one rule; the N-frame rule has
+// tests of its own below.
+ModePolicy one_frame_policy() {
+  ModePolicy p;
+  p.evidence_frames = 1;
+  return p;
+}
+
 struct Rig {
-  ModeManager modes{ModePolicy{}, DaemonMode::automatic};
+  explicit Rig(ModePolicy policy = one_frame_policy(), DaemonMode start = DaemonMode::automatic)
+      : modes(policy, start) {}
+  ModeManager modes;
   EventList events;
   Refusal refusal = Refusal::none;  // of the last request
   ModeDecision update(const SensorFrame& f, TimePoint now, ModeRequest r = ModeRequest::none,
@@ -56,7 +66,7 @@ TEST(ModeManager, ModeCommandsAreRetriedNoFasterThanTheRetryPeriod) {
 }
 
 TEST(ModeManager, FullModeByConfigIsWhatItSteersTo) {
-  ModePolicy policy;
+  ModePolicy policy = one_frame_policy();
   policy.drive_mode = OiMode::full;
   ModeManager modes(policy, DaemonMode::automatic);
   EventList events;
@@ -186,6 +196,109 @@ TEST(ModeManager, OnTheContactsBeforeDockedShowsOnlyUndockIsTaken) {
   rig.update(on_dock(at(15ms)), at(15ms), ModeRequest::undock);
   EXPECT_EQ(rig.refusal, Refusal::none);
   EXPECT_EQ(rig.modes.mode(), DaemonMode::undocking);
+}
+
+// --- The N-frame rule (default 3) and the return to the mode before docked.
+
+TEST(ModeManagerEvidence, OneFrameOfContactsStopsAtOnceButDocksOnlyOnTheThird) {
+  Rig rig(ModePolicy{});
+  for (int t = 0; t < 4; ++t)
+    rig.update(frame_at(at(std::chrono::milliseconds(15 * t))),
+               at(std::chrono::milliseconds(15 * t)));
+  auto d = rig.update(on_dock(at(60ms), OiMode::safe), at(60ms));
+  EXPECT_FALSE(d.may_drive);  // stopping never waits
+  EXPECT_EQ(d.mode, DaemonMode::automatic);
+  EXPECT_EQ(d.oi_command, OiCommand::none);  // no mode command on one frame
+  d = rig.update(on_dock(at(75ms), OiMode::safe), at(75ms));
+  EXPECT_EQ(d.mode, DaemonMode::automatic);
+  d = rig.update(on_dock(at(90ms), OiMode::safe), at(90ms));
+  EXPECT_EQ(d.mode, DaemonMode::docked);
+  EXPECT_TRUE(rig.events.contains(EventKind::docked));
+}
+
+TEST(ModeManagerEvidence, AnIdleRobotIsNotDockedByTwoForgedFrames) {
+  Rig rig(ModePolicy{}, DaemonMode::idle);
+  for (int t = 0; t < 3; ++t)
+    rig.update(frame_at(at(std::chrono::milliseconds(15 * t)), OiMode::passive),
+               at(std::chrono::milliseconds(15 * t)));
+  rig.update(on_dock(at(45ms)), at(45ms));
+  rig.update(on_dock(at(60ms)), at(60ms));
+  const auto d = rig.update(frame_at(at(75ms), OiMode::passive), at(75ms));
+  EXPECT_EQ(d.mode, DaemonMode::idle);
+  EXPECT_FALSE(d.may_drive);
+  EXPECT_FALSE(d.behaviours_run);
+}
+
+TEST(ModeManagerEvidence, AnOiModeCommandNeedsThreeFramesShowingTheMode) {
+  Rig rig(ModePolicy{});
+  // Safe for a while, then one frame says Passive: no Safe command on its strength.
+  for (int t = 0; t < 4; ++t)
+    rig.update(frame_at(at(std::chrono::milliseconds(15 * t))),
+               at(std::chrono::milliseconds(15 * t)));
+  auto d = rig.update(frame_at(at(60ms), OiMode::passive), at(60ms));
+  EXPECT_EQ(d.oi_command, OiCommand::none);
+  EXPECT_FALSE(d.may_drive);  // but the tick does not drive on it either
+  d = rig.update(frame_at(at(75ms)), at(75ms));
+  EXPECT_TRUE(d.may_drive);
+  // Three frames of Passive in a row: now Safe is asked for.
+  // (past the 250 ms retry period of the Start the off robot got at the beginning)
+  rig.update(frame_at(at(300ms), OiMode::passive), at(300ms));
+  rig.update(frame_at(at(315ms), OiMode::passive), at(315ms));
+  d = rig.update(frame_at(at(330ms), OiMode::passive), at(330ms));
+  EXPECT_EQ(d.oi_command, OiCommand::safe);
+}
+
+TEST(ModeManagerEvidence, AWheelDropHoldsAtOnceAndReleasesAfterThreeFramesDown) {
+  Rig rig(ModePolicy{});
+  for (int t = 0; t < 4; ++t)
+    rig.update(frame_at(at(std::chrono::milliseconds(15 * t)), OiMode::passive),
+               at(std::chrono::milliseconds(15 * t)));
+  auto dropped = frame_at(at(60ms), OiMode::passive);
+  dropped.wheel_drop_left = true;
+  for (int i = 0; i < 3; ++i) {
+    dropped.stamp = at(std::chrono::milliseconds(60 + 15 * i));
+    rig.update(dropped, dropped.stamp);
+  }
+  EXPECT_EQ(rig.update(frame_at(at(400ms), OiMode::passive), at(400ms)).oi_command,
+            OiCommand::none);
+  EXPECT_EQ(rig.update(frame_at(at(415ms), OiMode::passive), at(415ms)).oi_command,
+            OiCommand::none);
+  EXPECT_EQ(rig.update(frame_at(at(430ms), OiMode::passive), at(430ms)).oi_command,
+            OiCommand::safe);
+}
+
+void dock_from(Rig& rig, OiMode mode) {
+  for (int t = 0; t < 3; ++t)
+    rig.update(frame_at(at(std::chrono::milliseconds(15 * t)), mode),
+               at(std::chrono::milliseconds(15 * t)));
+  for (int t = 3; t < 6; ++t)
+    rig.update(on_dock(at(std::chrono::milliseconds(15 * t))),
+               at(std::chrono::milliseconds(15 * t)));
+  ASSERT_EQ(rig.modes.mode(), DaemonMode::docked);
+}
+
+TEST(ModeManagerEvidence, ContactLostGoesBackToIdleWhenItWasIdle) {
+  Rig rig(ModePolicy{}, DaemonMode::idle);
+  dock_from(rig, OiMode::passive);
+  ModeDecision d;
+  for (int t = 6; t < 10; ++t)
+    d = rig.update(frame_at(at(std::chrono::milliseconds(15 * t)), OiMode::passive),
+                   at(std::chrono::milliseconds(15 * t)));
+  EXPECT_EQ(d.mode, DaemonMode::idle);
+  EXPECT_FALSE(d.may_drive);
+  EXPECT_FALSE(d.behaviours_run);
+  EXPECT_NE(d.oi_command, OiCommand::safe);
+}
+
+TEST(ModeManagerEvidence, ContactLostGoesBackToAutoSoDockingResumes) {
+  Rig rig(ModePolicy{});
+  dock_from(rig, OiMode::safe);
+  rig.update(frame_at(at(90ms), OiMode::passive), at(90ms));
+  EXPECT_EQ(rig.modes.mode(), DaemonMode::docked);  // one frame off the contacts: still docked
+  rig.update(frame_at(at(105ms), OiMode::passive), at(105ms));
+  const auto d = rig.update(frame_at(at(120ms), OiMode::passive), at(120ms));
+  EXPECT_EQ(d.mode, DaemonMode::automatic);
+  EXPECT_TRUE(rig.events.contains(EventKind::contact_lost));
 }
 
 }  // namespace

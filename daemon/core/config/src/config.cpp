@@ -53,6 +53,7 @@ void read_robot(TomlFields& f, Config& c) {
 
 void read_control(TomlFields& f, Config& c) {
   std::int64_t priority = c.realtime_priority, strikes = c.quarantine_after;
+  std::int64_t evidence = c.evidence_frames;
   f.read_in("period_ms", c.period_ms, 5, 100)
       .read_in("align_after_ms", c.align_after_ms, 0, 10)
       .read("realtime_priority", priority)
@@ -62,6 +63,7 @@ void read_control(TomlFields& f, Config& c) {
       .read_in("max_wheel_speed_mm_s", c.max_wheel_speed_mm_s, 10, 500)
       .read_in("manual_timeout_ms", c.manual_timeout_ms, 50, 10000)
       .read("quarantine_after", strikes)
+      .read("evidence_frames", evidence)
       .read("seed", c.seed)
       .read_in("undock_speed_mm_s", c.undock_speed_mm_s, 10, 500)
       .read_in("undock_time_s", c.undock_time_s, 0.1, 30)
@@ -70,6 +72,8 @@ void read_control(TomlFields& f, Config& c) {
     f.errors().add(f.node().source(), f.key_path("realtime_priority"), "must be 0..99");
   if (strikes < 1)
     f.errors().add(f.node().source(), f.key_path("quarantine_after"), "must be at least 1");
+  if (evidence < 1 || evidence > 20)
+    f.errors().add(f.node().source(), f.key_path("evidence_frames"), "must be 1..20");
   if (!parse_start_mode(c.start_mode)) {
     f.errors().add(f.node().source(), f.key_path("start_mode"), "must be idle, auto or manual");
   }
@@ -78,6 +82,7 @@ void read_control(TomlFields& f, Config& c) {
   }
   c.realtime_priority = static_cast<int>(priority);
   c.quarantine_after = static_cast<int>(strikes);
+  c.evidence_frames = static_cast<int>(evidence);
 }
 
 void read_socket(TomlFields& f, Config& c) {

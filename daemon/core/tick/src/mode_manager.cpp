@@ -14,7 +14,11 @@ bool on_dock_contacts(const SensorFrame& f) {
 }
 
 ModeManager::ModeManager(ModePolicy policy, DaemonMode start_mode)
-    : policy_(policy), mode_(start_mode) {}
+    : policy_(policy),
+      mode_(start_mode),
+      contacts_(false, policy.evidence_frames),
+      wheel_dropped_(false, policy.evidence_frames),
+      oi_mode_(OiMode::off, policy.evidence_frames) {}
 
 void ModeManager::change(DaemonMode mode, EventList& events) {
   if (mode == mode_) return;
@@ -61,64 +65,83 @@ OiCommand ModeManager::steer(OiMode reported, OiMode wanted, TimePoint now) {
 
 ModeDecision ModeManager::update(const SensorFrame& frame, bool fresh, TimePoint now,
                                  EventList& events) {
-  const bool contacts = fresh && on_dock_contacts(frame);
   ModeDecision d;
-  if (!fresh) {
-    d.mode = mode_;
-    return d;  // nothing is driven or commanded on stale sensors
-  }
+  d.mode = mode_;
+  if (!fresh) return d;  // nothing is driven or commanded on stale sensors
+  contacts_.observe(on_dock_contacts(frame));
+  wheel_dropped_.observe(frame.any_wheel_drop());
+  oi_mode_.observe(frame.oi_mode);
   if (mode_ == DaemonMode::undocking) {
-    if (now - undock_started_ >= policy_.undock_time && !contacts) {
-      events.push({EventKind::undocked});
-      change(policy_.after_undock, events);
-    } else {
-      d.mode = mode_;
-      d.oi_command = steer(frame.oi_mode, policy_.drive_mode, now);
-      d.may_drive = frame.oi_mode == policy_.drive_mode;
-      d.undock_drive = true;
-      d.undock = DriveCommand::straight(-policy_.undock_speed_mm_s);
-      return d;
-    }
+    if (auto undocking = undock(now, events)) return *undocking;
   }
-  if (contacts) {
-    if (mode_ != DaemonMode::docked) events.push({EventKind::docked});
-    change(DaemonMode::docked, events);
-    d.mode = mode_;
-    // Stop at once (no drive is sent) and make sure the robot is Passive, so it charges.
-    d.oi_command =
-        drives(frame.oi_mode) ? steer(frame.oi_mode, OiMode::passive, now) : OiCommand::none;
-    return d;
-  }
+  if (contacts_.agreed()) return on_dock(now, events);
   if (mode_ == DaemonMode::docked) {
+    // Lost without an undock request: back to what it was doing, so docking resumes in
+    // auto, and an idle robot stays idle: it never starts moving on its own.
     events.push({EventKind::contact_lost});
-    change(DaemonMode::automatic, events);  // resume docking rather than roll off
+    change(before_docked_, events);
   }
-  return drive_modes(frame, now, events);
+  d = drive_modes(frame, now, events);
+  // Contacts in this frame alone: not yet docked, but stop at once rather than push on.
+  if (on_dock_contacts(frame)) d.may_drive = false;
+  return d;
+}
+
+// Safe, backing off the dock; nullopt once done (the contacts gone for N frames).
+std::optional<ModeDecision> ModeManager::undock(TimePoint now, EventList& events) {
+  if (now - undock_started_ >= policy_.undock_time && !contacts_.agreed()) {
+    events.push({EventKind::undocked});
+    change(policy_.after_undock, events);
+    return std::nullopt;
+  }
+  ModeDecision d;
+  d.mode = mode_;
+  d.oi_command = steer(oi_mode_.agreed(), policy_.drive_mode, now);
+  d.may_drive = oi_mode_.agreed() == policy_.drive_mode;
+  d.undock_drive = true;
+  d.undock = DriveCommand::straight(-policy_.undock_speed_mm_s);
+  return d;
+}
+
+// On powered contacts: not driven, and Passive so the robot charges.
+ModeDecision ModeManager::on_dock(TimePoint now, EventList& events) {
+  if (mode_ != DaemonMode::docked) {
+    before_docked_ = mode_;
+    events.push({EventKind::docked});
+  }
+  change(DaemonMode::docked, events);
+  ModeDecision d;
+  d.mode = mode_;
+  const OiMode reported = oi_mode_.agreed();
+  d.oi_command = drives(reported) ? steer(reported, OiMode::passive, now) : OiCommand::none;
+  return d;
 }
 
 ModeDecision ModeManager::drive_modes(const SensorFrame& frame, TimePoint now, EventList& events) {
   ModeDecision d;
   d.mode = mode_;
+  const OiMode reported = oi_mode_.agreed();
   if (mode_ == DaemonMode::idle) {
-    d.oi_command =
-        drives(frame.oi_mode) ? steer(frame.oi_mode, OiMode::passive, now) : OiCommand::none;
+    d.oi_command = drives(reported) ? steer(reported, OiMode::passive, now) : OiCommand::none;
     return d;
   }
   d.behaviours_run = true;
-  if (frame.oi_mode == policy_.drive_mode) {
+  // Driving needs this frame to show the drive mode too (a frame that says otherwise stops
+  // the robot for its tick: stopping never waits).
+  if (reported == policy_.drive_mode && frame.oi_mode == policy_.drive_mode) {
     holding_ = false;
     d.may_drive = true;
     return d;
   }
-  // Safe fell back to Passive: wait for dropped wheels to come down; after a cliff, re-enter
-  // at once so obstacle avoidance can back away.
-  if (frame.any_wheel_drop() && frame.oi_mode != OiMode::off) {
+  // Safe fell back to Passive: wait for dropped wheels to come down (N frames); after a
+  // cliff, re-enter at once so obstacle avoidance can back away.
+  if ((frame.any_wheel_drop() || wheel_dropped_.agreed()) && reported != OiMode::off) {
     if (!holding_) events.push({EventKind::safety_hold});
     holding_ = true;
     return d;
   }
   holding_ = false;
-  d.oi_command = steer(frame.oi_mode, policy_.drive_mode, now);
+  if (reported != policy_.drive_mode) d.oi_command = steer(reported, policy_.drive_mode, now);
   return d;
 }
 

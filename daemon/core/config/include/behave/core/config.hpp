@@ -43,6 +43,7 @@ struct Config {
   double max_wheel_speed_mm_s = 350.0;  // control.max_wheel_speed_mm_s
   double manual_timeout_ms = 500.0;     // control.manual_timeout_ms: dead-man for drive
   int quarantine_after = 3;             // control.quarantine_after: strikes
+  int evidence_frames = 3;  // control.evidence_frames: fresh frames that must agree on a change
   std::int64_t seed = 0;                // control.seed: 0 = a new seed each start
   double undock_speed_mm_s = 100.0;     // control.undock_speed_mm_s
   double undock_time_s = 1.5;           // control.undock_time_s

@@ -3,8 +3,10 @@
 // Full to drive, Passive on the dock so the robot charges, re-entering Safe after a hazard
 // clears, and resuming docking if the contacts are lost without an undock request.
 #include <chrono>
+#include <optional>
 
 #include "behave/core/events.hpp"
+#include "behave/core/evidence.hpp"
 #include "behave/core/modes.hpp"
 #include "behave/core/requests.hpp"
 #include "behave/drive_command.hpp"
@@ -18,6 +20,9 @@ struct ModePolicy {
   double undock_speed_mm_s = 100.0;
   std::chrono::nanoseconds undock_time{std::chrono::milliseconds(1500)};
   DaemonMode after_undock = DaemonMode::idle;
+  // Dock contacts, a wheel drop and a new OI mode count once this many consecutive fresh
+  // frames agree (3 = 45 ms). Stopping never waits for them.
+  int evidence_frames = 3;
 };
 
 struct ModeDecision {
@@ -47,6 +52,8 @@ class ModeManager {
   // The command that brings `reported` to `wanted`, at most once per oi_retry.
   OiCommand steer(OiMode reported, OiMode wanted, TimePoint now);
   ModeDecision drive_modes(const SensorFrame& frame, TimePoint now, EventList& events);
+  std::optional<ModeDecision> undock(TimePoint now, EventList& events);
+  ModeDecision on_dock(TimePoint now, EventList& events);
 
   ModePolicy policy_;
   DaemonMode mode_;
@@ -54,6 +61,10 @@ class ModeManager {
   bool sent_once_ = false;
   TimePoint undock_started_{};
   bool holding_ = false;
+  DaemonMode before_docked_ = DaemonMode::idle;  // what contact lost returns to
+  Evidence<bool> contacts_;
+  Evidence<bool> wheel_dropped_;
+  Evidence<OiMode> oi_mode_{OiMode::off};
 };
 
 }  // namespace behave::core
