@@ -7,7 +7,8 @@ add_library(behave_tick STATIC
   tick/src/controller.cpp
   tick/src/guarded_behaviour.cpp
   tick/src/loaded_plugin.cpp
-  tick/src/mode_manager.cpp)
+  tick/src/mode_manager.cpp
+  tick/src/safety_filter.cpp)
 add_library(behave::tick ALIAS behave_tick)
 target_include_directories(behave_tick PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tick/include)
 target_link_libraries(behave_tick PUBLIC behave::sdk behave::oi)

@@ -110,7 +110,8 @@ class Docking : public behave::Behaviour {
     if (f.is_charging()) return act(Action::terminate, close);  // 1
     const bool wrong_rotation =
         (left.red_buoy && !left.green_buoy) || (right.green_buoy && !right.red_buoy);
-    if (f.any_bump() || (close && wrong_rotation)) return act(Action::back, close);      // 2
+    // 2, and a cliff, which the original never read: back away rather than repeat the move.
+    if (f.any_bump() || f.any_cliff() || (close && wrong_rotation)) return act(Action::back, close);
     if (close && left.green_buoy && right.red_buoy) return act(Action::forward, close);  // 3b
     sample_left_ = behave::fuse(sample_left_, left);
     sample_right_ = behave::fuse(sample_right_, right);

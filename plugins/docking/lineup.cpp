@@ -55,7 +55,9 @@ std::optional<Proposal> Lineup::step(const Context& ctx) {
     phase_ = Phase::turn_back;
   }
   if (phase_ == Phase::sweep && sweeps_ > s_.max_sweeps) return rest(ctx);
-  if (f.any_bump() && phase_ != Phase::back_off) on_bump();
+  // A cliff is met like a bump (docking is the highest priority: nothing else would back
+  // it off a stair edge): back off, then plan again from a sweep.
+  if ((f.any_bump() || f.any_cliff()) && phase_ != Phase::back_off) on_bump();
   return act(ctx);
 }
 

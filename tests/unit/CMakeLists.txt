@@ -32,6 +32,7 @@ behave_unit_test(unit_core
   core/arbiter_test.cpp
   core/mode_manager_test.cpp
   core/controller_test.cpp
+  core/safety_filter_test.cpp
   core/api_request_test.cpp
   core/histogram_test.cpp
   core/phase_align_test.cpp

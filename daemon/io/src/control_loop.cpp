@@ -105,6 +105,7 @@ void ControlLoop::tick(TimePoint now) {
   const core::ControlOutput out = controller_.step(frame_, now, std::span(requests_.data(), count));
   stats_.tick_time.record(Clock::now() - started);
   if (out.fresh) stats_.sensor_age.record(now - frame_.stamp);
+  if (out.vetoed_by != core::Veto::none) ++stats_.vetoes[static_cast<std::size_t>(out.vetoed_by)];
   ++stats_.ticks;
   publish_status(now, out);  // before the output, so the I/O thread sees both together
   if (!channels_.outputs.push(out)) ++stats_.outputs_dropped;

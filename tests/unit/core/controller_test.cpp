@@ -287,5 +287,28 @@ TEST(Controller, AtMostMaxRequestsPerTickAreAnswered) {
   EXPECT_EQ(out.replies.size(), max_requests_per_tick);
 }
 
+TEST(Controller, TheSafetyFilterVetoesTheHighestPriorityToo) {
+  std::vector<GuardedBehaviour> v;
+  v.push_back(scripted("reckless", {{"left_mm_s", 200.0}, {"right_mm_s", 200.0}}));
+  auto c = make(std::move(v));
+  auto f = frame_at(at(0ms));
+  f.cliff_front_right = true;
+  const auto out = c.step(f, at(0ms));
+  EXPECT_EQ(out.winner, 0);
+  EXPECT_EQ(out.vetoed_by, Veto::cliff);
+  EXPECT_TRUE(out.drive.is_stop());
+  EXPECT_EQ(out.commands[0], drive_direct(DriveCommand::stop()));
+}
+
+TEST(Controller, AManualDriveIsFilteredLikeAnyProposal) {
+  auto c = make({}, DaemonMode::manual);
+  const auto drive = drive_for({150, 150}, 1s);
+  auto f = frame_at(at(0ms));
+  f.wheel_drop_left = true;
+  f.oi_mode = OiMode::safe;
+  const auto out = c.step(f, at(0ms), std::span(&drive, 1));
+  EXPECT_TRUE(out.drive.is_stop());
+}
+
 }  // namespace
 }  // namespace behave::core

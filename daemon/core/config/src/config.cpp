@@ -64,6 +64,8 @@ void read_control(TomlFields& f, Config& c) {
       .read_in("manual_timeout_ms", c.manual_timeout_ms, 50, 10000)
       .read("quarantine_after", strikes)
       .read("evidence_frames", evidence)
+      .read_in("cliff_hold_ms", c.cliff_hold_ms, 0, 5000)
+      .read_in("bump_creep_mm_s", c.bump_creep_mm_s, 0, 500)
       .read("seed", c.seed)
       .read_in("undock_speed_mm_s", c.undock_speed_mm_s, 10, 500)
       .read_in("undock_time_s", c.undock_time_s, 0.1, 30)

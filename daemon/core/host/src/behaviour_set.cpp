@@ -35,6 +35,9 @@ ControllerConfig controller_config(const Config& c, std::uint64_t seed) {
   out.modes.undock_time = std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::chrono::duration<double>(c.undock_time_s));
   out.modes.evidence_frames = c.evidence_frames;
+  out.safety.cliff_hold = std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double, std::milli>(c.cliff_hold_ms));
+  out.safety.bump_creep_mm_s = c.bump_creep_mm_s;
   out.modes.after_undock = parse_start_mode(c.after_undock).value_or(DaemonMode::idle);
   out.start_mode = parse_start_mode(c.start_mode).value_or(DaemonMode::automatic);
   out.max_wheel_speed_mm_s = c.max_wheel_speed_mm_s;

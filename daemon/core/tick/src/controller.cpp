@@ -11,6 +11,7 @@ Controller::Controller(ControllerConfig config, std::vector<GuardedBehaviour> be
       behaviours_(std::move(behaviours)),
       clock_(clock),
       modes_(config.modes, config.start_mode),
+      safety_(config.safety),
       rng_(config.seed),
       quarantine_reported_(behaviours_.size(), false) {}
 
@@ -159,10 +160,14 @@ ControlOutput Controller::step(const SensorFrame& frame, TimePoint now,
   set_running(decision.behaviours_run);
   const DriveCommand drive = choose_drive(decision, frame, now, period, out);
   report_quarantines(out.events);
-  // Safety: nothing moves unless the mode allows it; every wheel within the limit.
+  // Safety: nothing moves unless the mode allows it; the filter vetoes what the hazards
+  // forbid, whoever proposed it; every wheel within the limit.
+  Filtered filtered{drive, Veto::none};
+  if (out.fresh) filtered = safety_.apply(frame, drive, now);
   out.send_drive = decision.may_drive;
-  out.drive =
-      decision.may_drive ? drive.clamped(config_.max_wheel_speed_mm_s) : DriveCommand::stop();
+  out.vetoed_by = decision.may_drive ? filtered.veto : Veto::none;
+  out.drive = decision.may_drive ? filtered.drive.clamped(config_.max_wheel_speed_mm_s)
+                                 : DriveCommand::stop();
   add_commands(decision, out);
   for (auto& reply : out.replies)
     reply.mode = out.mode;

@@ -33,6 +33,7 @@ struct LoopStats {
   std::uint64_t ticks = 0;
   std::uint64_t missed_cycles = 0;
   std::uint64_t outputs_dropped = 0;  // the I/O thread fell 64 ticks behind (never expected)
+  std::array<std::uint64_t, core::veto_kinds> vetoes{};  // ticks the safety filter changed, by kind
   core::Histogram wake_lateness;      // how late each wake-up was against its deadline
   core::Histogram tick_time;          // Controller::step
   core::Histogram sensor_age;         // frame age when the decision was taken

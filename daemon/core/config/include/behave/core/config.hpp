@@ -44,6 +44,8 @@ struct Config {
   double manual_timeout_ms = 500.0;     // control.manual_timeout_ms: dead-man for drive
   int quarantine_after = 3;             // control.quarantine_after: strikes
   int evidence_frames = 3;  // control.evidence_frames: fresh frames that must agree on a change
+  double cliff_hold_ms = 500.0;    // control.cliff_hold_ms: a cliff forbids moving to it this long
+  double bump_creep_mm_s = 100.0;  // control.bump_creep_mm_s: wheel speed cap while bumped
   std::int64_t seed = 0;                // control.seed: 0 = a new seed each start
   double undock_speed_mm_s = 100.0;     // control.undock_speed_mm_s
   double undock_time_s = 1.5;           // control.undock_time_s

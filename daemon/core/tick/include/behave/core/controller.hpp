@@ -14,12 +14,14 @@
 #include "behave/core/guarded_behaviour.hpp"
 #include "behave/core/mode_manager.hpp"
 #include "behave/core/requests.hpp"
+#include "behave/core/safety_filter.hpp"
 #include "behave/oi/command.hpp"
 
 namespace behave::core {
 
 struct ControllerConfig {
   ModePolicy modes;
+  SafetyPolicy safety;
   DaemonMode start_mode = DaemonMode::automatic;
   double max_wheel_speed_mm_s = 350.0;
   std::chrono::nanoseconds stale_after{std::chrono::milliseconds(60)};      // 4 stream periods
@@ -36,6 +38,7 @@ struct ControlOutput {
   DriveCommand drive;
   int winner = -1;          // the behaviour in control, -1 if none
   Label action;             // its action, or "manual", "undock", "stop"
+  Veto vetoed_by = Veto::none;  // the safety filter changed the drive, and why
   bool fresh = false;       // the frame was fresh enough to act on
   TimePoint frame_stamp{};  // when the frame it acted on arrived (sense-to-act latency)
   EventList events;
@@ -73,6 +76,7 @@ class Controller {
   std::vector<GuardedBehaviour> behaviours_;
   NowFn clock_;
   ModeManager modes_;
+  SafetyFilter safety_;
   std::mt19937_64 rng_;
   TimePoint last_tick_{};
   bool ticked_ = false;
