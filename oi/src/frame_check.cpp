@@ -63,6 +63,15 @@ Rejection Plausibility::compare(const SensorFrame& from, const SensorFrame& to) 
   if (to.present.has(25) && from.present.has(25) &&
       std::abs(to.battery_charge_mah - from.battery_charge_mah) > max_charge)
     return {RejectKind::charge_jump, 25};
+  const auto moved = [&](std::uint8_t id, int a, int b, int limit) {
+    return to.present.has(id) && from.present.has(id) && std::abs(b - a) > limit;
+  };
+  if (moved(24, from.temperature_c, to.temperature_c, limits_.max_temperature_step_c))
+    return {RejectKind::slow_value_jump, 24};
+  if (moved(22, from.voltage_mv, to.voltage_mv, limits_.max_voltage_step_mv))
+    return {RejectKind::slow_value_jump, 22};
+  if (moved(26, from.battery_capacity_mah, to.battery_capacity_mah, limits_.max_capacity_step_mah))
+    return {RejectKind::slow_value_jump, 26};
   return {};
 }
 
@@ -103,6 +112,9 @@ void RejectionCounts::add(const Rejection& r) {
       break;
     case RejectKind::charge_jump:
       ++charge_jumps;
+      break;
+    case RejectKind::slow_value_jump:
+      ++slow_value_jumps;
       break;
     case RejectKind::none:
       break;

@@ -1,8 +1,9 @@
+find_package(nlohmann_json 3.11 REQUIRED)
 behave_integration_test(integration_sim sim_serve_test.cpp)
 target_link_libraries(integration_sim PRIVATE behave::oi)
 
 behave_integration_test(integration_daemon daemon_test.cpp)
-target_link_libraries(integration_daemon PRIVATE behave::oi)
+target_link_libraries(integration_daemon PRIVATE behave::oi nlohmann_json::nlohmann_json)
 target_compile_definitions(integration_daemon PRIVATE
   BEHAVE_DAEMON_BIN="$<TARGET_FILE:behaved>"
   BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")

@@ -5,6 +5,7 @@
 #include <signal.h>
 
 #include "behave/oi/packets.hpp"
+#include "support/api_client.hpp"
 #include "support/daemon_rig.hpp"
 
 namespace behave {
@@ -16,6 +17,7 @@ using test::scripted_behaviour;
 using test::shipped_world;
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
+using ::testing::Not;
 using namespace std::chrono_literals;
 
 constexpr int op_start = 128, op_safe = 131, op_full = 132, op_stream = 148, op_drive_direct = 145,
@@ -129,6 +131,35 @@ TEST(Daemon, OnPoweredDockContactsItStopsAndNeverSendsSafeOrFullWhileCharging) {
       4s);
   EXPECT_FALSE(offending) << "op " << offending->op << " at t=" << offending->t;
   EXPECT_THAT(rig.daemon().stderr_text(), HasSubstr("docked"));
+}
+
+// A noisy cable (1% of bytes lost, 5 bursts of garbage a second): an idle daemon never
+// commands motion or a drive mode, whatever frames the noise forges.
+TEST(Daemon, IdleOnANoisyLinkNeverMovesTheRobotOrChangesMode) {
+  DaemonRig rig(shipped_world("seed-arena"),
+                {"--drop-byte-probability", "0.01", "--garbage-bursts-per-s", "5"});
+  rig.start_daemon(rig.write_config(scripted_behaviour("drive", 100, 100), "behaved.toml",
+                                    "start_mode = \"idle\"\n"));
+  ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
+  const auto moved = rig.wait_for(
+      [](const Rx& rx) {
+        return rx.op == op_safe || rx.op == op_full ||
+               (rx.op == op_drive_direct && !is_zero_drive(rx));
+      },
+      10s);
+  EXPECT_FALSE(moved) << "op " << moved->op << " at t=" << moved->t;
+  // The faults did reach the daemon: it saw bad frames, and is still idle.
+  test::ApiClient c(rig.socket_path());
+  ASSERT_TRUE(c.receive_class("VERSION"));
+  const auto stats = c.request({{"class", "stats"}});
+  ASSERT_TRUE(stats);
+  EXPECT_GT(
+      (*stats)["link"]["checksum_errors"].get<int>() + (*stats)["link"]["bytes_skipped"].get<int>(),
+      0);
+  const auto status = c.request({{"class", "status"}});
+  ASSERT_TRUE(status);
+  EXPECT_EQ((*status)["mode"], "idle");
+  EXPECT_THAT(rig.daemon().stderr_text(), Not(HasSubstr("mode: ")));
 }
 
 TEST(Daemon, SighupSwapsInTheNewBehavioursAndABadConfigLeavesThemRunning) {

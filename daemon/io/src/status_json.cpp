@@ -139,6 +139,7 @@ json rejections_json(const oi::RejectionCounts& r) {
   }
   if (r.encoder_jumps) out["encoder_jump"] = r.encoder_jumps;
   if (r.charge_jumps) out["charge_jump"] = r.charge_jumps;
+  if (r.slow_value_jumps) out["slow_value_jump"] = r.slow_value_jumps;
   return out;
 }
 

@@ -13,7 +13,13 @@
 
 namespace behave::oi {
 
-enum class RejectKind : std::uint8_t { none, out_of_range, encoder_jump, charge_jump };
+enum class RejectKind : std::uint8_t {
+  none,
+  out_of_range,
+  encoder_jump,
+  charge_jump,
+  slow_value_jump,  // temperature, capacity, voltage or charging state moved too fast
+};
 
 struct Rejection {
   RejectKind kind = RejectKind::none;
@@ -33,6 +39,11 @@ struct PlausibilityLimits {
   // Charge moves by about 1 mAh/s at the robot's largest currents.
   double max_charge_mah_per_s = 5.0;
   int charge_slack_mah = 10;
+  // Values that move slowly on a real robot, per frame: the battery's temperature and
+  // voltage, its capacity estimate.
+  int max_temperature_step_c = 2;
+  int max_voltage_step_mv = 500;
+  int max_capacity_step_mah = 50;
   // Frames further apart than this (a reconnect) start a new reference.
   std::chrono::nanoseconds rebase_after{std::chrono::seconds(1)};
   // This many consecutive frames that agree with each other but not with the reference
@@ -64,6 +75,7 @@ struct RejectionCounts {
   std::array<std::uint64_t, 64> out_of_range{};  // by packet id
   std::uint64_t encoder_jumps = 0;
   std::uint64_t charge_jumps = 0;
+  std::uint64_t slow_value_jumps = 0;
   void add(const Rejection& r);
 };
 
