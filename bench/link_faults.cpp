@@ -117,7 +117,8 @@ int main(int argc, char** argv) {
   for (Fault fault : {Fault::drop, Fault::insert, Fault::substitute, Fault::checksum}) {
     const auto bytes = with_fault(wire, fault, rng);
     oi::SensorStream stream(ids);
-    std::size_t accepted = 0, forged = 0;
+    std::size_t accepted = 0, forged = 0, last_match = 0;
+    const bool diagnose = std::getenv("BEHAVE_DIAGNOSE") != nullptr;
     const auto frame_ms = std::chrono::milliseconds(15);
     std::size_t t = 0;
     for (std::size_t at = 0; at < bytes.size(); at += 64) {  // about a read's worth at a time
@@ -125,7 +126,29 @@ int main(int argc, char** argv) {
       stream.feed(chunk, TimePoint(frame_ms * (t++ * 64 / 69)), [&](const SensorFrame& f) {
         ++accepted;
         const auto again = oi::encode_stream_frame(ids, f);
-        if (!sent.contains(std::string(again.begin(), again.end()))) ++forged;
+        if (sent.contains(std::string(again.begin(), again.end()))) {
+          for (std::size_t k = last_match; k < std::min(n, last_match + 64); ++k) {
+            if (wire[k] == again) {
+              last_match = k;
+              break;
+            }
+          }
+          return;
+        }
+        ++forged;
+        if (!diagnose) return;
+        // Which bytes differ from the nearest frame that was sent.
+        std::size_t best = last_match;
+        int best_diff = 1 << 30;
+        for (std::size_t k = last_match; k < std::min(n, last_match + 64); ++k) {
+          int diff = 0;
+          for (std::size_t b = 0; b < again.size(); ++b) diff += again[b] != wire[k][b];
+          if (diff < best_diff) best_diff = diff, best = k;
+        }
+        std::printf("forged (frame %zu):", best);
+        for (std::size_t b = 0; b < again.size(); ++b)
+          if (again[b] != wire[best][b]) std::printf(" byte %zu %d->%d", b, wire[best][b], again[b]);
+        std::printf("\n");
       });
     }
     failures += forged != 0;

@@ -32,6 +32,7 @@ json trial_json(const TrialResult& r) {
           {"seconds_in_control", control},
           {"wall_error_rms_mm", r.wall_error_rms_mm},
           {"max_dwell_s", r.max_dwell_s},
+          {"max_at_edge_s", r.max_at_edge_s},
           {"quarantines", r.quarantines}};
 }
 
@@ -46,7 +47,9 @@ json summary_json(const Summary& s) {
           {"mean_bumps", s.mean_bumps},
           {"bumps_per_m", s.bumps_per_m},
           {"wall_error_rms_mm", s.wall_error_rms_mm},
-          {"max_dwell_s", s.max_dwell_s}};
+          {"max_dwell_s", s.max_dwell_s},
+          {"max_at_edge_s", s.max_at_edge_s},
+          {"falls", s.falls}};
 }
 
 }  // namespace

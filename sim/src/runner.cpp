@@ -107,6 +107,8 @@ Result<TrialResult> run_trial(const RunSetup& setup, const TrialOptions& options
   const auto limit =
       std::chrono::duration_cast<SimDuration>(std::chrono::duration<double>(options.time_limit_s));
   Vec2 last_position = sim.body().pose().position_mm;
+  SimDuration at_edge_since{};
+  bool at_edge = false;
   while (sim.now() < limit) {
     sim.step(period);
     const auto fed = stream.feed(sim.take_output(), TimePoint(sim.now()),
@@ -135,6 +137,10 @@ Result<TrialResult> run_trial(const RunSetup& setup, const TrialOptions& options
     r.distance_mm += (position - last_position).norm();
     last_position = position;
     dwell.add(sim.now(), position);
+    // Held at an edge: a cliff sensor over the drop, frame after frame.
+    if (frame.any_cliff() && !at_edge) at_edge_since = sim.now();
+    at_edge = frame.any_cliff();
+    if (at_edge) r.max_at_edge_s = std::max(r.max_at_edge_s, seconds(sim.now() - at_edge_since));
     const auto& events = sim.events();
     for (; events_seen < events.size(); ++events_seen) {
       const auto kind = events[events_seen].kind;
@@ -175,6 +181,8 @@ Summary summarise(const std::vector<TrialResult>& results, bool success_is_docki
     bumps += r.bumps;
     metres += r.distance_mm / 1000.0;
     s.max_dwell_s = std::max(s.max_dwell_s, r.max_dwell_s);
+    s.max_at_edge_s = std::max(s.max_at_edge_s, r.max_at_edge_s);
+    s.falls += r.fell;
     wall_sq += r.wall_error_rms_mm * r.wall_error_rms_mm * static_cast<double>(r.wall_samples);
     wall_samples += r.wall_samples;
   }

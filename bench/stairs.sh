@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Docking beside stairwells (config/worlds/stairs-*.toml): TRIALS seeded trials per world
+# (default 2000) in Safe mode and in Full mode (where nothing but behaved's safety filter
+# stops the robot at an edge). Prints a markdown table: docked, falls, and the longest time
+# any trial held a cliff sensor over the drop.
+#   bench/stairs.sh [TRIALS] [BUILD_DIR]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+trials=${1:-2000}
+build=${2:-build}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+sed 's/^oi_mode = "safe"/oi_mode = "full"/' config/behaved.toml > "$work/full.toml"
+echo "| world | OI mode | docked within 5 min | falls | longest at an edge | median time to dock |"
+echo "|---|---|---|---|---|---|"
+for world in stairs-dock stairs-landing room; do
+  for mode in safe full; do
+    config=config/behaved.toml
+    [ "$mode" = full ] && config="$work/full.toml"
+    "$build/sim/behave-sim" run --world "config/worlds/$world.toml" --config "$config" \
+      --plugin-dir "$build/plugins" --trials "$trials" --json | tail -1 |
+      python3 -c '
+import json, sys
+s = json.load(sys.stdin)
+print(f"| {sys.argv[1]} | {sys.argv[2]} | {100*s[\"success_rate\"]:.2f}% ({s[\"successes\"]}/{s[\"trials\"]}) "
+      f"| {s[\"falls\"]} | {s[\"max_at_edge_s\"]:.2f} s | {s[\"median_time_to_dock_s\"]:.1f} s |")' "$world" "$mode"
+  done
+done
