@@ -17,12 +17,13 @@ for world in stairs-dock stairs-landing room; do
   for mode in safe full; do
     config=config/behaved.toml
     [ "$mode" = full ] && config="$work/full.toml"
-    "$build/sim/behave-sim" run --world "config/worlds/$world.toml" --config "$config" \
-      --plugin-dir "$build/plugins" --trials "$trials" --json | tail -1 |
-      python3 -c '
+    out=$("$build/sim/behave-sim" run --world "config/worlds/$world.toml" --config "$config" \
+      --plugin-dir "$build/plugins" --trials "$trials" --json | tail -1)
+    python3 - "$world" "$mode" "$out" <<'PY'
 import json, sys
-s = json.load(sys.stdin)
-print(f"| {sys.argv[1]} | {sys.argv[2]} | {100*s[\"success_rate\"]:.2f}% ({s[\"successes\"]}/{s[\"trials\"]}) "
-      f"| {s[\"falls\"]} | {s[\"max_at_edge_s\"]:.2f} s | {s[\"median_time_to_dock_s\"]:.1f} s |")' "$world" "$mode"
+world, mode, s = sys.argv[1], sys.argv[2], json.loads(sys.argv[3])
+print(f"| {world} | {mode} | {100*s['success_rate']:.2f}% ({s['successes']}/{s['trials']}) "
+      f"| {s['falls']} | {s['max_at_edge_s']:.2f} s | {s['median_time_to_dock_s']:.1f} s |")
+PY
   done
 done

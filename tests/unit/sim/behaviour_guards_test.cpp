@@ -49,6 +49,22 @@ TEST(Guards, TheShippedBehavioursFindAndReachTheDockInAFurnishedRoom) {
   EXPECT_GE(run(shipped_setup("room"), 40).success_rate, 0.85);
 }
 
+// Docking beside a stairwell, in Full mode, where only behaved's safety filter stands
+// between the robot and the drop: no fall, and no trial held at the edge. (Before the filter
+// and docking's own cliff handling, Safe mode left robots frozen at this edge for minutes.)
+TEST(Guards, BesideAStairwellNothingFallsOrFreezesAtTheEdgeInSafeOrFullMode) {
+  for (const auto* world : {"stairs-dock", "stairs-landing"}) {
+    for (const auto* mode : {"safe", "full"}) {
+      auto setup = shipped_setup(world);
+      setup.config.oi_mode = mode;
+      const auto s = run(setup, 40);
+      EXPECT_EQ(s.falls, 0) << world << " " << mode;
+      EXPECT_LT(s.max_at_edge_s, 10.0) << world << " " << mode;
+      EXPECT_GE(s.success_rate, 0.9) << world << " " << mode;
+    }
+  }
+}
+
 TEST(Guards, WallFollowingOnEitherSideHoldsTheWallAndLeavesTheAcuteCorner) {
   for (const auto* side : {"right", "left"}) {
     auto setup = shipped_setup("corners");
