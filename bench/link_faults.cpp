@@ -142,12 +142,14 @@ int main(int argc, char** argv) {
         int best_diff = 1 << 30;
         for (std::size_t k = last_match; k < std::min(n, last_match + 64); ++k) {
           int diff = 0;
-          for (std::size_t b = 0; b < again.size(); ++b) diff += again[b] != wire[k][b];
+          for (std::size_t b = 0; b < again.size(); ++b)
+            diff += again[b] != wire[k][b];
           if (diff < best_diff) best_diff = diff, best = k;
         }
         std::printf("forged (frame %zu):", best);
         for (std::size_t b = 0; b < again.size(); ++b)
-          if (again[b] != wire[best][b]) std::printf(" byte %zu %d->%d", b, wire[best][b], again[b]);
+          if (again[b] != wire[best][b])
+            std::printf(" byte %zu %d->%d", b, wire[best][b], again[b]);
         std::printf("\n");
       });
     }
@@ -155,6 +157,34 @@ int main(int argc, char** argv) {
     std::printf("| %s | %zu | %zu | %llu | %llu |\n", name(fault), accepted, forged,
                 static_cast<unsigned long long>(stream.rejected().frames_rejected),
                 static_cast<unsigned long long>(stream.stats().checksum_errors));
+  }
+  // Before: group 100 (one id byte) through the parser and decoder alone, as behaved did.
+  {
+    const std::uint8_t group_100[] = {100};
+    std::vector<std::vector<std::uint8_t>> old_wire;
+    std::unordered_set<std::string> old_sent;
+    for (const auto& f : frames) {
+      old_wire.push_back(oi::encode_stream_frame(group_100, f));
+      old_sent.emplace(old_wire.back().begin(), old_wire.back().end());
+    }
+    std::printf("\nbefore (group 100, checksum and layout only):\n\n");
+    std::printf("| fault | frames accepted | never sent, accepted |\n|---|---|---|\n");
+    for (Fault fault : {Fault::drop, Fault::insert, Fault::substitute, Fault::checksum}) {
+      const auto bytes = with_fault(old_wire, fault, rng);
+      oi::StreamParser parser(group_100);
+      std::size_t accepted = 0, forged = 0;
+      for (std::size_t at = 0; at < bytes.size(); at += 64) {
+        for (const auto& fr : parser.feed(
+                 std::span(bytes).subspan(at, std::min<std::size_t>(64, bytes.size() - at)))) {
+          SensorFrame f;
+          if (!oi::decode_stream_payload(fr.payload(), f)) continue;
+          ++accepted;
+          const auto again = oi::encode_stream_frame(group_100, f);
+          forged += !old_sent.contains(std::string(again.begin(), again.end()));
+        }
+      }
+      std::printf("| %s | %zu | %zu |\n", name(fault), accepted, forged);
+    }
   }
   // The checks' cost: the same clean bytes through the parser and decoder alone, and
   // through the whole SensorStream.

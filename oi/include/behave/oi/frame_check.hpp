@@ -43,7 +43,7 @@ struct PlausibilityLimits {
   // voltage, its capacity estimate.
   int max_temperature_step_c = 2;
   int max_voltage_step_mv = 500;
-  int max_capacity_step_mah = 50;
+  int max_capacity_step_mah = 0;  // an estimate, re-made rarely: a run of frames re-bases
   // Frames further apart than this (a reconnect) start a new reference.
   std::chrono::nanoseconds rebase_after{std::chrono::seconds(1)};
   // This many consecutive frames that agree with each other but not with the reference
