@@ -81,9 +81,10 @@ TomlFields& TomlFields::read_in(std::string_view key, double& out, double min, d
                                 bool required) {
   double value = out;
   read(key, value, required);
-  if (table_.get(key) && (value < min || value > max)) {
+  // Written so that nan (which compares false with everything) fails it too.
+  if (table_.get(key) && !(value >= min && value <= max)) {
     std::ostringstream what;
-    what << "must be between " << min << " and " << max << ", not " << value;
+    what << "must be a finite number between " << min << " and " << max << ", not " << value;
     errors_.add(table_.get(key)->source(), key_path(key), what.str());
   } else {
     out = value;

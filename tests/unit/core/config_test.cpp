@@ -70,7 +70,24 @@ TEST(Config, AWrongTypeNamesTheValuesPosition) {
 TEST(Config, OutOfRangeValuesAreRefused) {
   auto c = load_config(write_config("[control]\nperiod_ms = 500\n"));
   ASSERT_FALSE(c);
-  EXPECT_THAT(c.error(), HasSubstr("control.period_ms: must be between 5 and 100, not 500"));
+  EXPECT_THAT(c.error(),
+              HasSubstr("control.period_ms: must be a finite number between 5 and 100, not 500"));
+}
+
+// nan compares false with everything: every float key must still refuse it, with its place.
+TEST(Config, NanAndInfinityAreRefusedForEveryFloatKey) {
+  for (const std::string key :
+       {"[control]\nmax_wheel_speed_mm_s", "[control]\nmanual_timeout_ms", "[control]\nperiod_ms",
+        "[control]\nstale_after_ms", "[control]\ncliff_hold_ms", "[control]\nbump_creep_mm_s",
+        "[robot]\nreconnect_max_s", "[robot]\nstream_timeout_ms", "[robot]\nkeep_awake_s"}) {
+    for (const std::string value : {"nan", "inf", "-inf"}) {
+      const auto path = write_config(key + " = " + value + "\n");
+      auto c = load_config(path);
+      ASSERT_FALSE(c) << key << " = " << value;
+      EXPECT_THAT(c.error(), HasSubstr(path + ":2:")) << c.error();
+      EXPECT_THAT(c.error(), HasSubstr("must be a finite number")) << c.error();
+    }
+  }
 }
 
 TEST(Config, AStreamThatDoesNotFitTheSlotIsRefused) {
