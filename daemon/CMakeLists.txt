@@ -17,6 +17,7 @@ add_library(behave_io STATIC
   io/src/event_log.cpp
   io/src/fatal_signals.cpp
   io/src/housekeeping.cpp
+  io/src/supervisor.cpp
   io/src/log.cpp
   io/src/notify.cpp
   io/src/serial_link.cpp

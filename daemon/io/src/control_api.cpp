@@ -16,7 +16,9 @@ ControlApi::ControlApi(asio::io_context& io, LoopChannels& channels, ApiSources 
       expiry_(io) {}
 
 json ControlApi::status() {
-  return status_json(sources_.status, sources_.names, sources_.link);
+  auto j = status_json(sources_.status, sources_.names, sources_.link);
+  if (sources_.annotate) sources_.annotate(j);
+  return j;
 }
 
 json ControlApi::stats() {

@@ -60,6 +60,17 @@ void ControlLoop::stop() {
   if (thread_.joinable()) thread_.join();
 }
 
+bool ControlLoop::stop_within(std::chrono::milliseconds timeout) {
+  running_ = false;
+  if (!thread_.joinable()) return true;
+  if (finished_future_.wait_for(timeout) != std::future_status::ready) {
+    thread_.detach();
+    return false;
+  }
+  thread_.join();
+  return true;
+}
+
 void ControlLoop::run() {
   TimePoint deadline = Clock::now() + period_;
   while (running_.load(std::memory_order_relaxed)) {
@@ -78,6 +89,7 @@ void ControlLoop::run() {
     deadline = aligned(deadline + period_);
     heartbeat_ns_.store(monotonic_now().count(), std::memory_order_relaxed);
   }
+  finished_.set_value();
 }
 
 TimePoint ControlLoop::aligned(TimePoint deadline) const {

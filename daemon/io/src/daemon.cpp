@@ -3,6 +3,7 @@
 #include <sys/eventfd.h>
 #include <time.h>
 
+#include <cstdlib>
 #include <random>
 
 #include "behave/core/behaviour_set.hpp"
@@ -79,6 +80,7 @@ int Daemon::run() {
   wait_for_reload_signal();
   wait_for_outputs();
   housekeeping_->start();
+  supervisor_->start();
   link_->start();
   spdlog::info("behaved {} on {}, control period {} ms", BEHAVE_VERSION, config_.device,
                config_.period_ms);
@@ -101,8 +103,12 @@ void Daemon::start_link() {
 }
 
 Status Daemon::open_api() {
-  ApiSources sources{status_, names_, link_state_, [this] { return stats(); },
-                     [this](ChangeDone done) { reload(std::move(done)); }};
+  ApiSources sources{status_,
+                     names_,
+                     link_state_,
+                     [this] { return stats(); },
+                     [this](ChangeDone done) { reload(std::move(done)); },
+                     [this](nlohmann::json& j) { annotate_status(j); }};
   control_api_ = std::make_unique<ControlApi>(io_, channels_, std::move(sources));
   ApiSettings api;
   api.path = config_.socket_path.empty() ? default_socket_path_to_create() : config_.socket_path;
@@ -131,6 +137,21 @@ void Daemon::start_loop() {
   chores.keep_awake = std::chrono::duration<double>(config_.keep_awake_s);
   chores.device = config_.device;
   housekeeping_ = std::make_unique<Housekeeping>(io_, chores, notifier_, *loop_, *link_);
+  supervisor_ = std::make_unique<Supervisor>(io_, SupervisorSettings{chores.period, 2}, *loop_,
+                                             *controller_, *link_, names_);
+}
+
+// The snapshot is the control thread's last word; while it is stalled the supervisor's is
+// newer: the robot is stopped and the sensors are not being acted on.
+void Daemon::annotate_status(nlohmann::json& j) const {
+  const bool stalled = supervisor_ && supervisor_->stalled();
+  j["control"] = stalled ? "stalled" : "running";
+  if (!stalled) return;
+  j["stalled_in"] = supervisor_->stalled_in().empty() ? nlohmann::json(nullptr)
+                                                      : nlohmann::json(supervisor_->stalled_in());
+  j["fresh"] = false;
+  j["action"] = "stop";
+  j["drive"] = {{"left_mm_s", 0.0}, {"right_mm_s", 0.0}, {"sent", true}};
 }
 
 void Daemon::wait_for_signals() {
@@ -262,8 +283,24 @@ void Daemon::log_statistics() const {
 
 void Daemon::shutdown() {
   notifier_.stopping();
-  loop_->stop();
-  drain_outputs();
+  // The stop first, whatever the control thread is doing; then it gets a bounded time.
+  link_->write_now(stop_sequence());
+  if (!loop_->stop_within(std::chrono::milliseconds(500))) {
+    const int in = controller_->stepping();
+    spdlog::error(
+        "the control thread did not end (behaviour '{}' still in step): exiting without it",
+        in >= 0 && static_cast<std::size_t>(in) < names_.size()
+            ? names_[static_cast<std::size_t>(in)]
+            : "none");
+    link_->write_now(stop_sequence());
+    spdlog::default_logger()->flush();
+    std::_Exit(1);  // its code is still running: no destructor may pull it from under it
+  }
+  // What the last ticks decided is not sent: the robot has been told to stop.
+  core::ControlOutput discarded;
+  while (channels_.outputs.pop(discarded)) {
+  }
+  channels_.status.take(status_);
   log_statistics();
   link_->write_now(stop_sequence());
   link_->close();

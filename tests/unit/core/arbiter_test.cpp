@@ -15,9 +15,10 @@ struct Rig {
   std::vector<GuardedBehaviour> behaviours;
   std::mt19937_64 rng{1};
   SensorFrame frame;
+  std::atomic<int> stepping{-1};
   Arbitration tick() {
     return arbitrate(std::span(behaviours), frame, TimePoint{}, 15ms, rng, test::fake_now,
-                     [](std::size_t) { return true; });
+                     [](std::size_t) { return true; }, stepping);
   }
 };
 
@@ -98,7 +99,8 @@ TEST(Arbiter, IneligibleBehavioursAreSteppedButCannotWin) {
   rig.behaviours.push_back(scripted("a"));
   rig.behaviours.push_back(scripted("b"));
   const auto a = arbitrate(std::span(rig.behaviours), rig.frame, TimePoint{}, 15ms, rig.rng,
-                           test::fake_now, [](std::size_t i) { return i == 1; });
+                           test::fake_now, [](std::size_t i) { return i == 1; }, rig.stepping);
+  EXPECT_EQ(rig.stepping.load(), -1);  // none in step once the tick is over
   EXPECT_EQ(a.winner, 1);
   EXPECT_EQ(rig.behaviours[0].stats().steps, 1U);
 }

@@ -95,7 +95,8 @@ DriveCommand Controller::choose_drive(const ModeDecision& decision, const Sensor
     const bool manual = decision.mode == DaemonMode::manual;
     const auto arbitration =
         arbitrate(behaviours_, frame, now, period, rng_, clock_,
-                  [&](std::size_t i) { return !manual || behaviours_[i].preempts_manual(); });
+                  [&](std::size_t i) { return !manual || behaviours_[i].preempts_manual(); },
+                  stepping_);
     if (arbitration.winner >= 0) {
       out.winner = arbitration.winner;
       out.action = arbitration.proposal.action;

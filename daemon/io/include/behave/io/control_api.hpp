@@ -23,6 +23,7 @@ struct ApiSources {
   const LinkState& link;
   std::function<nlohmann::json()> stats;
   std::function<void(ChangeDone)> reload;  // answers once the new set runs, or refuses
+  std::function<void(nlohmann::json&)> annotate;  // what the I/O side adds (the supervisor)
 };
 
 class ControlApi : public ApiBackend {

@@ -4,6 +4,7 @@
 // thread. It never allocates, locks, logs or throws in steady state.
 #include <atomic>
 #include <chrono>
+#include <future>
 #include <memory>
 #include <thread>
 #include <vector>
@@ -34,9 +35,9 @@ struct LoopStats {
   std::uint64_t missed_cycles = 0;
   std::uint64_t outputs_dropped = 0;  // the I/O thread fell 64 ticks behind (never expected)
   std::array<std::uint64_t, core::veto_kinds> vetoes{};  // ticks the safety filter changed, by kind
-  core::Histogram wake_lateness;      // how late each wake-up was against its deadline
-  core::Histogram tick_time;          // Controller::step
-  core::Histogram sensor_age;         // frame age when the decision was taken
+  core::Histogram wake_lateness;  // how late each wake-up was against its deadline
+  core::Histogram tick_time;      // Controller::step
+  core::Histogram sensor_age;     // frame age when the decision was taken
 };
 
 // What the API and the notify STATUS line show; values, no strings.
@@ -74,6 +75,9 @@ class ControlLoop {
   // could not get is returned as warnings (the loop runs anyway).
   std::vector<std::string> start(int priority, bool lock_memory);
   void stop();
+  // Asks the thread to end and waits at most `timeout` for it; false if it did not (a
+  // behaviour that never returns): the thread is then left to the process's exit.
+  bool stop_within(std::chrono::milliseconds timeout);
 
   // Monotonic time of the last completed tick, for the watchdog.
   std::chrono::nanoseconds heartbeat() const {
@@ -92,6 +96,8 @@ class ControlLoop {
   LoopChannels& channels_;
   std::chrono::nanoseconds align_after_;
   std::thread thread_;
+  std::promise<void> finished_;
+  std::future<void> finished_future_ = finished_.get_future();
   std::atomic<bool> running_{false};
   std::atomic<std::int64_t> heartbeat_ns_{0};
   SensorFrame frame_;

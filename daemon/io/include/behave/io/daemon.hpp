@@ -16,6 +16,7 @@
 #include "behave/io/housekeeping.hpp"
 #include "behave/io/notify.hpp"
 #include "behave/io/serial_link.hpp"
+#include "behave/io/supervisor.hpp"
 
 namespace behave::io {
 
@@ -50,6 +51,7 @@ class Daemon {
   nlohmann::json stats() const;
   void shutdown();
   void log_statistics() const;
+  void annotate_status(nlohmann::json& status) const;
 
   core::Config config_;
   DaemonOptions options_;
@@ -66,6 +68,7 @@ class Daemon {
   std::unique_ptr<ApiServer> api_;
   std::unique_ptr<EventLog> events_;
   std::unique_ptr<Housekeeping> housekeeping_;
+  std::unique_ptr<Supervisor> supervisor_;
   Notifier notifier_;
   LinkState link_state_ = LinkState::closed;
   bool ready_sent_ = false;

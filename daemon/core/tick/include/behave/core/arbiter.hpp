@@ -1,6 +1,7 @@
 #pragma once
 // Priority arbitration: every enabled behaviour is stepped every tick, in priority order;
 // the first (highest) proposal wins at once. Losers are told through won_last_tick.
+#include <atomic>
 #include <optional>
 #include <span>
 
@@ -15,13 +16,16 @@ struct Arbitration {
 
 // `eligible(i)` says whether behaviour i may win this tick (all of them in auto; only the
 // ones that preempt manual driving in manual). Every enabled one is stepped regardless.
+// `stepping` is set to the index of the behaviour in step, -1 between them: a supervisor on
+// another thread reads it to name a behaviour that never returns.
 template <class Eligible>
 Arbitration arbitrate(std::span<GuardedBehaviour> behaviours, const SensorFrame& frame,
                       TimePoint now, std::chrono::nanoseconds period, std::mt19937_64& rng,
-                      NowFn clock, Eligible eligible) {
+                      NowFn clock, Eligible eligible, std::atomic<int>& stepping) {
   Arbitration result;
   for (std::size_t i = 0; i < behaviours.size(); ++i) {
     auto& b = behaviours[i];
+    stepping.store(static_cast<int>(i), std::memory_order_relaxed);
     const bool preempted = b.last_proposal().has_value() && !b.won_last_tick();
     const Context context{frame, now, period, b.won_last_tick(), rng, preempted};
     auto proposal = b.step(context, clock);
@@ -30,6 +34,7 @@ Arbitration arbitrate(std::span<GuardedBehaviour> behaviours, const SensorFrame&
       result.proposal = *proposal;
     }
   }
+  stepping.store(-1, std::memory_order_relaxed);
   for (std::size_t i = 0; i < behaviours.size(); ++i) {
     behaviours[i].set_won(static_cast<int>(i) == result.winner);
   }

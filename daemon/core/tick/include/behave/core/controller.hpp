@@ -3,6 +3,7 @@
 // tick's whole effect on the robot out, as complete OI commands, with events and one reply
 // per request. Deterministic for a given frame sequence, clock and seed. The daemon, the
 // tests and the simulator's lockstep runner all call it and only send what it returns.
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <random>
@@ -59,6 +60,8 @@ class Controller {
   // off the control thread).
   std::vector<GuardedBehaviour> replace_behaviours(std::vector<GuardedBehaviour> next);
   DaemonMode mode() const { return modes_.mode(); }
+  // The behaviour in step right now (-1: none), safe to read from another thread.
+  int stepping() const { return stepping_.load(std::memory_order_relaxed); }
   const ControllerConfig& config() const { return config_; }
 
  private:
@@ -86,6 +89,7 @@ class Controller {
   std::vector<bool> quarantine_reported_;
   DriveCommand manual_drive_;
   TimePoint manual_until_{};
+  std::atomic<int> stepping_{-1};
   bool drove_ = false;  // the last drive sent was not a stop
   int idle_ticks_ = 0;  // ticks since the last drive or stop was sent
 };

@@ -1,0 +1,51 @@
+#pragma once
+// Watches the control thread from the I/O thread. When no tick has finished for
+// `margin_periods` past its deadline (a behaviour that loops, blocks or sleeps in step), it
+// writes a zero drive itself and repeats it every half period while the tick is overdue, so
+// the robot never keeps a command nobody is deciding any more. It names the behaviour that
+// was in step; STATUS shows `control: stalled`, and the systemd watchdog stops being fed
+// (Housekeeping reads the same heartbeat).
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "behave/core/controller.hpp"
+#include "behave/io/asio.hpp"
+#include "behave/io/control_loop.hpp"
+#include "behave/io/serial_link.hpp"
+
+namespace behave::io {
+
+struct SupervisorSettings {
+  std::chrono::nanoseconds period{std::chrono::milliseconds(15)};
+  int margin_periods = 2;
+};
+
+class Supervisor {
+ public:
+  Supervisor(asio::io_context& io, SupervisorSettings settings, const ControlLoop& loop,
+             const core::Controller& controller, SerialLink& link,
+             const std::vector<std::string>& names);
+  void start();
+
+  bool stalled() const { return stalled_; }
+  // The behaviour that was in step when the stall began ("" if none was).
+  const std::string& stalled_in() const { return stalled_in_; }
+  std::uint64_t stops_written() const { return stops_written_; }
+
+ private:
+  void arm();
+  void check();
+
+  asio::steady_timer timer_;
+  SupervisorSettings settings_;
+  const ControlLoop& loop_;
+  const core::Controller& controller_;
+  SerialLink& link_;
+  const std::vector<std::string>& names_;
+  bool stalled_ = false;
+  std::string stalled_in_;
+  std::uint64_t stops_written_ = 0;
+};
+
+}  // namespace behave::io

@@ -1,0 +1,80 @@
+// The supervisor: behaved against behave-sim with a real plugin .so whose step never returns.
+// Asserted on the pty's bytes: after the fault, a zero drive and no moving command, STATUS
+// says the control thread is stalled and in which behaviour, and SIGTERM still writes the
+// stop sequence and ends the process.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include "support/api_client.hpp"
+#include "support/daemon_rig.hpp"
+
+namespace behave {
+namespace {
+
+using test::DaemonRig;
+using test::Rx;
+using namespace std::chrono_literals;
+
+bool moving(const Rx& rx) {
+  return rx.op == 145 && rx.data != std::vector<int>{0, 0, 0, 0};
+}
+bool zero_drive(const Rx& rx) {
+  return rx.op == 145 && rx.data == std::vector<int>{0, 0, 0, 0};
+}
+
+std::string hostile(const std::string& fault) {
+  return "[[behaviour]]\nname = \"hostile\"\nplugin = \"test_hostile\"\n[behaviour.params]\n"
+         "fault = \"" +
+         fault + "\"\nafter_steps = 30\ndrive_mm_s = 200\n";
+}
+
+void expect_stopped_and_reported(DaemonRig& rig) {
+  ASSERT_TRUE(rig.wait_for(moving, 15s)) << "it drives before the fault";
+  // The fault starts: the supervisor's zero drive, then nothing that moves.
+  ASSERT_TRUE(rig.wait_for(zero_drive, 5s));
+  const auto moved_again = rig.wait_for(moving, 2s);
+  EXPECT_FALSE(moved_again) << "a moving command at t=" << moved_again->t;
+  test::ApiClient c(rig.socket_path());
+  ASSERT_TRUE(c.receive_class("VERSION"));
+  const auto status = c.request({{"class", "status"}});
+  ASSERT_TRUE(status);
+  EXPECT_EQ((*status)["control"], "stalled");
+  EXPECT_EQ((*status)["stalled_in"], "hostile");
+  EXPECT_EQ((*status)["drive"]["left_mm_s"], 0.0);
+  EXPECT_EQ((*status)["fresh"], false);
+}
+
+void expect_sigterm_stops_and_exits(DaemonRig& rig) {
+  rig.daemon().signal(SIGTERM);
+  // The control thread never ends: the daemon writes the stop and exits without it.
+  EXPECT_EQ(rig.daemon().wait_exit(10s), 1);
+  ASSERT_TRUE(rig.wait_for([](const Rx& rx) { return rx.op == 173; }, 5s));
+  const auto& seen = rig.seen();
+  ASSERT_GE(seen.size(), 3U);
+  const auto n = seen.size();
+  EXPECT_TRUE(zero_drive(seen[n - 3]));
+  EXPECT_EQ(seen[n - 2].op, 128);
+  EXPECT_THAT(rig.daemon().stderr_text(),
+              ::testing::HasSubstr("behaviour 'hostile' still in step"));
+}
+
+TEST(Supervisor, AStepThatLoopsForEverIsStoppedReportedAndSigtermStillStops) {
+  DaemonRig rig(test::shipped_world("seed-arena"));
+  rig.start_daemon(rig.write_config(hostile("loop")));
+  ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
+  expect_stopped_and_reported(rig);
+  EXPECT_THAT(rig.daemon().stderr_text(), ::testing::HasSubstr("stalled in behaviour hostile"));
+  expect_sigterm_stops_and_exits(rig);
+}
+
+TEST(Supervisor, AStepThatBlocksOnALockIsStoppedReportedAndSigtermStillStops) {
+  DaemonRig rig(test::shipped_world("seed-arena"));
+  rig.start_daemon(rig.write_config(hostile("block")));
+  ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
+  expect_stopped_and_reported(rig);
+  expect_sigterm_stops_and_exits(rig);
+}
+
+}  // namespace
+}  // namespace behave

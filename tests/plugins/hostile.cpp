@@ -1,0 +1,52 @@
+// A behaviour that drives, then misbehaves the way third-party code can, for the
+// supervisor's tests:
+//   fault = "loop" (spins in step for ever) | "sleep" (sleeps sleep_ms in every step) |
+//           "block" (waits for ever on a lock nobody releases)
+//   after_steps: how many good steps (driving at drive_mm_s) before the fault starts
+#include <chrono>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "behave/plugin.hpp"
+
+namespace {
+
+class Hostile : public behave::Behaviour {
+ public:
+  behave::Status configure(const behave::Params& p) override {
+    fault_ = p.text("fault", "loop");
+    after_steps_ = p.integer("after_steps", 20);
+    drive_mm_s_ = p.number("drive_mm_s", 200);
+    sleep_ = std::chrono::milliseconds(p.integer("sleep_ms", 500));
+    return {};
+  }
+  std::optional<behave::Proposal> step(const behave::Context&) override {
+    if (steps_++ >= after_steps_) misbehave();
+    return behave::Proposal{behave::DriveCommand::straight(drive_mm_s_), "hostile_drive"};
+  }
+
+ private:
+  void misbehave() {
+    if (fault_ == "sleep") {
+      std::this_thread::sleep_for(sleep_);
+    } else if (fault_ == "block") {
+      static std::mutex never_released;
+      never_released.lock();
+      never_released.lock();  // a second lock on the same mutex: blocks for ever
+    } else {
+      volatile std::uint64_t spin = 0;
+      while (true)
+        spin = spin + 1;
+    }
+  }
+
+  std::string fault_;
+  std::int64_t after_steps_ = 20, steps_ = 0;
+  double drive_mm_s_ = 200;
+  std::chrono::milliseconds sleep_{500};
+};
+
+}  // namespace
+
+BEHAVE_PLUGIN(Hostile, "hostile", "drives, then loops, sleeps or blocks in step (tests only)")
