@@ -11,6 +11,7 @@
 #include "behave/core/config.hpp"
 #include "behave/core/install_layout.hpp"
 #include "behave/io/daemon.hpp"
+#include "behave/io/fatal_signals.hpp"
 #include "behave/io/log.hpp"
 #include "behave/oi/commands.hpp"
 
@@ -42,7 +43,7 @@ int safe_stop(const std::string& device) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_main(int argc, char** argv) {
   CLI::App app{"behaved: behaviour-based control daemon for the iRobot Create 2"};
   const auto layout = behave::core::this_install_layout();
   std::string config_path = layout.config_file.string(), device, socket, plugin_dir,
@@ -90,4 +91,11 @@ int main(int argc, char** argv) {
     return 0;
   }
   return daemon.run();
+}
+
+int main(int argc, char** argv) {
+  behave::io::install_exit_guard();  // a plugin's exit(), even in configure, is not ours
+  const int code = run_main(argc, argv);
+  behave::io::request_exit();
+  return code;
 }

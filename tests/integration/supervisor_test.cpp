@@ -76,5 +76,29 @@ TEST(Supervisor, AStepThatBlocksOnALockIsStoppedReportedAndSigtermStillStops) {
   expect_sigterm_stops_and_exits(rig);
 }
 
+// exit() from a plugin: the stop is written on the way out and the status says it was not
+// asked for (Restart=on-failure restarts it).
+TEST(ExitGuard, APluginThatCallsExitStopsTheRobotAndTheStatusIsNotZero) {
+  for (const std::string fault : {"exit", "quick_exit"}) {
+    DaemonRig rig(test::shipped_world("seed-arena"));
+    rig.start_daemon(rig.write_config(hostile(fault)));
+    ASSERT_TRUE(rig.wait_for(moving, 15s)) << fault;
+    EXPECT_EQ(rig.daemon().wait_exit(10s), 70) << fault;
+    ASSERT_TRUE(rig.wait_for([](const Rx& rx) { return rx.op == 128; }, 5s)) << fault;
+    const auto& seen = rig.seen();
+    ASSERT_GE(seen.size(), 2U);
+    EXPECT_TRUE(zero_drive(seen[seen.size() - 2])) << fault;
+    EXPECT_FALSE(rig.wait_for(moving, 1s)) << fault;
+    EXPECT_THAT(rig.daemon().stderr_text(), ::testing::HasSubstr("exit() called by a plugin"));
+  }
+}
+
+TEST(ExitGuard, AConfigureThatCallsExitFailsTheCheck) {
+  DaemonRig rig(test::shipped_world("seed-arena"));
+  const auto config = rig.write_config(hostile("exit_in_configure"));
+  test::Process check({BEHAVE_DAEMON_BIN, "--config", config, "--check-config"});
+  EXPECT_EQ(check.wait_exit(10s), 70);
+}
+
 }  // namespace
 }  // namespace behave

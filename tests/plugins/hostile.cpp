@@ -1,9 +1,11 @@
 // A behaviour that drives, then misbehaves the way third-party code can, for the
 // supervisor's tests:
 //   fault = "loop" (spins in step for ever) | "sleep" (sleeps sleep_ms in every step) |
-//           "block" (waits for ever on a lock nobody releases)
+//           "block" (waits for ever on a lock nobody releases) | "exit" | "quick_exit" (status 0,
+//           from step) | "exit_in_configure"
 //   after_steps: how many good steps (driving at drive_mm_s) before the fault starts
 #include <chrono>
+#include <cstdlib>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -16,6 +18,7 @@ class Hostile : public behave::Behaviour {
  public:
   behave::Status configure(const behave::Params& p) override {
     fault_ = p.text("fault", "loop");
+    if (fault_ == "exit_in_configure") std::exit(0);
     after_steps_ = p.integer("after_steps", 20);
     drive_mm_s_ = p.number("drive_mm_s", 200);
     sleep_ = std::chrono::milliseconds(p.integer("sleep_ms", 500));
@@ -28,6 +31,8 @@ class Hostile : public behave::Behaviour {
 
  private:
   void misbehave() {
+    if (fault_ == "exit") std::exit(0);
+    if (fault_ == "quick_exit") std::quick_exit(0);
     if (fault_ == "sleep") {
       std::this_thread::sleep_for(sleep_);
     } else if (fault_ == "block") {

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cstdlib>
 
 namespace behave::io {
 namespace {
@@ -11,6 +12,22 @@ namespace {
 std::atomic<int> serial_fd{-1};
 // Drive Direct 0 0, then Start (Passive: the motors stay off), precomputed.
 constexpr unsigned char stop_bytes[] = {145, 0, 0, 0, 0, 128};
+
+std::atomic<bool> exit_requested{false};
+
+// exit() or quick_exit() called by anyone but main (a plugin): stop the robot, and make the
+// status say it was not asked for, so that systemd's Restart=on-failure restarts.
+void on_unasked_exit() {
+  if (exit_requested.load()) return;
+  const int fd = serial_fd.load();
+  if (fd >= 0) {
+    [[maybe_unused]] const auto n = ::write(fd, stop_bytes, sizeof stop_bytes);
+  }
+  static constexpr char why[] =
+      "<2>behaved: exit() called by a plugin: robot stopped, exiting 70\n";
+  [[maybe_unused]] const auto m = ::write(2, why, sizeof why - 1);
+  ::_exit(unasked_exit_status);
+}
 
 void on_fatal(int signo) {
   const int fd = serial_fd.load();
@@ -32,8 +49,18 @@ void install_fatal_signal_handlers() {
   action.sa_handler = on_fatal;
   sigemptyset(&action.sa_mask);
   action.sa_flags = SA_RESETHAND;
-  for (int signo : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT})
+  // SIGXCPU: LimitRTTIME ends a real-time thread that spins.
+  for (int signo : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGXCPU})
     ::sigaction(signo, &action, nullptr);
+}
+
+void install_exit_guard() {
+  std::atexit(on_unasked_exit);
+  std::at_quick_exit(on_unasked_exit);
+}
+
+void request_exit() {
+  exit_requested.store(true);
 }
 
 }  // namespace behave::io

@@ -1,10 +1,16 @@
 #pragma once
-// On SIGSEGV, SIGBUS, SIGFPE, SIGILL or SIGABRT: write a zero drive to the robot with
-// async-signal-safe write(), then die by the same signal.
+// On SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT (std::terminate too) or SIGXCPU: write a zero
+// drive to the robot with async-signal-safe write(), then die by the same signal. On an
+// exit() or quick_exit() that main did not ask for (a plugin's): the same stop, and status 70.
 namespace behave::io {
+
+inline constexpr int unasked_exit_status = 70;  // EX_SOFTWARE
 
 // The descriptor may change as the link reconnects; -1 disarms.
 void arm_fatal_stop(int serial_fd);
 void install_fatal_signal_handlers();
+// From the start of main: any exit before request_exit() is one nobody asked for.
+void install_exit_guard();
+void request_exit();
 
 }  // namespace behave::io
