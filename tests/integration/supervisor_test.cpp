@@ -76,6 +76,32 @@ TEST(Supervisor, AStepThatBlocksOnALockIsStoppedReportedAndSigtermStillStops) {
   expect_sigterm_stops_and_exits(rig);
 }
 
+// A step that sleeps 500 ms each time: the supervisor stops the robot during each sleep, the
+// wall-time budget quarantines the behaviour after three in a row, and nothing moves after.
+TEST(Supervisor, AStepThatSleepsIsStoppedAndThenQuarantinedByItsWallTime) {
+  DaemonRig rig(test::shipped_world("seed-arena"));
+  rig.start_daemon(rig.write_config(hostile("sleep")));
+  ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
+  ASSERT_TRUE(rig.wait_for(moving, 15s));
+  test::ApiClient c(rig.socket_path());
+  ASSERT_TRUE(c.receive_class("VERSION"));
+  ASSERT_TRUE(c.send({{"class", "watch"}, {"rate_hz", 10}}));
+  bool quarantined = false;
+  while (auto m = c.receive_class("STATUS", 20s)) {
+    const auto& b = (*m)["behaviours"][0];
+    if (b.value("quarantined", false)) {
+      quarantined = true;
+      EXPECT_THAT(b.value("reason", ""), ::testing::HasSubstr("wall-time budget"));
+      break;
+    }
+  }
+  ASSERT_TRUE(quarantined);
+  // Skip what was already on its way, then: no moving command at all.
+  rig.wait_for([](const Rx&) { return false; }, 200ms);
+  const auto moved = rig.wait_for(moving, 2s);
+  EXPECT_FALSE(moved) << "a moving command at t=" << moved->t;
+}
+
 // exit() from a plugin: the stop is written on the way out and the status says it was not
 // asked for (Restart=on-failure restarts it).
 TEST(ExitGuard, APluginThatCallsExitStopsTheRobotAndTheStatusIsNotZero) {

@@ -23,6 +23,11 @@ std::chrono::nanoseconds thread_cpu_now() {
   return std::chrono::seconds(t.tv_sec) + std::chrono::nanoseconds(t.tv_nsec);
 }
 
+// The clock the frames are stamped with (steady_clock is CLOCK_MONOTONIC on Linux).
+std::chrono::nanoseconds monotonic_now() {
+  return Clock::now().time_since_epoch();
+}
+
 std::chrono::milliseconds ms_from(double value) {
   return std::chrono::milliseconds(static_cast<std::int64_t>(value));
 }
@@ -58,8 +63,9 @@ Status Daemon::init() {
   for (const auto& b : config_.behaviours)
     names_.push_back(b.name);
   const auto seed = seed_from(config_.seed);
-  controller_ = std::make_unique<core::Controller>(core::controller_config(config_, seed),
-                                                   std::move(*behaviours), thread_cpu_now);
+  controller_ =
+      std::make_unique<core::Controller>(core::controller_config(config_, seed),
+                                         std::move(*behaviours), thread_cpu_now, monotonic_now);
   spdlog::info("{} behaviours loaded from {}; seed {}", names_.size(),
                config_.plugin_dir.empty() ? options_.plugin_dir : config_.plugin_dir, seed);
   return {};

@@ -148,6 +148,53 @@ TEST(Guard, ARealOverrunPastTheBudgetIsQuarantined) {
   EXPECT_GE(b.stats().max, 3ms);
 }
 
+GuardedBehaviour sleeper(std::int64_t sleep_ms, GuardPolicy policy) {
+  auto plugin = load_plugin(test::test_plugin("test_hostile"), "");
+  EXPECT_TRUE(plugin) << plugin.error();
+  GuardedBehaviour b("sleeper", std::move(*plugin), policy, true, false);
+  Params p;
+  p.set("fault", std::string("sleep"));
+  p.set("after_steps", std::int64_t{0});
+  p.set("sleep_ms", sleep_ms);
+  p.set("drive_mm_s", 100.0);
+  EXPECT_TRUE(b.configure(p));
+  return b;
+}
+
+std::optional<Proposal> step_timed(GuardedBehaviour& b) {
+  static SensorFrame frame;
+  std::mt19937_64 rng(1);
+  // CPU time stands still (a sleeping step uses none); wall time is real.
+  return b.step(Context{frame, TimePoint{}, 15ms, false, rng}, test::fake_now, steady_now);
+}
+
+TEST(Guard, AStepThatSleepsOverItsWallBudgetThreeTimesInARowIsQuarantined) {
+  GuardPolicy policy;
+  policy.wall_budget = 5ms;
+  auto b = sleeper(20, policy);
+  EXPECT_TRUE(step_timed(b));
+  EXPECT_TRUE(step_timed(b));
+  EXPECT_FALSE(step_timed(b));
+  EXPECT_TRUE(b.quarantined());
+  EXPECT_THAT(std::string(b.quarantine_reason()), HasSubstr("wall-time budget"));
+}
+
+TEST(Guard, WallOverrunsThatAreNotInARowAreForgiven) {
+  GuardPolicy policy;
+  policy.wall_budget = 5ms;
+  auto b = sleeper(20, policy);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_TRUE(step_timed(b));
+    EXPECT_TRUE(step_timed(b));
+    // A quick step in between (fake wall clock: no time passes) resets the run.
+    static SensorFrame frame;
+    std::mt19937_64 rng(1);
+    EXPECT_TRUE(
+        b.step(Context{frame, TimePoint{}, 15ms, false, rng}, test::fake_now, test::fake_now));
+  }
+  EXPECT_FALSE(b.quarantined());
+}
+
 TEST(Guard, ADisabledBehaviourIsNotStepped) {
   auto b = scripted("off");
   b.set_enabled(false);

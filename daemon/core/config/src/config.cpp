@@ -121,6 +121,7 @@ void read_params(const toml::table& table, const std::string& prefix, TomlErrors
 void read_behaviour(TomlFields& f, BehaviourConfig& b) {
   f.read("name", b.name, true).read("plugin", b.plugin).read("enabled", b.enabled);
   f.read("preempts_manual", b.preempts_manual).read_in("step_budget_ms", b.step_budget_ms, 0, 1000);
+  f.read_in("wall_budget_ms", b.wall_budget_ms, 0, 1000);
   if (b.plugin.empty()) b.plugin = b.name;
   if (const auto* params = f.table("params"))
     read_params(*params, f.key_path("params"), f.errors(), b.params);

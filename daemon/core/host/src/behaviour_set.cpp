@@ -17,6 +17,10 @@ Result<std::vector<GuardedBehaviour>> build_behaviours(const Config& config,
                                    std::chrono::duration<double, std::milli>(b.step_budget_ms))
                              : std::chrono::nanoseconds(0);
     policy.strikes_to_quarantine = config.quarantine_after;
+    policy.wall_budget = step_budgets ? std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                            std::chrono::duration<double, std::milli>(
+                                                b.wall_budget_ms))
+                                      : std::chrono::nanoseconds(0);
     GuardedBehaviour guarded(b.name, std::move(*plugin), policy, b.enabled, b.preempts_manual);
     const auto status = guarded.configure(b.params);
     if (!status) {

@@ -6,10 +6,11 @@
 namespace behave::core {
 
 Controller::Controller(ControllerConfig config, std::vector<GuardedBehaviour> behaviours,
-                       NowFn clock)
+                       NowFn clock, NowFn wall_clock)
     : config_(config),
       behaviours_(std::move(behaviours)),
       clock_(clock),
+      wall_clock_(wall_clock),
       modes_(config.modes, config.start_mode),
       safety_(config.safety),
       rng_(config.seed),
@@ -93,10 +94,10 @@ DriveCommand Controller::choose_drive(const ModeDecision& decision, const Sensor
   out.action = "stop";
   if (decision.behaviours_run && out.fresh) {
     const bool manual = decision.mode == DaemonMode::manual;
-    const auto arbitration =
-        arbitrate(behaviours_, frame, now, period, rng_, clock_,
-                  [&](std::size_t i) { return !manual || behaviours_[i].preempts_manual(); },
-                  stepping_);
+    const auto arbitration = arbitrate(
+        behaviours_, frame, now, period, rng_, clock_,
+        [&](std::size_t i) { return !manual || behaviours_[i].preempts_manual(); }, stepping_,
+        wall_clock_);
     if (arbitration.winner >= 0) {
       out.winner = arbitration.winner;
       out.action = arbitration.proposal.action;
@@ -156,11 +157,19 @@ ControlOutput Controller::step(const SensorFrame& frame, TimePoint now,
   out.new_behaviour_set = std::exchange(set_replaced_, false);
 
   take(requests, out.fresh && on_dock_contacts(frame), now, out);
-  const ModeDecision decision = modes_.update(frame, out.fresh, now, out.events);
+  ModeDecision decision = modes_.update(frame, out.fresh, now, out.events);
   out.mode = decision.mode;
   set_running(decision.behaviours_run);
   const DriveCommand drive = choose_drive(decision, frame, now, period, out);
   report_quarantines(out.events);
+  // A step that took long (it slept, or the thread was starved) decided on a frame that may
+  // now be stale: such a decision is not fresh, and not driven.
+  if (wall_clock_ && out.fresh && TimePoint(wall_clock_()) - frame.stamp > config_.stale_after) {
+    out.fresh = false;
+    was_fresh_ = false;
+    out.events.push({EventKind::stale_sensors});
+    decision.may_drive = false;
+  }
   // Safety: nothing moves unless the mode allows it; the filter vetoes what the hazards
   // forbid, whoever proposed it; every wheel within the limit.
   Filtered filtered{drive, Veto::none};

@@ -52,9 +52,10 @@ bool GuardedBehaviour::valid(const Proposal& p) const {
          std::abs(p.drive.right_mm_s) <= limit;
 }
 
-std::optional<Proposal> GuardedBehaviour::step(const Context& context, NowFn now) {
+std::optional<Proposal> GuardedBehaviour::step(const Context& context, NowFn now, NowFn wall) {
   last_proposal_.reset();
   if (!enabled_ || quarantined_) return std::nullopt;
+  const auto wall_started = wall ? wall() : std::chrono::nanoseconds(0);
   const auto started = now();
   std::optional<Proposal> proposal;
   bool threw = false;
@@ -64,6 +65,7 @@ std::optional<Proposal> GuardedBehaviour::step(const Context& context, NowFn now
     threw = true;
   }
   const auto took = now() - started;
+  const auto wall_took = wall ? wall() - wall_started : std::chrono::nanoseconds(0);
   ++stats_.steps;
   stats_.last = took;
   stats_.total += took;
@@ -76,6 +78,15 @@ std::optional<Proposal> GuardedBehaviour::step(const Context& context, NowFn now
   if (policy_.step_budget.count() > 0 && took > policy_.step_budget) {
     strike("step exceeded its time budget");
     if (quarantined_) return std::nullopt;
+  }
+  if (policy_.wall_budget.count() > 0 && wall_took > policy_.wall_budget) {
+    if (++wall_overruns_ >= policy_.strikes_to_quarantine) {
+      strikes_ = policy_.strikes_to_quarantine - 1;  // this one quarantines
+      strike("step exceeded its wall-time budget (it sleeps or blocks)");
+      return std::nullopt;
+    }
+  } else {
+    wall_overruns_ = 0;
   }
   if (proposal && !valid(*proposal)) {
     strike("step proposed a non-finite or out-of-range drive");

@@ -37,11 +37,11 @@ struct ControlOutput {
   DaemonMode mode = DaemonMode::idle;
   bool send_drive = false;  // the robot is in Safe/Full and `drive` is among the commands
   DriveCommand drive;
-  int winner = -1;          // the behaviour in control, -1 if none
-  Label action;             // its action, or "manual", "undock", "stop"
+  int winner = -1;              // the behaviour in control, -1 if none
+  Label action;                 // its action, or "manual", "undock", "stop"
   Veto vetoed_by = Veto::none;  // the safety filter changed the drive, and why
-  bool fresh = false;       // the frame was fresh enough to act on
-  TimePoint frame_stamp{};  // when the frame it acted on arrived (sense-to-act latency)
+  bool fresh = false;           // the frame was fresh enough to act on
+  TimePoint frame_stamp{};      // when the frame it acted on arrived (sense-to-act latency)
   EventList events;
   ReplyList replies;               // one per request taken this tick
   bool new_behaviour_set = false;  // the first tick of a set swapped in by a reload
@@ -49,7 +49,10 @@ struct ControlOutput {
 
 class Controller {
  public:
-  Controller(ControllerConfig config, std::vector<GuardedBehaviour> behaviours, NowFn clock);
+  // `clock` times each step in CPU time; `wall_clock`, if given, is the monotonic clock the
+  // frames are stamped with: it times steps in wall time and ages the frame once they return.
+  Controller(ControllerConfig config, std::vector<GuardedBehaviour> behaviours, NowFn clock,
+             NowFn wall_clock = nullptr);
 
   ControlOutput step(const SensorFrame& frame, TimePoint now,
                      std::span<const ControlRequest> requests = {});
@@ -78,6 +81,7 @@ class Controller {
   ControllerConfig config_;
   std::vector<GuardedBehaviour> behaviours_;
   NowFn clock_;
+  NowFn wall_clock_;
   ModeManager modes_;
   SafetyFilter safety_;
   std::mt19937_64 rng_;

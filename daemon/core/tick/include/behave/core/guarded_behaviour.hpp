@@ -17,7 +17,11 @@ namespace behave::core {
 using NowFn = std::chrono::nanoseconds (*)();
 
 struct GuardPolicy {
-  std::chrono::nanoseconds step_budget{std::chrono::milliseconds(2)};  // 0 = no budget
+  std::chrono::nanoseconds step_budget{std::chrono::milliseconds(2)};  // CPU time; 0 = none
+  // Wall time: a step that sleeps or blocks uses no CPU but holds the tick. Counted only
+  // when it happens strikes_to_quarantine times in a row, so that a step the scheduler
+  // preempted once (without SCHED_FIFO, on a busy machine) is not the plugin's fault.
+  std::chrono::nanoseconds wall_budget{std::chrono::milliseconds(10)};  // 0 = none
   int strikes_to_quarantine = 3;
   double max_wheel_speed_mm_s = create2::max_wheel_speed_mm_s;
 };
@@ -40,7 +44,8 @@ class GuardedBehaviour {
   Status configure(const Params& params);
 
   // Steps the plugin: nullopt if it has no opinion, is disabled, quarantined, or failed.
-  std::optional<Proposal> step(const Context& context, NowFn now);
+  // `cpu` times the step against step_budget, `wall` (if given) against wall_budget.
+  std::optional<Proposal> step(const Context& context, NowFn cpu, NowFn wall = nullptr);
 
   // Joins or leaves the running set; the plugin's hooks are guarded too.
   void set_enabled(bool enabled);
@@ -73,6 +78,7 @@ class GuardedBehaviour {
   bool won_last_tick_ = false;
   bool quarantined_ = false;
   int strikes_ = 0;
+  int wall_overruns_ = 0;  // in a row
   std::array<char, 128> reason_{};
   StepStats stats_;
   std::optional<Proposal> last_proposal_;
