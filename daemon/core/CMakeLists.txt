@@ -28,7 +28,8 @@ behave_warnings(behave_config)
 add_library(behave_host STATIC
   host/src/behaviour_set.cpp
   host/src/install_layout.cpp
-  host/src/plugin_loader.cpp)
+  host/src/plugin_loader.cpp
+  host/src/plugin_preflight.cpp)
 add_library(behave::host ALIAS behave_host)
 target_include_directories(behave_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/host/include)
 target_link_libraries(behave_host PUBLIC behave::tick behave::config ${CMAKE_DL_LIBS})

@@ -7,7 +7,8 @@ target_link_libraries(integration_daemon PRIVATE behave::oi nlohmann_json::nlohm
 target_compile_definitions(integration_daemon PRIVATE
   BEHAVE_DAEMON_BIN="$<TARGET_FILE:behaved>"
   BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")
-add_dependencies(integration_daemon behaved test_scripted test_wrong_abi test_hostile)
+add_dependencies(integration_daemon behaved test_scripted test_wrong_abi test_hostile test_null_create
+                 test_throwing_create test_throwing_static)
 
 behave_integration_test(integration_api api_test.cpp behavectl_test.cpp)
 find_package(nlohmann_json 3.11 REQUIRED)

@@ -126,5 +126,22 @@ TEST(ExitGuard, AConfigureThatCallsExitFailsTheCheck) {
   EXPECT_EQ(check.wait_exit(10s), 70);
 }
 
+// Entry points that misbehave: the check and the daemon exit 1 naming the plugin's path, and
+// the robot is not touched (no command reaches the simulator).
+TEST(ExitGuard, MisbehavingEntryPointsFailTheCheckAndTheStartNamingThePath) {
+  for (const std::string plugin :
+       {"test_null_create", "test_throwing_create", "test_throwing_static"}) {
+    DaemonRig rig(test::shipped_world("seed-arena"));
+    const auto config =
+        rig.write_config("[[behaviour]]\nname = \"bad\"\nplugin = \"" + plugin + "\"\n");
+    test::Process check({BEHAVE_DAEMON_BIN, "--config", config, "--check-config"});
+    EXPECT_EQ(check.wait_exit(10s), 1) << plugin;
+    EXPECT_THAT(check.stderr_text(), ::testing::HasSubstr(plugin + ".so")) << plugin;
+    rig.start_daemon(config);
+    EXPECT_EQ(rig.daemon().wait_exit(10s), 1) << plugin;
+    EXPECT_FALSE(rig.wait_for([](const Rx& rx) { return rx.op >= 0; }, 500ms)) << plugin;
+  }
+}
+
 }  // namespace
 }  // namespace behave

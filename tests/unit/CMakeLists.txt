@@ -41,7 +41,8 @@ target_link_libraries(unit_core PRIVATE behave::core)
 target_compile_definitions(unit_core PRIVATE
   BEHAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")
-add_dependencies(unit_core test_scripted test_wrong_abi test_no_entry test_hostile)
+add_dependencies(unit_core test_scripted test_wrong_abi test_no_entry test_hostile test_null_create
+                 test_throwing_create test_throwing_static)
 
 # Counts heap allocations per control tick; its own binary, as it replaces operator new
 # (with malloc/free, which GCC cannot see are paired).

@@ -58,7 +58,9 @@ Daemon::~Daemon() {
 }
 
 Status Daemon::init() {
-  auto behaviours = core::build_behaviours(config_, options_.plugin_dir);
+  // Start-up has one thread: each plugin is loaded in a child first (its static initialisers
+  // cannot take the daemon down).
+  auto behaviours = core::build_behaviours(config_, options_.plugin_dir, true, true);
   if (!behaviours) return Error{behaviours.error()};
   for (const auto& b : config_.behaviours)
     names_.push_back(b.name);

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "behave/core/guarded_behaviour.hpp"
+#include "behave/core/plugin_preflight.hpp"
 #include "support/core_fixtures.hpp"
 
 namespace behave::core {
@@ -29,6 +30,29 @@ TEST(PluginLoader, LoadsARealPluginAndReadsItsDescriptor) {
   ASSERT_TRUE(plugin) << plugin.error();
   EXPECT_STREQ(plugin->descriptor().name, "scripted");
   EXPECT_EQ(plugin->descriptor().abi_version, sdk_abi_version);
+}
+
+// Entry points that misbehave: a clear error naming the path, never a crash.
+TEST(PluginLoader, ACreateThatReturnsNullIsAnErrorNamingThePath) {
+  auto plugin = load_plugin(test::test_plugin("test_null_create"), "");
+  ASSERT_FALSE(plugin);
+  EXPECT_THAT(plugin.error(), HasSubstr("test_null_create.so: create() returned null"));
+}
+
+TEST(PluginLoader, ACreateThatThrowsIsAnErrorNamingThePath) {
+  auto plugin = load_plugin(test::test_plugin("test_throwing_create"), "");
+  ASSERT_FALSE(plugin);
+  EXPECT_THAT(plugin.error(),
+              HasSubstr("test_throwing_create.so: create() threw: create exploded"));
+}
+
+// It throws out of dlopen, which ends the process: the preflight loads it in a child.
+TEST(PluginLoader, AStaticInitialiserThatThrowsIsFoundByThePreflightNamingThePath) {
+  const auto checked = preflight_plugin(test::test_plugin("test_throwing_static"), "");
+  ASSERT_FALSE(checked);
+  EXPECT_THAT(checked.error(), HasSubstr("test_throwing_static.so ended the process with"));
+  EXPECT_THAT(checked.error(), HasSubstr("a static initialiser threw"));
+  EXPECT_TRUE(preflight_plugin(test::test_plugin("test_scripted"), ""));
 }
 
 TEST(PluginLoader, FindsAPluginByNameInThePluginDirectory) {

@@ -1,14 +1,20 @@
 #include "behave/core/behaviour_set.hpp"
 
+#include "behave/core/plugin_preflight.hpp"
+
 namespace behave::core {
 
 Result<std::vector<GuardedBehaviour>> build_behaviours(const Config& config,
                                                        const std::string& plugin_dir,
-                                                       bool step_budgets) {
+                                                       bool step_budgets, bool preflight) {
   const std::string dir = config.plugin_dir.empty() ? plugin_dir : config.plugin_dir;
   std::vector<GuardedBehaviour> out;
   out.reserve(config.behaviours.size());
   for (const auto& b : config.behaviours) {
+    if (preflight) {
+      if (auto checked = preflight_plugin(b.plugin, dir); !checked)
+        return Error{b.where + ": behaviour '" + b.name + "': " + checked.error()};
+    }
     auto plugin = load_plugin(b.plugin, dir);
     if (!plugin) return Error{b.where + ": behaviour '" + b.name + "': " + plugin.error()};
     GuardPolicy policy;
@@ -17,10 +23,10 @@ Result<std::vector<GuardedBehaviour>> build_behaviours(const Config& config,
                                    std::chrono::duration<double, std::milli>(b.step_budget_ms))
                              : std::chrono::nanoseconds(0);
     policy.strikes_to_quarantine = config.quarantine_after;
-    policy.wall_budget = step_budgets ? std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                            std::chrono::duration<double, std::milli>(
-                                                b.wall_budget_ms))
-                                      : std::chrono::nanoseconds(0);
+    policy.wall_budget = step_budgets
+                             ? std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                   std::chrono::duration<double, std::milli>(b.wall_budget_ms))
+                             : std::chrono::nanoseconds(0);
     GuardedBehaviour guarded(b.name, std::move(*plugin), policy, b.enabled, b.preempts_manual);
     const auto status = guarded.configure(b.params);
     if (!status) {

@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <exception>
 #include <filesystem>
 
 namespace behave::core {
@@ -16,6 +17,8 @@ Result<LoadedPlugin> load_plugin(const std::string& plugin, const std::string& p
   if (!std::filesystem::exists(path)) {
     return Error{"plugin '" + plugin + "': no such file " + path};
   }
+  // (A static initialiser that throws ends the process from inside dlopen: preflight_plugin
+  // finds that in a child first.)
   void* raw = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!raw) return Error{"plugin '" + plugin + "': cannot load " + path + ": " + ::dlerror()};
   std::shared_ptr<void> library(raw, [](void* handle) { ::dlclose(handle); });
@@ -32,7 +35,18 @@ Result<LoadedPlugin> load_plugin(const std::string& plugin, const std::string& p
                  std::to_string(descriptor->abi_version) + ", this daemon has ABI " +
                  std::to_string(sdk_abi_version) + "; rebuild the plugin against this SDK"};
   }
-  LoadedPlugin loaded(std::move(library), descriptor);
+  if (!descriptor->create || !descriptor->destroy)
+    return Error{"plugin '" + plugin + "': " + path + ": its descriptor has no create/destroy"};
+  Behaviour* instance = nullptr;
+  try {
+    instance = descriptor->create();
+  } catch (const std::exception& e) {
+    return Error{"plugin '" + plugin + "': " + path + ": create() threw: " + e.what()};
+  } catch (...) {
+    return Error{"plugin '" + plugin + "': " + path + ": create() threw a non-exception"};
+  }
+  if (!instance) return Error{"plugin '" + plugin + "': " + path + ": create() returned null"};
+  LoadedPlugin loaded(std::move(library), descriptor, instance);
   loaded.set_path(path);
   return loaded;
 }

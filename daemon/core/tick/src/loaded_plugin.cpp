@@ -2,9 +2,10 @@
 
 namespace behave::core {
 
-LoadedPlugin::LoadedPlugin(std::shared_ptr<void> library, const PluginDescriptor* descriptor)
+LoadedPlugin::LoadedPlugin(std::shared_ptr<void> library, const PluginDescriptor* descriptor,
+                           Behaviour* instance)
     : library_(std::move(library)),
       descriptor_(descriptor),
-      instance_(descriptor->create(), descriptor->destroy) {}
+      instance_(instance, descriptor->destroy) {}
 
 }  // namespace behave::core

@@ -12,9 +12,11 @@ namespace behave::core {
 
 // `plugin_dir` is used when the config names none. With `step_budgets` off (the lockstep
 // runner), no step is timed against its budget, so results do not depend on the machine.
+// With `preflight` (start-up: one thread), each plugin is first loaded in a child process.
 Result<std::vector<GuardedBehaviour>> build_behaviours(const Config& config,
                                                        const std::string& plugin_dir,
-                                                       bool step_budgets = true);
+                                                       bool step_budgets = true,
+                                                       bool preflight = false);
 
 // The controller settings the config implies.
 ControllerConfig controller_config(const Config& config, std::uint64_t seed);

@@ -12,7 +12,9 @@ namespace behave::core {
 // before the library is closed.
 class LoadedPlugin {
  public:
-  LoadedPlugin(std::shared_ptr<void> library, const PluginDescriptor* descriptor);
+  // `instance` comes from the descriptor's create() (the loader has checked it is not null).
+  LoadedPlugin(std::shared_ptr<void> library, const PluginDescriptor* descriptor,
+               Behaviour* instance);
   LoadedPlugin(LoadedPlugin&&) noexcept = default;
   LoadedPlugin& operator=(LoadedPlugin&&) noexcept = default;
 
