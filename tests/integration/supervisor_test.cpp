@@ -68,7 +68,7 @@ TEST(Supervisor, AStepThatLoopsForEverIsStoppedReportedAndSigtermStillStops) {
   expect_sigterm_stops_and_exits(rig);
 }
 
-TEST(Supervisor, AStepThatBlocksOnALockIsStoppedReportedAndSigtermStillStops) {
+TEST(Supervisor, AStepThatBlocksForEverIsStoppedReportedAndSigtermStillStops) {
   DaemonRig rig(test::shipped_world("seed-arena"));
   rig.start_daemon(rig.write_config(hostile("block")));
   ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
@@ -109,7 +109,7 @@ TEST(ExitGuard, APluginThatCallsExitStopsTheRobotAndTheStatusIsNotZero) {
     DaemonRig rig(test::shipped_world("seed-arena"));
     rig.start_daemon(rig.write_config(hostile(fault)));
     ASSERT_TRUE(rig.wait_for(moving, 15s)) << fault;
-    EXPECT_EQ(rig.daemon().wait_exit(10s), 70) << fault;
+    EXPECT_EQ(rig.daemon().wait_exit(10s), 70) << fault << rig.daemon().stderr_text();
     ASSERT_TRUE(rig.wait_for([](const Rx& rx) { return rx.op == 128; }, 5s)) << fault;
     const auto& seen = rig.seen();
     ASSERT_GE(seen.size(), 2U);

@@ -1,12 +1,12 @@
 // A behaviour that drives, then misbehaves the way third-party code can, for the
 // supervisor's tests:
 //   fault = "loop" (spins in step for ever) | "sleep" (sleeps sleep_ms in every step) |
-//           "block" (waits for ever on a lock nobody releases) | "exit" | "quick_exit" (status 0,
+//           "block" (waits for ever on a value nobody sets) | "exit" | "quick_exit" (status 0,
 //           from step) | "exit_in_configure"
 //   after_steps: how many good steps (driving at drive_mm_s) before the fault starts
 #include <chrono>
 #include <cstdlib>
-#include <mutex>
+#include <future>
 #include <string>
 #include <thread>
 
@@ -36,9 +36,10 @@ class Hostile : public behave::Behaviour {
     if (fault_ == "sleep") {
       std::this_thread::sleep_for(sleep_);
     } else if (fault_ == "block") {
-      static std::mutex never_released;
-      never_released.lock();
-      never_released.lock();  // a second lock on the same mutex: blocks for ever
+      // Waits for a value nobody will ever set (a lock held elsewhere, a read that never
+      // returns: the same to the daemon).
+      static std::promise<void> never;
+      never.get_future().wait();
     } else {
       volatile std::uint64_t spin = 0;
       while (true)

@@ -92,6 +92,10 @@ int Daemon::run() {
   link_->start();
   spdlog::info("behaved {} on {}, control period {} ms", BEHAVE_VERSION, config_.device,
                config_.period_ms);
+  // Again, now that everything with a static lifetime exists: exit handlers run last-in
+  // first-out, so on a plugin's exit() the stop comes before any of them is torn down under
+  // the I/O thread.
+  install_exit_guard();
   io_.run();
   return 0;
 }

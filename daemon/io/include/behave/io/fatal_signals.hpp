@@ -9,7 +9,8 @@ inline constexpr int unasked_exit_status = 70;  // EX_SOFTWARE
 // The descriptor may change as the link reconnects; -1 disarms.
 void arm_fatal_stop(int serial_fd);
 void install_fatal_signal_handlers();
-// From the start of main: any exit before request_exit() is one nobody asked for.
+// From the start of main: any exit before request_exit() is one nobody asked for. Call it
+// again once everything is built, so that it runs before any later static's destructor.
 void install_exit_guard();
 void request_exit();
 
