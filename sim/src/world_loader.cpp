@@ -5,7 +5,6 @@
 namespace behave::sim {
 namespace {
 
-
 std::optional<Vec2> read_point(const toml::node& node) {
   const auto* pair = node.as_array();
   if (!pair || pair->size() != 2) return std::nullopt;

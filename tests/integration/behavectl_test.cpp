@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -104,7 +105,12 @@ TEST(Behavectl, UsageErrorsExitTwoAndAnUnreachableDaemonThree) {
   EXPECT_EQ(help.wait_exit(10s), 0);
 }
 
+// These switch to uid 65534 or give the socket to group nogroup: only root can.
+#define BEHAVE_SKIP_UNLESS_ROOT() \
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root (switches to uid 65534 / chowns to nogroup)"
+
 TEST(Behavectl, APeerWithoutPermissionMayReadButNotChange) {
+  BEHAVE_SKIP_UNLESS_ROOT();
   Ctl ctl("0666");
   ::chmod(ctl.rig.dir().c_str(), 0755);  // let the other user reach the socket
   const auto [read_code, out] = ctl.run({"status"}, "65534");
@@ -123,6 +129,7 @@ namespace behave {
 namespace {
 
 TEST(Behavectl, MembersOfTheControlGroupMayChange) {
+  BEHAVE_SKIP_UNLESS_ROOT();
   DaemonRig rig(test::shipped_world("seed-arena"));
   auto config = rig.write_config(test::scripted_behaviour("drive", 100, 100), "behaved.toml", "",
                                  "mode = \"0666\"\ncontrol_group = \"nogroup\"\n");
@@ -136,6 +143,7 @@ TEST(Behavectl, MembersOfTheControlGroupMayChange) {
 }
 
 TEST(Behavectl, TheSocketHasTheConfiguredModeAndGroup) {
+  BEHAVE_SKIP_UNLESS_ROOT();
   DaemonRig rig(test::shipped_world("seed-arena"));
   auto config = rig.write_config(test::scripted_behaviour("drive", 100, 100), "behaved.toml", "",
                                  "mode = \"0640\"\ngroup = \"nogroup\"\n");

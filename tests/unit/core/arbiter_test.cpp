@@ -17,8 +17,9 @@ struct Rig {
   SensorFrame frame;
   std::atomic<int> stepping{-1};
   Arbitration tick() {
-    return arbitrate(std::span(behaviours), frame, TimePoint{}, 15ms, rng, test::fake_now,
-                     [](std::size_t) { return true; }, stepping);
+    return arbitrate(
+        std::span(behaviours), frame, TimePoint{}, 15ms, rng, test::fake_now,
+        [](std::size_t) { return true; }, stepping);
   }
 };
 
@@ -98,8 +99,9 @@ TEST(Arbiter, IneligibleBehavioursAreSteppedButCannotWin) {
   Rig rig;
   rig.behaviours.push_back(scripted("a"));
   rig.behaviours.push_back(scripted("b"));
-  const auto a = arbitrate(std::span(rig.behaviours), rig.frame, TimePoint{}, 15ms, rig.rng,
-                           test::fake_now, [](std::size_t i) { return i == 1; }, rig.stepping);
+  const auto a = arbitrate(
+      std::span(rig.behaviours), rig.frame, TimePoint{}, 15ms, rig.rng, test::fake_now,
+      [](std::size_t i) { return i == 1; }, rig.stepping);
   EXPECT_EQ(rig.stepping.load(), -1);  // none in step once the tick is over
   EXPECT_EQ(a.winner, 1);
   EXPECT_EQ(rig.behaviours[0].stats().steps, 1U);

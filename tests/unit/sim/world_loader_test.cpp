@@ -67,7 +67,8 @@ TEST(WorldLoader, OutOfRangeParameterIsAnError) {
       write_temp("[[start]]\nx_mm = 1\ny_mm = 2\nheading_deg = 0\n[noise]\nir_dropout = 2\n");
   auto world = load_world(path);
   ASSERT_FALSE(world);
-  EXPECT_THAT(world.error(), HasSubstr(":6:14: noise.ir_dropout: must be a finite number between 0 and 1"));
+  EXPECT_THAT(world.error(),
+              HasSubstr(":6:14: noise.ir_dropout: must be a finite number between 0 and 1"));
 }
 
 TEST(WorldLoader, SyntaxErrorHasItsPosition) {

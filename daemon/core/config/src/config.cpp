@@ -4,8 +4,8 @@
 #include <sstream>
 
 #include "behave/core/modes.hpp"
-#include "behave/toml/toml_fields.hpp"
 #include "behave/oi/packets.hpp"
+#include "behave/toml/toml_fields.hpp"
 
 namespace behave::core {
 namespace {

@@ -446,7 +446,8 @@ inline constexpr std::size_t stream_slot_bytes = 172;
 // sources, the battery, OI mode, the requested wheel velocities, the encoders and the six
 // light-bump signals: 69 bytes on the wire, 6.0 ms of the 15 ms period at 115200 8N1.
 inline constexpr std::array<std::uint8_t, 26> default_stream_packets{
-    7, 9, 10, 11, 12, 17, 21, 22, 23, 24, 25, 26, 34, 35, 41, 42, 43, 44, 46, 47, 48, 49, 50, 51, 52, 53};
+    7,  9,  10, 11, 12, 17, 21, 22, 23, 24, 25, 26, 34,
+    35, 41, 42, 43, 44, 46, 47, 48, 49, 50, 51, 52, 53};
 
 namespace detail {
 constexpr bool group_sizes_add_up() {

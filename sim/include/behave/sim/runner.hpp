@@ -33,7 +33,7 @@ struct TrialResult {
   std::vector<std::pair<std::string, double>> seconds_in_control;  // per behaviour, and "none"
   double wall_error_rms_mm = 0.0;  // wall following along straight walls: gap minus target
   std::uint64_t wall_samples = 0;
-  double max_dwell_s = 0.0;  // longest stay within 250 mm of one spot (stuck in a corner)
+  double max_dwell_s = 0.0;    // longest stay within 250 mm of one spot (stuck in a corner)
   double max_at_edge_s = 0.0;  // longest run of frames with a cliff sensor over a drop
   std::uint64_t quarantines = 0;
   std::string svg;  // filled when asked for

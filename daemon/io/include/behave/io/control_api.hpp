@@ -22,7 +22,7 @@ struct ApiSources {
   const std::vector<std::string>& names;  // behaviour names in priority order
   const LinkState& link;
   std::function<nlohmann::json()> stats;
-  std::function<void(ChangeDone)> reload;  // answers once the new set runs, or refuses
+  std::function<void(ChangeDone)> reload;         // answers once the new set runs, or refuses
   std::function<void(nlohmann::json&)> annotate;  // what the I/O side adds (the supervisor)
 };
 

@@ -24,16 +24,17 @@ struct BehaviourConfig {
 struct Config {
   std::string source;  // the file it came from
 
-  std::string device = "/dev/create2";            // robot.device
-  int baud = 115200;                              // robot.baud
-  std::string oi_mode = "safe";                   // robot.oi_mode: "safe" or "full"
-  std::vector<std::uint8_t> stream_packets{  // robot.stream_packets: must fit 172 bytes
+  std::string device = "/dev/create2";  // robot.device
+  int baud = 115200;                    // robot.baud
+  std::string oi_mode = "safe";         // robot.oi_mode: "safe" or "full"
+  std::vector<std::uint8_t> stream_packets{
+      // robot.stream_packets: must fit 172 bytes
       oi::default_stream_packets.begin(), oi::default_stream_packets.end()};
-  bool set_latency_timer = true;                  // robot.latency_timer: FTDI timer to 1 ms
-  double stream_timeout_ms = 100.0;               // robot.stream_timeout_ms: re-request after
-  int stream_retries = 3;                         // robot.stream_retries: then reopen the port
-  double reconnect_max_s = 5.0;                   // robot.reconnect_max_s: backoff ceiling
-  double keep_awake_s = 60.0;                     // robot.keep_awake_s: BRC pulse when docked
+  bool set_latency_timer = true;     // robot.latency_timer: FTDI timer to 1 ms
+  double stream_timeout_ms = 100.0;  // robot.stream_timeout_ms: re-request after
+  int stream_retries = 3;            // robot.stream_retries: then reopen the port
+  double reconnect_max_s = 5.0;      // robot.reconnect_max_s: backoff ceiling
+  double keep_awake_s = 60.0;        // robot.keep_awake_s: BRC pulse when docked
 
   double period_ms = 15.0;          // control.period_ms
   double align_after_ms = 1.0;      // control.align_after_ms: tick this long after a frame; 0 = off
@@ -47,10 +48,10 @@ struct Config {
   int evidence_frames = 3;  // control.evidence_frames: fresh frames that must agree on a change
   double cliff_hold_ms = 500.0;    // control.cliff_hold_ms: a cliff forbids moving to it this long
   double bump_creep_mm_s = 100.0;  // control.bump_creep_mm_s: wheel speed cap while bumped
-  std::int64_t seed = 0;                // control.seed: 0 = a new seed each start
-  double undock_speed_mm_s = 100.0;     // control.undock_speed_mm_s
-  double undock_time_s = 1.5;           // control.undock_time_s
-  std::string after_undock = "idle";    // control.after_undock: idle, auto or manual
+  std::int64_t seed = 0;           // control.seed: 0 = a new seed each start
+  double undock_speed_mm_s = 100.0;   // control.undock_speed_mm_s
+  double undock_time_s = 1.5;         // control.undock_time_s
+  std::string after_undock = "idle";  // control.after_undock: idle, auto or manual
 
   std::string socket_path;  // socket.path ("" = /run/behaved under systemd, else a user path)
   std::string socket_mode = "0660";  // socket.mode (octal)
