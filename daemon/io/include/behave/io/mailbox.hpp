@@ -50,9 +50,12 @@ class SpscQueue {
     head_.store(head + 1, std::memory_order_release);
     return true;
   }
-  bool push(const T& value) {
-    T copy = value;
-    return push(std::move(copy));
+  bool push(const T& value) {  // copied straight into its slot (the control thread's outputs)
+    const auto head = head_.load(std::memory_order_relaxed);
+    if (head - tail_.load(std::memory_order_acquire) == Capacity) return false;
+    slots_[head & (Capacity - 1)] = value;
+    head_.store(head + 1, std::memory_order_release);
+    return true;
   }
   bool pop(T& out) {
     const auto tail = tail_.load(std::memory_order_relaxed);
