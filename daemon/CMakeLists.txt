@@ -18,6 +18,8 @@ add_library(behave_io STATIC
   io/src/fatal_signals.cpp
   io/src/housekeeping.cpp
   io/src/supervisor.cpp
+  io/src/memory_lock.cpp
+  io/src/thread.cpp
   io/src/log.cpp
   io/src/notify.cpp
   io/src/serial_link.cpp

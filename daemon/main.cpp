@@ -48,14 +48,18 @@ static int run_main(int argc, char** argv) {
   const auto layout = behave::core::this_install_layout();
   std::string config_path = layout.config_file.string(), device, socket, plugin_dir,
               safe_stop_device;
-  bool check_only = false, version = false, debug = false;
+  std::string check_path;
+  bool version = false, debug = false;
   app.add_option("--config", config_path, "configuration file")->capture_default_str();
   app.add_option("--device", device, "serial device (overrides robot.device)");
   app.add_option("--socket", socket, "API socket path (overrides socket.path)");
   app.add_option("--plugin-dir", plugin_dir,
                  "where plugins are found by name (overrides plugins.dir)");
-  app.add_flag("--check-config", check_only,
-               "validate the configuration and its plugins, then exit");
+  auto* check = app.add_option("--check-config", check_path,
+                               "validate the configuration (FILE, else --config's) and its "
+                               "plugins, then exit")
+                   ->expected(0, 1)
+                   ->type_name("[FILE]");
   app.add_option("--safe-stop", safe_stop_device, "write the stop sequence to DEVICE and exit");
   app.add_flag("--version", version, "print the version and exit");
   app.add_flag("--debug", debug, "log debug messages");
@@ -72,6 +76,8 @@ static int run_main(int argc, char** argv) {
   }
   if (!safe_stop_device.empty()) return safe_stop(safe_stop_device);
 
+  const bool check_only = check->count() > 0;
+  if (check_only && !check_path.empty()) config_path = check_path;
   behave::io::init_logging(debug);
   auto config = behave::core::load_config(config_path);
   if (!config) {
@@ -95,7 +101,14 @@ static int run_main(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   behave::io::install_exit_guard();  // a plugin's exit(), even in configure, is not ours
-  const int code = run_main(argc, argv);
-  behave::io::request_exit();
-  return code;
+  try {
+    const int code = run_main(argc, argv);
+    behave::io::request_exit();
+    return code;
+  } catch (const std::exception& e) {
+    behave::io::write_fatal_stop();
+    behave::io::request_exit();
+    std::cerr << "behaved: " << e.what() << '\n';
+    return 1;
+  }
 }

@@ -80,8 +80,11 @@ Result<TrialResult> run_trial(const RunSetup& setup, const TrialOptions& options
   for (const auto& b : setup.config.behaviours)
     names.push_back(b.name);
   sim_clock = std::chrono::nanoseconds(0);
-  core::Controller controller(core::controller_config(setup.config, options.seed),
-                              std::move(*behaviours), sim_now);
+  // A trial measures the behaviours: they run from the first tick, whatever the config's
+  // start_mode says (the shipped one is idle).
+  auto controller_settings = core::controller_config(setup.config, options.seed);
+  controller_settings.start_mode = core::DaemonMode::automatic;
+  core::Controller controller(controller_settings, std::move(*behaviours), sim_now);
   Simulation sim(setup.world, {options.seed, options.start_index, {}});
   oi::SensorStream stream(setup.config.stream_packets);
   sim.receive(oi::encode_start());  // what the serial link sends on open

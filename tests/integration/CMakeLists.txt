@@ -6,8 +6,9 @@ behave_integration_test(integration_daemon daemon_test.cpp supervisor_test.cpp)
 target_link_libraries(integration_daemon PRIVATE behave::oi nlohmann_json::nlohmann_json)
 target_compile_definitions(integration_daemon PRIVATE
   BEHAVE_DAEMON_BIN="$<TARGET_FILE:behaved>"
+  BEHAVE_SHIPPED_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins"
   BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")
-add_dependencies(integration_daemon behaved test_scripted test_wrong_abi test_hostile test_null_create
+add_dependencies(integration_daemon behaved docking obstacle_avoidance wall_following test_scripted test_wrong_abi test_hostile test_null_create
                  test_throwing_create test_throwing_static)
 
 behave_integration_test(integration_api api_test.cpp behavectl_test.cpp)

@@ -200,10 +200,11 @@ TEST(Daemon, CheckConfigAcceptsAGoodConfigAndNamesTheErrorOfABadOne) {
                       rig.write_config(scripted_behaviour("drive", 1, 1), "good.toml")});
   EXPECT_EQ(good.wait_exit(10s), 0);
   const auto bad_path = rig.write_config("", "bad.toml", "period_ms = \"fast\"\n");
-  test::Process bad({BEHAVE_DAEMON_BIN, "--check-config", "--config", bad_path});
+  // The file as --check-config's own argument, the form the shipped config's comment gives.
+  test::Process bad({BEHAVE_DAEMON_BIN, "--check-config", bad_path});
   EXPECT_EQ(bad.wait_exit(10s), 1);
   EXPECT_THAT(bad.stderr_text(),
-              HasSubstr(bad_path + ":8:13: control.period_ms: expected a number"));
+              HasSubstr(bad_path + ":9:13: control.period_ms: expected a number"));
   const auto missing = rig.write_config("[[behaviour]]\nname = \"ghost\"\n", "missing.toml");
   test::Process ghost({BEHAVE_DAEMON_BIN, "--check-config", "--config", missing});
   EXPECT_EQ(ghost.wait_exit(10s), 1);
@@ -291,6 +292,31 @@ TEST(Daemon, NotifiesReadyOnceStreamingAndFeedsTheWatchdog) {
   EXPECT_TRUE(notify.wait_for("WATCHDOG=1", 10s));
   rig.daemon().signal(SIGTERM);
   EXPECT_TRUE(notify.wait_for("STOPPING=1", 10s));
+}
+
+// The shipped config file as it is, as whoever runs the test (CI runs it as an ordinary
+// user too: RLIMIT_MEMLOCK 8 MiB, no SCHED_FIFO). It starts, streams, and does not move the
+// robot until asked: a reboot with the package installed never sets the robot driving.
+TEST(Daemon, TheShippedConfigStartsAsAnyUserAndNeverDrivesUntilAsked) {
+  DaemonRig rig(shipped_world("seed-arena"));
+  rig.start_daemon(std::string(BEHAVE_SOURCE_DIR) + "/config/behaved.toml",
+                   {"--device", rig.dir() + "/create2", "--socket", rig.socket_path(),
+                    "--plugin-dir", BEHAVE_SHIPPED_PLUGIN_DIR});
+  ASSERT_TRUE(rig.wait_for_op(op_stream, 10s)) << rig.daemon().stderr_text();
+  const auto moving = [](const Rx& rx) {
+    return rx.op == op_drive_direct && rx.data != std::vector<int>{0, 0, 0, 0};
+  };
+  const auto early = rig.wait_for(moving, 3s);
+  EXPECT_FALSE(early) << "moved by itself at t=" << early->t;
+  EXPECT_FALSE(rig.daemon().wait_exit(0ms)) << rig.daemon().stderr_text();
+  test::ApiClient c(rig.socket_path());
+  ASSERT_TRUE(c.receive_class("VERSION"));
+  const auto reply = c.request({{"class", "mode"}, {"mode", "auto"}});
+  ASSERT_TRUE(reply);
+  EXPECT_EQ((*reply)["class"], "OK") << reply->dump();
+  EXPECT_TRUE(rig.wait_for(moving, 10s));
+  rig.daemon().signal(SIGTERM);
+  EXPECT_EQ(rig.daemon().wait_exit(10s), 0) << rig.daemon().stderr_text();
 }
 
 TEST(Daemon, AFatalSignalStillStopsTheWheels) {

@@ -70,6 +70,9 @@ class DaemonRig {
     std::ofstream(path) << "[robot]\ndevice = \"" << link_
                         << "\"\n\n[control]\nrealtime_priority = 0\n"
                         << "lock_memory = false\nseed = 7\n"
+                        << (control.find("start_mode") == std::string::npos
+                                ? "start_mode = \"auto\"\n"
+                                : "")
                         << control << "\n[plugins]\ndir = \"" << BEHAVE_TEST_PLUGIN_DIR << "\"\n\n"
                         << "[socket]\npath = \"" << socket_path() << "\"\n"
                         << socket << "\n"

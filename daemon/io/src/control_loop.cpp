@@ -1,6 +1,7 @@
 #include "behave/io/control_loop.hpp"
 
 #include "behave/core/phase_align.hpp"
+#include "behave/io/memory_lock.hpp"
 
 #include <pthread.h>
 #include <sched.h>
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <stdexcept>
 
 namespace behave::io {
 namespace {
@@ -36,12 +38,19 @@ ControlLoop::~ControlLoop() {
 
 std::vector<std::string> ControlLoop::start(int priority, bool lock_memory) {
   std::vector<std::string> warnings;
-  if (lock_memory && ::mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
-    warnings.push_back(std::string("mlockall refused (") + std::strerror(errno) +
-                       "): the control thread may page-fault");
-  }
+  MemoryLockOutcome lock;
+  if (lock_memory) lock = lock_memory_within_limits(lock_headroom_bytes);
+  if (!lock.warning.empty()) warnings.push_back(lock.warning);
   running_ = true;
-  thread_ = std::thread([this] { run(); });
+  auto started = thread_.start([this] { run(); }, control_stack_bytes, "behaved-control");
+  if (!started && lock.locked) {
+    // The lock left too little to map the thread's stack: run unlocked rather than not at all.
+    unlock_memory();
+    warnings.push_back("control.lock_memory: " + started.error() + " with memory locked; " +
+                       "unlocked it: the control thread may page-fault");
+    started = thread_.start([this] { run(); }, control_stack_bytes, "behaved-control");
+  }
+  if (!started) throw std::runtime_error(started.error());
   if (priority > 0) {
     sched_param param{};
     param.sched_priority = priority;
@@ -51,7 +60,6 @@ std::vector<std::string> ControlLoop::start(int priority, bool lock_memory) {
                          std::strerror(rc) + "): the control thread runs at normal priority");
     }
   }
-  ::pthread_setname_np(thread_.native_handle(), "behaved-control");
   return warnings;
 }
 

@@ -19,10 +19,7 @@ std::atomic<bool> exit_requested{false};
 // status say it was not asked for, so that systemd's Restart=on-failure restarts.
 void on_unasked_exit() {
   if (exit_requested.load()) return;
-  const int fd = serial_fd.load();
-  if (fd >= 0) {
-    [[maybe_unused]] const auto n = ::write(fd, stop_bytes, sizeof stop_bytes);
-  }
+  write_fatal_stop();
   static constexpr char why[] =
       "<2>behaved: exit() called by a plugin: robot stopped, exiting 70\n";
   [[maybe_unused]] const auto m = ::write(2, why, sizeof why - 1);
@@ -30,10 +27,7 @@ void on_unasked_exit() {
 }
 
 void on_fatal(int signo) {
-  const int fd = serial_fd.load();
-  if (fd >= 0) {
-    [[maybe_unused]] const auto n = ::write(fd, stop_bytes, sizeof stop_bytes);
-  }
+  write_fatal_stop();
   ::signal(signo, SIG_DFL);
   ::raise(signo);
 }
@@ -57,6 +51,13 @@ void install_fatal_signal_handlers() {
 void install_exit_guard() {
   std::atexit(on_unasked_exit);
   std::at_quick_exit(on_unasked_exit);
+}
+
+void write_fatal_stop() {
+  const int fd = serial_fd.load();
+  if (fd >= 0) {
+    [[maybe_unused]] const auto n = ::write(fd, stop_bytes, sizeof stop_bytes);
+  }
 }
 
 void request_exit() {

@@ -25,7 +25,7 @@ TEST(Config, TheShippedConfigLoadsWithTheSeedsThreeBehavioursInOrder) {
   EXPECT_EQ(c->behaviours[1].name, "obstacle_avoidance");
   EXPECT_EQ(c->behaviours[2].name, "wall_following");
   EXPECT_TRUE(c->behaviours[1].preempts_manual);
-  EXPECT_EQ(c->start_mode, "auto");
+  EXPECT_EQ(c->start_mode, "idle");  // a reboot never starts the robot moving
   EXPECT_EQ(c->stream_packets, std::vector<std::uint8_t>(oi::default_stream_packets.begin(),
                                                          oi::default_stream_packets.end()));
 }

@@ -6,16 +6,22 @@
 #include <chrono>
 #include <future>
 #include <memory>
-#include <thread>
 #include <vector>
 
 #include "behave/core/controller.hpp"
 #include "behave/core/histogram.hpp"
 #include "behave/io/mailbox.hpp"
+#include "behave/io/thread.hpp"
 
 namespace behave::io {
 
 inline constexpr std::size_t max_reported_behaviours = 16;
+// The control thread's stack: the controller and the shipped behaviours use a few KiB; a
+// plugin gets the rest. Explicit, because mlockall locks all of it.
+inline constexpr std::size_t control_stack_bytes = 1 << 20;
+// What mlockall must leave unlocked-but-lockable for the mappings that follow it (thread
+// stacks, the API's buffers, a reload's plugins).
+inline constexpr std::size_t lock_headroom_bytes = 32 << 20;
 
 struct BehaviourStatus {
   bool enabled = false;
@@ -71,8 +77,9 @@ class ControlLoop {
               std::chrono::nanoseconds align_after = std::chrono::nanoseconds(0));
   ~ControlLoop();
 
-  // Starts the thread; asks for SCHED_FIFO at `priority` (0: don't) and mlockall. What it
-  // could not get is returned as warnings (the loop runs anyway).
+  // Starts the thread; asks for SCHED_FIFO at `priority` (0: don't) and mlockall (where
+  // RLIMIT_MEMLOCK allows it). What it could not get is returned as warnings: the loop runs
+  // anyway. Throws only if no thread can be started at all.
   std::vector<std::string> start(int priority, bool lock_memory);
   void stop();
   // Asks the thread to end and waits at most `timeout` for it; false if it did not (a
@@ -95,7 +102,7 @@ class ControlLoop {
   std::chrono::nanoseconds period_;
   LoopChannels& channels_;
   std::chrono::nanoseconds align_after_;
-  std::thread thread_;
+  Thread thread_;
   std::promise<void> finished_;
   std::future<void> finished_future_ = finished_.get_future();
   std::atomic<bool> running_{false};

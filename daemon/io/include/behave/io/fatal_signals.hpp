@@ -13,5 +13,7 @@ void install_fatal_signal_handlers();
 // again once everything is built, so that it runs before any later static's destructor.
 void install_exit_guard();
 void request_exit();
+// The same stop, written now (async-signal-safe): for a way out that is none of the above.
+void write_fatal_stop();
 
 }  // namespace behave::io

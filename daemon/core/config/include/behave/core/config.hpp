@@ -41,7 +41,7 @@ struct Config {
   int realtime_priority = 50;       // control.realtime_priority: SCHED_FIFO, 0 = off
   bool lock_memory = true;          // control.lock_memory: mlockall
   double stale_after_ms = 60.0;     // control.stale_after_ms: no motion on older frames
-  std::string start_mode = "auto";  // control.start_mode: idle, auto or manual
+  std::string start_mode = "idle";  // control.start_mode: idle (never drives by itself), auto, manual
   double max_wheel_speed_mm_s = 350.0;  // control.max_wheel_speed_mm_s
   double manual_timeout_ms = 500.0;     // control.manual_timeout_ms: dead-man for drive
   int quarantine_after = 3;             // control.quarantine_after: strikes
