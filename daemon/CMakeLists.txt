@@ -20,6 +20,7 @@ add_library(behave_io STATIC
   io/src/supervisor.cpp
   io/src/memory_lock.cpp
   io/src/thread.cpp
+  io/src/reload_worker.cpp
   io/src/log.cpp
   io/src/notify.cpp
   io/src/serial_link.cpp

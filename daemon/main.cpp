@@ -58,8 +58,8 @@ static int run_main(int argc, char** argv) {
   auto* check = app.add_option("--check-config", check_path,
                                "validate the configuration (FILE, else --config's) and its "
                                "plugins, then exit")
-                   ->expected(0, 1)
-                   ->type_name("[FILE]");
+                    ->expected(0, 1)
+                    ->type_name("[FILE]");
   app.add_option("--safe-stop", safe_stop_device, "write the stop sequence to DEVICE and exit");
   app.add_flag("--version", version, "print the version and exit");
   app.add_flag("--debug", debug, "log debug messages");
@@ -87,7 +87,8 @@ static int run_main(int argc, char** argv) {
   if (!device.empty()) config->device = device;
   if (!socket.empty()) config->socket_path = socket;
   if (!plugin_dir.empty()) config->plugin_dir = plugin_dir;
-  behave::io::Daemon daemon(std::move(*config), {config_path, layout.plugin_dir.string()});
+  behave::io::Daemon daemon(std::move(*config),
+                            {config_path, layout.plugin_dir.string(), plugin_dir, check_only});
   if (const auto status = daemon.init(); !status) {
     spdlog::error("{}", status.error());
     return 1;

@@ -29,10 +29,12 @@ add_library(behave_host STATIC
   host/src/behaviour_set.cpp
   host/src/install_layout.cpp
   host/src/plugin_loader.cpp
-  host/src/plugin_preflight.cpp)
+  host/src/plugin_preflight.cpp
+  host/src/quarantine_store.cpp)
 add_library(behave::host ALIAS behave_host)
 target_include_directories(behave_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/host/include)
-target_link_libraries(behave_host PUBLIC behave::tick behave::config ${CMAKE_DL_LIBS})
+target_link_libraries(behave_host PUBLIC behave::tick behave::config nlohmann_json::nlohmann_json
+                                          ${CMAKE_DL_LIBS})
 behave_warnings(behave_host)
 # Where the binaries find their plugins, config and worlds (install_layout.cpp).
 set_source_files_properties(host/src/install_layout.cpp PROPERTIES COMPILE_DEFINITIONS

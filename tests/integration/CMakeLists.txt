@@ -2,14 +2,14 @@ find_package(nlohmann_json 3.11 REQUIRED)
 behave_integration_test(integration_sim sim_serve_test.cpp)
 target_link_libraries(integration_sim PRIVATE behave::oi)
 
-behave_integration_test(integration_daemon daemon_test.cpp supervisor_test.cpp)
+behave_integration_test(integration_daemon daemon_test.cpp supervisor_test.cpp reload_test.cpp)
 target_link_libraries(integration_daemon PRIVATE behave::oi nlohmann_json::nlohmann_json)
 target_compile_definitions(integration_daemon PRIVATE
   BEHAVE_DAEMON_BIN="$<TARGET_FILE:behaved>"
   BEHAVE_SHIPPED_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins"
   BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")
 add_dependencies(integration_daemon behaved docking obstacle_avoidance wall_following test_scripted test_wrong_abi test_hostile test_null_create
-                 test_throwing_create test_throwing_static)
+                 test_throwing_create test_throwing_static test_versioned_1 test_versioned_2)
 
 behave_integration_test(integration_api api_test.cpp behavectl_test.cpp)
 find_package(nlohmann_json 3.11 REQUIRED)

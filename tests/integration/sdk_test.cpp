@@ -24,11 +24,12 @@ TEST(Sdk, TheInstalledDaemonLoadsTheOutOfTreePluginByNameAndItDrives) {
   ASSERT_TRUE(rig.ready());
   // No plugins.dir: the daemon searches its install's own plugin directory.
   const auto config = rig.dir() + "/behaved.toml";
-  std::ofstream(config) << "[robot]\ndevice = \"" << rig.dir() << "/create2\"\n"
-                        << "[control]\nrealtime_priority = 0\nlock_memory = false\n"
-                        << "[socket]\npath = \"" << rig.socket_path() << "\"\n"
-                        << "[[behaviour]]\nname = \"cruise\"\n"
-                        << "[behaviour.params]\nspeed_mm_s = 120\n";
+  std::ofstream(config)
+      << "[robot]\ndevice = \"" << rig.dir() << "/create2\"\n"
+      << "[control]\nrealtime_priority = 0\nlock_memory = false\nstart_mode = \"auto\"\n"
+      << "[socket]\npath = \"" << rig.socket_path() << "\"\n"
+      << "[[behaviour]]\nname = \"cruise\"\n"
+      << "[behaviour.params]\nspeed_mm_s = 120\n";
   rig.start_daemon(config);
   // Open space at the start pose: both wheels at 120 mm/s, right wheel first, big-endian.
   const auto drive = rig.wait_for([](const Rx& rx) {

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <filesystem>
+
 #include "support/api_client.hpp"
 #include "support/daemon_rig.hpp"
 
@@ -22,6 +24,14 @@ bool moving(const Rx& rx) {
 bool zero_drive(const Rx& rx) {
   return rx.op == 145 && rx.data == std::vector<int>{0, 0, 0, 0};
 }
+// Both wheels at `mm_s` (Drive Direct: right, then left, big-endian).
+bool drive_at(const Rx& rx, int mm_s) {
+  return rx.op == 145 &&
+         rx.data == std::vector<int>{mm_s >> 8, mm_s & 0xff, mm_s >> 8, mm_s & 0xff};
+}
+
+// The hard limit far away, for the tests of what comes before it.
+const std::string no_stuck_limit = "stuck_limit_ms = 60000\n";
 
 std::string hostile(const std::string& fault) {
   return "[[behaviour]]\nname = \"hostile\"\nplugin = \"test_hostile\"\n[behaviour.params]\n"
@@ -61,7 +71,7 @@ void expect_sigterm_stops_and_exits(DaemonRig& rig) {
 
 TEST(Supervisor, AStepThatLoopsForEverIsStoppedReportedAndSigtermStillStops) {
   DaemonRig rig(test::shipped_world("seed-arena"));
-  rig.start_daemon(rig.write_config(hostile("loop")));
+  rig.start_daemon(rig.write_config(hostile("loop"), "behaved.toml", no_stuck_limit));
   ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
   expect_stopped_and_reported(rig);
   EXPECT_THAT(rig.daemon().stderr_text(), ::testing::HasSubstr("stalled in behaviour hostile"));
@@ -70,7 +80,7 @@ TEST(Supervisor, AStepThatLoopsForEverIsStoppedReportedAndSigtermStillStops) {
 
 TEST(Supervisor, AStepThatBlocksForEverIsStoppedReportedAndSigtermStillStops) {
   DaemonRig rig(test::shipped_world("seed-arena"));
-  rig.start_daemon(rig.write_config(hostile("block")));
+  rig.start_daemon(rig.write_config(hostile("block"), "behaved.toml", no_stuck_limit));
   ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
   expect_stopped_and_reported(rig);
   expect_sigterm_stops_and_exits(rig);
@@ -102,6 +112,89 @@ TEST(Supervisor, AStepThatSleepsIsStoppedAndThenQuarantinedByItsWallTime) {
   EXPECT_FALSE(moved) << "a moving command at t=" << moved->t;
 }
 
+// The hostile plugin from a copy in the rig's directory (so that a test may change the file),
+// over a scripted behaviour that drives at 100 mm/s when it is the one in charge.
+std::string stuck_then_cruise(const std::string& plugin_path, int after_steps) {
+  return "[[behaviour]]\nname = \"hostile\"\nplugin = \"" + plugin_path +
+         "\"\n[behaviour.params]\nfault = \"loop\"\nafter_steps = " + std::to_string(after_steps) +
+         "\ndrive_mm_s = 200\n\n" + test::scripted_behaviour("cruise", 100, 100);
+}
+
+bool cruising(const Rx& rx) {
+  return rx.op == 145 && rx.data == std::vector<int>{0, 100, 0, 100};
+}
+
+nlohmann::json hostile_status(DaemonRig& rig) {
+  test::ApiClient c(rig.socket_path());
+  if (!c.receive_class("VERSION")) return {};
+  const auto status = c.request({{"class", "status"}});
+  return status ? (*status)["behaviours"][0] : nlohmann::json{};
+}
+
+void expect_stuck_exit(DaemonRig& rig) {
+  ASSERT_TRUE(rig.wait_for(moving, 15s)) << "it drives before the fault";
+  EXPECT_EQ(rig.daemon().wait_exit(15s), 75) << rig.daemon().stderr_text();
+  ASSERT_TRUE(rig.wait_for([](const Rx& rx) { return rx.op == 173; }, 5s));
+  const auto& seen = rig.seen();
+  ASSERT_GE(seen.size(), 3U);
+  EXPECT_TRUE(zero_drive(seen[seen.size() - 3]));
+  EXPECT_EQ(seen[seen.size() - 2].op, 128);
+  EXPECT_THAT(rig.daemon().stderr_text(),
+              ::testing::HasSubstr("stuck for over 500 ms in behaviour 'hostile'"));
+}
+
+// Past the hard limit the daemon writes the stop sequence, records the behaviour in step as
+// quarantined in its state directory and exits 75, for systemd to restart it. After the
+// restart it stays quarantined, with the reason in STATUS, while the next behaviour drives;
+// `enable` clears it, and so does a changed plugin file.
+TEST(Supervisor, AStepStuckPastTheHardLimitEndsTheDaemonAndStaysQuarantinedAfterARestart) {
+  DaemonRig rig(test::shipped_world("seed-arena"));
+  const auto plugin = rig.dir() + "/hostile.so";
+  std::filesystem::copy_file(std::string(BEHAVE_TEST_PLUGIN_DIR) + "/test_hostile.so", plugin);
+  const std::string limit = "stuck_limit_ms = 500\n";
+  const auto sticks = rig.write_config(stuck_then_cruise(plugin, 30), "sticks.toml", limit);
+  // The same behaviour and plugin file; its fault comes too late to matter here.
+  const auto behaves = rig.write_config(stuck_then_cruise(plugin, 1000000), "behaves.toml", limit);
+
+  rig.start_daemon(sticks);
+  expect_stuck_exit(rig);
+
+  rig.start_daemon(behaves);  // what systemd's Restart=on-failure does
+  ASSERT_TRUE(rig.wait_for(cruising, 15s)) << "the next behaviour is in charge";
+  auto status = hostile_status(rig);
+  EXPECT_EQ(status["quarantined"], true) << status.dump();
+  EXPECT_THAT(status.value("reason", ""), ::testing::HasSubstr("stuck in step over 500 ms"));
+
+  {
+    test::ApiClient c(rig.socket_path());
+    ASSERT_TRUE(c.receive_class("VERSION"));
+    const auto enabled = c.request({{"class", "enable"}, {"name", "hostile"}});
+    ASSERT_TRUE(enabled);
+    EXPECT_EQ((*enabled)["class"], "OK") << enabled->dump();
+  }
+  EXPECT_EQ(hostile_status(rig)["quarantined"], false);
+  EXPECT_TRUE(rig.wait_for([](const Rx& rx) { return drive_at(rx, 200); }, 5s));
+  rig.daemon().signal(SIGTERM);
+  EXPECT_EQ(rig.daemon().wait_exit(10s), 0);
+  rig.start_daemon(behaves);
+  ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
+  EXPECT_TRUE(rig.wait_for([](const Rx& rx) { return drive_at(rx, 200); }, 15s))
+      << "enabled, the record is gone: it runs after a restart";
+  EXPECT_EQ(hostile_status(rig)["quarantined"], false);
+  rig.daemon().signal(SIGTERM);
+  EXPECT_EQ(rig.daemon().wait_exit(10s), 0);
+
+  rig.start_daemon(sticks);
+  expect_stuck_exit(rig);
+  // A rebuilt plugin is another file: its record no longer applies.
+  std::filesystem::last_write_time(
+      plugin, std::filesystem::last_write_time(plugin) + std::chrono::seconds(1));
+  rig.start_daemon(behaves);
+  EXPECT_TRUE(rig.wait_for([](const Rx& rx) { return drive_at(rx, 200); }, 15s))
+      << "a changed plugin file clears the quarantine";
+  EXPECT_EQ(hostile_status(rig)["quarantined"], false);
+}
+
 // exit() from a plugin: the stop is written on the way out and the status says it was not
 // asked for (Restart=on-failure restarts it).
 TEST(ExitGuard, APluginThatCallsExitStopsTheRobotAndTheStatusIsNotZero) {
@@ -119,11 +212,18 @@ TEST(ExitGuard, APluginThatCallsExitStopsTheRobotAndTheStatusIsNotZero) {
   }
 }
 
-TEST(ExitGuard, AConfigureThatCallsExitFailsTheCheck) {
+// Configure runs first in a child: its exit() is reported by path and stage, and neither
+// the check nor the daemon goes on; the robot is not touched.
+TEST(ExitGuard, AConfigureThatCallsExitFailsTheCheckAndTheStartNamingThePath) {
   DaemonRig rig(test::shipped_world("seed-arena"));
   const auto config = rig.write_config(hostile("exit_in_configure"));
-  test::Process check({BEHAVE_DAEMON_BIN, "--config", config, "--check-config"});
-  EXPECT_EQ(check.wait_exit(10s), 70);
+  test::Process check({BEHAVE_DAEMON_BIN, "--check-config", config});
+  EXPECT_EQ(check.wait_exit(10s), 1);
+  EXPECT_THAT(check.stderr_text(), ::testing::HasSubstr("test_hostile.so, called exit()"));
+  rig.start_daemon(config);
+  EXPECT_EQ(rig.daemon().wait_exit(10s), 1);
+  EXPECT_THAT(rig.daemon().stderr_text(), ::testing::HasSubstr("test_hostile.so, called exit()"));
+  EXPECT_FALSE(rig.wait_for([](const Rx& rx) { return rx.op >= 0; }, 500ms));
 }
 
 // Entry points that misbehave: the check and the daemon exit 1 naming the plugin's path, and

@@ -72,9 +72,10 @@ class ApiClient {
     return std::nullopt;
   }
   // Sends a request and returns its reply (the first OK/ERROR/STATUS/... that is not an event).
-  std::optional<nlohmann::json> request(const nlohmann::json& j) {
+  std::optional<nlohmann::json> request(
+      const nlohmann::json& j, std::chrono::milliseconds timeout = std::chrono::seconds(10)) {
     if (!send(j)) return std::nullopt;
-    while (auto m = receive()) {
+    while (auto m = receive(timeout)) {
       if (m->is_object() && m->value("class", "") != "EVENT") return m;
     }
     return std::nullopt;

@@ -73,7 +73,8 @@ class DaemonRig {
                         << (control.find("start_mode") == std::string::npos
                                 ? "start_mode = \"auto\"\n"
                                 : "")
-                        << control << "\n[plugins]\ndir = \"" << BEHAVE_TEST_PLUGIN_DIR << "\"\n\n"
+                        << control << "\n[plugins]\ndir = \"" << BEHAVE_TEST_PLUGIN_DIR << "\"\n"
+                        << "state_dir = \"" << dir_ << "/state\"\n\n"
                         << "[socket]\npath = \"" << socket_path() << "\"\n"
                         << socket << "\n"
                         << extra;

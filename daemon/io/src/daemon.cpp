@@ -38,6 +38,14 @@ std::uint64_t seed_from(std::int64_t configured) {
 }
 
 // Zero drive, Start (Passive), Stop (Off): what the robot is left with.
+std::vector<std::pair<std::string, core::FileIdentity>> plugin_files(
+    const std::vector<core::GuardedBehaviour>& behaviours) {
+  std::vector<std::pair<std::string, core::FileIdentity>> out;
+  for (const auto& b : behaviours)
+    out.emplace_back(b.plugin().path(), b.plugin().identity());
+  return out;
+}
+
 std::vector<oi::Bytes> stop_sequence() {
   return {oi::encode_drive_direct(DriveCommand::stop()), oi::encode_start(), oi::encode_stop()};
 }
@@ -64,6 +72,11 @@ Status Daemon::init() {
   if (!behaviours) return Error{behaviours.error()};
   for (const auto& b : config_.behaviours)
     names_.push_back(b.name);
+  plugin_files_ = plugin_files(*behaviours);
+  if (!options_.check_only) {
+    open_quarantine_store();
+    apply_persisted_quarantines(*behaviours);
+  }
   const auto seed = seed_from(config_.seed);
   controller_ =
       std::make_unique<core::Controller>(core::controller_config(config_, seed),
@@ -149,8 +162,93 @@ void Daemon::start_loop() {
   chores.keep_awake = std::chrono::duration<double>(config_.keep_awake_s);
   chores.device = config_.device;
   housekeeping_ = std::make_unique<Housekeeping>(io_, chores, notifier_, *loop_, *link_);
-  supervisor_ = std::make_unique<Supervisor>(io_, SupervisorSettings{chores.period, 2}, *loop_,
-                                             *controller_, *link_, names_);
+  SupervisorSettings watch;
+  watch.period = chores.period;
+  watch.stuck_limit = std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double, std::milli>(config_.stuck_limit_ms));
+  watch.on_stuck = [this](int behaviour) { give_up_on_stuck_tick(behaviour); };
+  supervisor_ = std::make_unique<Supervisor>(io_, watch, *loop_, *controller_, *link_, names_);
+  ReloadSettings reload;
+  reload.config_path = options_.config_path;
+  reload.default_plugin_dir = options_.plugin_dir;
+  reload.plugin_dir_override = options_.plugin_dir_override;
+  reload_worker_ = std::make_unique<ReloadWorker>(io_, reload);
+}
+
+void Daemon::open_quarantine_store() {
+  const auto dir = core::prepare_state_dir(config_.state_dir);
+  if (!dir) {
+    spdlog::warn(
+        "{}: a behaviour quarantined for a stuck step will not stay quarantined after "
+        "a restart",
+        dir.error());
+    return;
+  }
+  quarantine_store_.emplace(*dir / "quarantine.json");
+  auto records = quarantine_store_->load();
+  if (!records) {
+    spdlog::warn("{}; starting with no persisted quarantines", records.error());
+    return;
+  }
+  persisted_ = std::move(*records);
+}
+
+// A record whose plugin file changed since is dropped: the plugin is not the one that stuck.
+void Daemon::apply_persisted_quarantines(std::vector<core::GuardedBehaviour>& behaviours) {
+  if (persisted_.empty()) return;
+  auto kept = core::apply_quarantines(persisted_, behaviours);
+  for (const auto& r : kept)
+    spdlog::warn("behaviour '{}' stays quarantined: {}", r.behaviour, r.reason);
+  if (kept == persisted_) return;
+  spdlog::info("{} persisted quarantine(s) cleared: their plugin files changed",
+               persisted_.size() - kept.size());
+  persisted_ = std::move(kept);
+  if (const auto saved = quarantine_store_->save(persisted_); !saved)
+    spdlog::warn("{}", saved.error());
+}
+
+// `behavectl enable NAME` clears the quarantine in the tick; here, its record.
+void Daemon::forget_enabled_quarantines(const core::ControlOutput& out) {
+  if (persisted_.empty()) return;
+  const auto before = persisted_.size();
+  for (const auto& reply : out.replies) {
+    if (reply.refusal != core::Refusal::none || !reply.enabled || reply.behaviour < 0 ||
+        static_cast<std::size_t>(reply.behaviour) >= names_.size())
+      continue;
+    const auto& name = names_[static_cast<std::size_t>(reply.behaviour)];
+    std::erase_if(persisted_, [&](const core::QuarantineRecord& r) { return r.behaviour == name; });
+  }
+  if (persisted_.size() == before) return;
+  spdlog::info("persisted quarantine cleared: the behaviour was enabled again");
+  if (const auto saved = quarantine_store_->save(persisted_); !saved)
+    spdlog::warn("{}", saved.error());
+}
+
+// The tick will not come back. Stop the robot, record who was in step, and end the process
+// without running any destructor (the stuck code is still running): systemd restarts it.
+void Daemon::give_up_on_stuck_tick(int behaviour) {
+  link_->write_now(stop_sequence());
+  const bool known = behaviour >= 0 && static_cast<std::size_t>(behaviour) < names_.size();
+  const std::string name = known ? names_[static_cast<std::size_t>(behaviour)] : "";
+  if (known && quarantine_store_) {
+    const auto& [path, identity] = plugin_files_[static_cast<std::size_t>(behaviour)];
+    persisted_.push_back({name, path, identity,
+                          "stuck in step over " + std::to_string(int(config_.stuck_limit_ms)) +
+                              " ms before a restart; enable it or change its plugin to clear"});
+    if (const auto saved = quarantine_store_->save(persisted_); !saved)
+      spdlog::error("{}", saved.error());
+  }
+  spdlog::error(
+      "the control thread has been stuck for over {} ms{}: robot stopped; exiting {} so that "
+      "the service restarts{}",
+      int(config_.stuck_limit_ms), known ? " in behaviour '" + name + "'" : "",
+      stuck_tick_exit_status,
+      known && quarantine_store_
+          ? "; it stays quarantined (" + quarantine_store_->file().string() + ")"
+          : "");
+  spdlog::default_logger()->flush();
+  link_->write_now(stop_sequence());
+  std::_Exit(stuck_tick_exit_status);
 }
 
 // The snapshot is the control thread's last word; while it is stalled the supervisor's is
@@ -225,6 +323,7 @@ void Daemon::drain_outputs() {
 // The tick's effect, carried as it is: every command whole, in order.
 void Daemon::act(const core::ControlOutput& out) {
   if (out.new_behaviour_set) reload_took_effect();
+  forget_enabled_quarantines(out);
   housekeeping_->set_mode(out.mode);
   events_->tick(out, status_);
   for (const auto& command : out.commands)
@@ -233,39 +332,42 @@ void Daemon::act(const core::ControlOutput& out) {
   control_api_->answer(out.replies);
 }
 
-// Parses and loads off the control thread; the control thread swaps the set in at its next
-// tick boundary, and the reply waits for that tick. A config that fails leaves the running
-// set as it is.
+// Checked and loaded on the reload worker, off both hot threads; the control thread swaps
+// the set in at its next tick boundary, and the reply waits for that tick. A config that
+// fails leaves the running set as it is.
 void Daemon::reload(ChangeDone done) {
-  if (reload_done_) {
+  if (reload_done_ || reload_worker_->busy()) {
     done({"a reload is already under way"});
     return;
   }
   notifier_.reloading();
-  std::string error;
-  auto config = core::load_config(options_.config_path);
-  if (!config) {
-    error = config.error();
-  } else if (auto behaviours = core::build_behaviours(*config, options_.plugin_dir); !behaviours) {
-    error = behaviours.error();
-  } else if (!channels_.next_set.push(std::make_unique<BehaviourSet>(std::move(*behaviours)))) {
-    error = "the control thread has not taken the last reload yet";
-  } else {
-    reload_names_.clear();
-    for (const auto& b : config->behaviours)
-      reload_names_.push_back(b.name);
-    reload_done_ = std::move(done);
-    return;
-  }
+  reload_done_ = std::move(done);
+  reload_worker_->start([this](PreparedReload prepared) { finish_reload(std::move(prepared)); });
+}
+
+void Daemon::finish_reload(PreparedReload prepared) {
+  if (!prepared.error.empty()) return refuse_reload(prepared.error);
+  apply_persisted_quarantines(prepared.behaviours);
+  auto files = plugin_files(prepared.behaviours);
+  if (!channels_.next_set.push(std::make_unique<BehaviourSet>(std::move(prepared.behaviours))))
+    return refuse_reload("the control thread has not taken the last reload yet");
+  reload_plugin_files_ = std::move(files);
+  reload_names_.clear();
+  for (const auto& b : prepared.config->behaviours)
+    reload_names_.push_back(b.name);
+}
+
+void Daemon::refuse_reload(const std::string& error) {
   spdlog::error("reload refused, the running behaviours stay: {}", error);
   api_->broadcast({{"class", "EVENT"}, {"event", "reload"}, {"ok", false}, {"message", error}});
   notifier_.ready();
-  done({error});
+  if (auto done = std::exchange(reload_done_, nullptr)) done({error});
 }
 
 void Daemon::reload_took_effect() {
   names_ = std::move(reload_names_);
   reload_names_.clear();
+  plugin_files_ = std::move(reload_plugin_files_);
   spdlog::info("reload: {} behaviours swapped in (other settings take effect at restart)",
                names_.size());
   api_->broadcast({{"class", "EVENT"}, {"event", "reload"}, {"ok", true}});
@@ -319,6 +421,13 @@ void Daemon::shutdown() {
   api_->close();
   arm_fatal_stop(-1);
   io_.stop();
+  if (reload_worker_->busy()) {
+    // Its thread is in a plugin's configure: nothing may be destroyed under it.
+    spdlog::warn("a reload was still loading plugins: exiting without waiting for it");
+    spdlog::default_logger()->flush();
+    request_exit();
+    std::_Exit(0);
+  }
 }
 
 }  // namespace behave::io

@@ -43,6 +43,10 @@ void Supervisor::check() {
   // Whole, at once, and again while it lasts (a lost byte must not leave the wheels turning).
   link_.send(oi::encode_drive_direct(DriveCommand::stop()));
   ++stops_written_;
+  if (since > settings_.stuck_limit && settings_.on_stuck && !gave_up_) {
+    gave_up_ = true;
+    settings_.on_stuck(controller_.stepping());
+  }
   if (stalled_) return;
   stalled_ = true;
   const int in = controller_.stepping();

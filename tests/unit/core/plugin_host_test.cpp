@@ -47,12 +47,29 @@ TEST(PluginLoader, ACreateThatThrowsIsAnErrorNamingThePath) {
 }
 
 // It throws out of dlopen, which ends the process: the preflight loads it in a child.
+BehaviourConfig entry(const std::string& plugin, const std::string& fault = "") {
+  BehaviourConfig b;
+  b.name = "b";
+  b.plugin = test::test_plugin(plugin);
+  if (!fault.empty()) b.params.set("fault", fault);
+  return b;
+}
+
 TEST(PluginLoader, AStaticInitialiserThatThrowsIsFoundByThePreflightNamingThePath) {
-  const auto checked = preflight_plugin(test::test_plugin("test_throwing_static"), "");
+  const auto checked = preflight_plugin(entry("test_throwing_static"), "");
   ASSERT_FALSE(checked);
   EXPECT_THAT(checked.error(), HasSubstr("test_throwing_static.so ended the process with"));
   EXPECT_THAT(checked.error(), HasSubstr("a static initialiser threw"));
-  EXPECT_TRUE(preflight_plugin(test::test_plugin("test_scripted"), ""));
+  EXPECT_TRUE(preflight_plugin(entry("test_scripted"), ""));
+}
+
+// Its configure runs in the child too: an exit there is reported as configure's, by path.
+TEST(PluginLoader, AConfigureThatExitsIsFoundByThePreflightNamingThePath) {
+  const auto checked = preflight_plugin(entry("test_hostile", "exit_in_configure"), "");
+  ASSERT_FALSE(checked);
+  EXPECT_THAT(checked.error(), HasSubstr("its configure, in "));
+  EXPECT_THAT(checked.error(), HasSubstr("test_hostile.so, called exit()"));
+  EXPECT_TRUE(preflight_plugin(entry("test_hostile", "loop"), ""));
 }
 
 TEST(PluginLoader, FindsAPluginByNameInThePluginDirectory) {

@@ -63,6 +63,7 @@ void read_control(TomlFields& f, Config& c) {
       .read_in("max_wheel_speed_mm_s", c.max_wheel_speed_mm_s, 10, 500)
       .read_in("manual_timeout_ms", c.manual_timeout_ms, 50, 10000)
       .read("quarantine_after", strikes)
+      .read_in("stuck_limit_ms", c.stuck_limit_ms, 100, 60000)
       .read("evidence_frames", evidence)
       .read_in("cliff_hold_ms", c.cliff_hold_ms, 0, 5000)
       .read_in("bump_creep_mm_s", c.bump_creep_mm_s, 0, 500)
@@ -149,7 +150,8 @@ Result<Config> load_config(const std::string& path) {
   section(top, "robot", [&](TomlFields& f) { read_robot(f, c); });
   section(top, "control", [&](TomlFields& f) { read_control(f, c); });
   section(top, "socket", [&](TomlFields& f) { read_socket(f, c); });
-  section(top, "plugins", [&](TomlFields& f) { f.read("dir", c.plugin_dir); });
+  section(top, "plugins",
+          [&](TomlFields& f) { f.read("dir", c.plugin_dir).read("state_dir", c.state_dir); });
   std::set<std::string> names;
   if (const auto* entries = top.array("behaviour")) {
     std::size_t index = 0;

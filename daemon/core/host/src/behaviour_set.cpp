@@ -12,7 +12,7 @@ Result<std::vector<GuardedBehaviour>> build_behaviours(const Config& config,
   out.reserve(config.behaviours.size());
   for (const auto& b : config.behaviours) {
     if (preflight) {
-      if (auto checked = preflight_plugin(b.plugin, dir); !checked)
+      if (auto checked = preflight_plugin(b, dir); !checked)
         return Error{b.where + ": behaviour '" + b.name + "': " + checked.error()};
     }
     auto plugin = load_plugin(b.plugin, dir);

@@ -1,15 +1,100 @@
 #include "behave/core/plugin_loader.hpp"
 
 #include <dlfcn.h>
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/sendfile.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <map>
+#include <mutex>
 
 #include <exception>
 #include <filesystem>
 
 namespace behave::core {
+namespace {
+
+// What dlopen(path) gives is whatever was first loaded under that name, for as long as it
+// stays loaded, and a C++ plugin often stays loaded for good (STB_GNU_UNIQUE symbols make
+// dlclose a no-op). So the loader remembers which file each path held when it was opened;
+// a path whose file has changed since is loaded from a private copy instead.
+struct Residents {
+  std::mutex lock;
+  std::map<std::string, FileIdentity> by_path;
+};
+Residents& residents() {
+  static Residents r;
+  return r;
+}
+
+// True if dlopen(path) would give the file that is there now (or nothing is loaded yet).
+bool resident_is_current(const std::string& path, const FileIdentity& now) {
+  auto& r = residents();
+  std::lock_guard guard(r.lock);
+  const auto [it, inserted] = r.by_path.try_emplace(path, now);
+  return inserted || it->second == now;
+}
+
+struct OpenedLibrary {
+  void* handle = nullptr;
+  int copy_fd = -1;  // the private copy's memfd, kept open while the library is loaded
+  std::string error;
+};
+
+// A copy in memory (memfd): its /proc/self/fd name is unique while the fd stays open.
+OpenedLibrary open_private_copy(const std::string& path) {
+  const int in = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (in < 0) return {nullptr, -1, std::strerror(errno)};
+  struct stat st {};
+  ::fstat(in, &st);
+  const int copy = ::memfd_create("behave-plugin", MFD_CLOEXEC);
+  bool copied = copy >= 0;
+  for (off_t offset = 0; copied && offset < st.st_size;) {
+    const auto n = ::sendfile(copy, in, &offset, static_cast<std::size_t>(st.st_size - offset));
+    copied = n > 0;
+  }
+  const int saved_errno = errno;
+  ::close(in);
+  if (!copied) {
+    if (copy >= 0) ::close(copy);
+    return {nullptr, -1, std::string("cannot copy it: ") + std::strerror(saved_errno)};
+  }
+  const std::string name = "/proc/self/fd/" + std::to_string(copy);
+  void* handle = ::dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) {
+    std::string error = ::dlerror();
+    ::close(copy);
+    return {nullptr, -1, error};
+  }
+  return {handle, copy, {}};
+}
+
+OpenedLibrary open_library(const std::string& path, const std::optional<FileIdentity>& now) {
+  if (!now || resident_is_current(path, *now)) {
+    void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    return {handle, -1, handle ? std::string() : std::string(::dlerror())};
+  }
+  return open_private_copy(path);
+}
+
+}  // namespace
 
 std::string resolve_plugin_path(const std::string& plugin, const std::string& plugin_dir) {
   if (plugin.find('/') != std::string::npos) return plugin;
   return (std::filesystem::path(plugin_dir) / (plugin + ".so")).string();
+}
+
+std::optional<FileIdentity> file_identity(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return std::nullopt;
+  return FileIdentity{
+      static_cast<std::uint64_t>(st.st_dev), static_cast<std::uint64_t>(st.st_ino),
+      static_cast<std::int64_t>(st.st_size),
+      static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1'000'000'000 + st.st_mtim.tv_nsec};
 }
 
 Result<LoadedPlugin> load_plugin(const std::string& plugin, const std::string& plugin_dir) {
@@ -19,9 +104,15 @@ Result<LoadedPlugin> load_plugin(const std::string& plugin, const std::string& p
   }
   // (A static initialiser that throws ends the process from inside dlopen: preflight_plugin
   // finds that in a child first.)
-  void* raw = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!raw) return Error{"plugin '" + plugin + "': cannot load " + path + ": " + ::dlerror()};
-  std::shared_ptr<void> library(raw, [](void* handle) { ::dlclose(handle); });
+  const auto identity = file_identity(path);
+  const auto opened = open_library(path, identity);
+  if (!opened.handle)
+    return Error{"plugin '" + plugin + "': cannot load " + path + ": " + opened.error};
+  void* raw = opened.handle;
+  std::shared_ptr<void> library(raw, [fd = opened.copy_fd](void* handle) {
+    ::dlclose(handle);
+    if (fd >= 0) ::close(fd);
+  });
   using Entry = const PluginDescriptor* (*)();
   auto entry = reinterpret_cast<Entry>(::dlsym(raw, plugin_entry_symbol));
   if (!entry) {
@@ -48,6 +139,7 @@ Result<LoadedPlugin> load_plugin(const std::string& plugin, const std::string& p
   if (!instance) return Error{"plugin '" + plugin + "': " + path + ": create() returned null"};
   LoadedPlugin loaded(std::move(library), descriptor, instance);
   loaded.set_path(path);
+  if (identity) loaded.set_identity(*identity);
   return loaded;
 }
 

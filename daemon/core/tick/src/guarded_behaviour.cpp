@@ -124,7 +124,21 @@ void GuardedBehaviour::deactivate() {
   }
 }
 
+void GuardedBehaviour::quarantine(std::string_view reason) {
+  quarantined_ = true;
+  std::snprintf(reason_.data(), reason_.size(), "%.*s", static_cast<int>(reason.size()),
+                reason.data());
+  deactivate();
+}
+
 void GuardedBehaviour::set_enabled(bool enabled) {
+  if (enabled && quarantined_) {
+    quarantined_ = false;
+    strikes_ = 0;
+    wall_overruns_ = 0;
+    reason_[0] = '\0';
+    if (enabled_) activate();
+  }
   if (enabled == enabled_) return;
   if (!enabled) deactivate();
   enabled_ = enabled;

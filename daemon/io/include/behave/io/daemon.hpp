@@ -3,11 +3,13 @@
 // the control thread; the tick's effect comes whole from the control thread and is only
 // carried to the robot here. main() builds one and runs it.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "behave/core/config.hpp"
 #include "behave/core/controller.hpp"
+#include "behave/core/quarantine_store.hpp"
 #include "behave/io/api_server.hpp"
 #include "behave/io/asio.hpp"
 #include "behave/io/control_api.hpp"
@@ -15,6 +17,7 @@
 #include "behave/io/event_log.hpp"
 #include "behave/io/housekeeping.hpp"
 #include "behave/io/notify.hpp"
+#include "behave/io/reload_worker.hpp"
 #include "behave/io/serial_link.hpp"
 #include "behave/io/supervisor.hpp"
 
@@ -22,7 +25,9 @@ namespace behave::io {
 
 struct DaemonOptions {
   std::string config_path;
-  std::string plugin_dir;  // the command line's or the built-in default
+  std::string plugin_dir;           // the built-in default, when the config names none
+  std::string plugin_dir_override;  // --plugin-dir: outranks the config's, on reload too
+  bool check_only = false;          // --check-config: init() changes nothing on disk
 };
 
 class Daemon {
@@ -47,11 +52,17 @@ class Daemon {
   void drain_outputs();
   void act(const core::ControlOutput& out);
   void reload(ChangeDone done);
+  void finish_reload(PreparedReload prepared);
+  void refuse_reload(const std::string& error);
   void reload_took_effect();
   nlohmann::json stats() const;
   void shutdown();
   void log_statistics() const;
   void annotate_status(nlohmann::json& status) const;
+  void open_quarantine_store();
+  void apply_persisted_quarantines(std::vector<core::GuardedBehaviour>& behaviours);
+  void forget_enabled_quarantines(const core::ControlOutput& out);
+  [[noreturn]] void give_up_on_stuck_tick(int behaviour);
 
   core::Config config_;
   DaemonOptions options_;
@@ -69,15 +80,22 @@ class Daemon {
   std::unique_ptr<EventLog> events_;
   std::unique_ptr<Housekeeping> housekeeping_;
   std::unique_ptr<Supervisor> supervisor_;
+  std::unique_ptr<ReloadWorker> reload_worker_;
   Notifier notifier_;
   LinkState link_state_ = LinkState::closed;
   bool ready_sent_ = false;
   std::vector<std::string> names_;
-  std::vector<core::ControlOutput> drained_;  // one drain's outputs, reused
-  core::Histogram sense_to_act_;              // frame arrival to its drive being written
-  StatusSnapshot status_;                     // the newest the control thread published
-  ChangeDone reload_done_;                    // a reload waiting for its set to run
+  // The running set's plugin files, by priority, for the stuck-tick record (kept here: the
+  // I/O thread must not read the set while the control thread is in it).
+  std::vector<std::pair<std::string, core::FileIdentity>> plugin_files_;
+  std::optional<core::QuarantineStore> quarantine_store_;
+  std::vector<core::QuarantineRecord> persisted_;  // quarantines the store holds
+  std::vector<core::ControlOutput> drained_;       // one drain's outputs, reused
+  core::Histogram sense_to_act_;                   // frame arrival to its drive being written
+  StatusSnapshot status_;                          // the newest the control thread published
+  ChangeDone reload_done_;                         // a reload waiting for its set to run
   std::vector<std::string> reload_names_;
+  std::vector<std::pair<std::string, core::FileIdentity>> reload_plugin_files_;
 };
 
 }  // namespace behave::io

@@ -4,7 +4,8 @@
 // exit() or quick_exit() that main did not ask for (a plugin's): the same stop, and status 70.
 namespace behave::io {
 
-inline constexpr int unasked_exit_status = 70;  // EX_SOFTWARE
+inline constexpr int unasked_exit_status = 70;     // EX_SOFTWARE
+inline constexpr int stuck_tick_exit_status = 75;  // EX_TEMPFAIL: a tick stuck past the limit
 
 // The descriptor may change as the link reconnects; -1 disarms.
 void arm_fatal_stop(int serial_fd);

@@ -4,8 +4,9 @@
 // writes a zero drive itself and repeats it every half period while the tick is overdue, so
 // the robot never keeps a command nobody is deciding any more. It names the behaviour that
 // was in step; STATUS shows `control: stalled`, and the systemd watchdog stops being fed
-// (Housekeeping reads the same heartbeat).
+// (Housekeeping reads the same heartbeat). Past the stuck limit it hands over to on_stuck.
 #include <chrono>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,10 @@ namespace behave::io {
 struct SupervisorSettings {
   std::chrono::nanoseconds period{std::chrono::milliseconds(15)};
   int margin_periods = 2;
+  // A tick stuck this long will not come back: on_stuck is called (once) with the index of
+  // the behaviour in step (-1: none), to stop the robot, record it and end the process.
+  std::chrono::nanoseconds stuck_limit{std::chrono::seconds(1)};
+  std::function<void(int behaviour)> on_stuck;
 };
 
 class Supervisor {
@@ -44,6 +49,7 @@ class Supervisor {
   SerialLink& link_;
   const std::vector<std::string>& names_;
   bool stalled_ = false;
+  bool gave_up_ = false;
   std::string stalled_in_;
   std::uint64_t stops_written_ = 0;
 };

@@ -36,15 +36,17 @@ struct Config {
   double reconnect_max_s = 5.0;      // robot.reconnect_max_s: backoff ceiling
   double keep_awake_s = 60.0;        // robot.keep_awake_s: BRC pulse when docked
 
-  double period_ms = 15.0;          // control.period_ms
-  double align_after_ms = 1.0;      // control.align_after_ms: tick this long after a frame; 0 = off
-  int realtime_priority = 50;       // control.realtime_priority: SCHED_FIFO, 0 = off
-  bool lock_memory = true;          // control.lock_memory: mlockall
-  double stale_after_ms = 60.0;     // control.stale_after_ms: no motion on older frames
-  std::string start_mode = "idle";  // control.start_mode: idle (never drives by itself), auto, manual
+  double period_ms = 15.0;       // control.period_ms
+  double align_after_ms = 1.0;   // control.align_after_ms: tick this long after a frame; 0 = off
+  int realtime_priority = 50;    // control.realtime_priority: SCHED_FIFO, 0 = off
+  bool lock_memory = true;       // control.lock_memory: mlockall
+  double stale_after_ms = 60.0;  // control.stale_after_ms: no motion on older frames
+  std::string start_mode =
+      "idle";  // control.start_mode: idle (never drives by itself), auto, manual
   double max_wheel_speed_mm_s = 350.0;  // control.max_wheel_speed_mm_s
   double manual_timeout_ms = 500.0;     // control.manual_timeout_ms: dead-man for drive
   int quarantine_after = 3;             // control.quarantine_after: strikes
+  double stuck_limit_ms = 1000.0;  // control.stuck_limit_ms: a tick stuck this long ends behaved
   int evidence_frames = 3;  // control.evidence_frames: fresh frames that must agree on a change
   double cliff_hold_ms = 500.0;    // control.cliff_hold_ms: a cliff forbids moving to it this long
   double bump_creep_mm_s = 100.0;  // control.bump_creep_mm_s: wheel speed cap while bumped
@@ -59,7 +61,9 @@ struct Config {
   std::string control_group;         // socket.control_group: may change
   int max_clients = 64;              // socket.max_clients
 
-  std::string plugin_dir;                   // plugins.dir (empty: the built-in default)
+  std::string plugin_dir;  // plugins.dir (empty: the built-in default)
+  std::string state_dir;   // plugins.state_dir: persisted quarantines ("" = $STATE_DIRECTORY, else
+                           // /tmp/behaved-state-UID)
   std::vector<BehaviourConfig> behaviours;  // [[behaviour]], highest priority first
 };
 

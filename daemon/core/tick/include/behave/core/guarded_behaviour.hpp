@@ -47,8 +47,11 @@ class GuardedBehaviour {
   // `cpu` times the step against step_budget, `wall` (if given) against wall_budget.
   std::optional<Proposal> step(const Context& context, NowFn cpu, NowFn wall = nullptr);
 
-  // Joins or leaves the running set; the plugin's hooks are guarded too.
+  // Joins or leaves the running set; the plugin's hooks are guarded too. Enabling clears a
+  // quarantine: the user has asked for it to run again.
   void set_enabled(bool enabled);
+  // Quarantined from outside the tick (a stuck step persisted across a restart).
+  void quarantine(std::string_view reason);
   void activate();
   void deactivate();
 
@@ -64,6 +67,7 @@ class GuardedBehaviour {
   const StepStats& stats() const { return stats_; }
   const std::optional<Proposal>& last_proposal() const { return last_proposal_; }
   LoadedPlugin& plugin() { return plugin_; }
+  const LoadedPlugin& plugin() const { return plugin_; }
 
  private:
   void strike(std::string_view why);
