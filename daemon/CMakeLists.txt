@@ -9,6 +9,13 @@ include(GNUInstallDirs)
 
 # The daemon's I/O side: serial link, control thread, signals, notify. Only main.cpp and the
 # tests include it.
+# The allocator hooks (operator new/delete replaced): an OBJECT library, so that linking it
+# always brings the replacement in. behaved and behave-sim's runner use it.
+add_library(behave_alloc OBJECT alloc/src/held_bytes.cpp)
+add_library(behave::alloc ALIAS behave_alloc)
+target_include_directories(behave_alloc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/alloc/include)
+behave_warnings(behave_alloc)
+
 add_library(behave_io STATIC
   io/src/api_server.cpp
   io/src/control_api.cpp
@@ -26,7 +33,8 @@ add_library(behave_io STATIC
   io/src/serial_link.cpp
   io/src/status_json.cpp)
 target_include_directories(behave_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io/include)
-target_link_libraries(behave_io PUBLIC behave::core Boost::headers spdlog::spdlog Threads::Threads)
+target_link_libraries(behave_io PUBLIC behave::core behave::alloc Boost::headers spdlog::spdlog
+                                        Threads::Threads)
 target_compile_definitions(behave_io PRIVATE BEHAVE_VERSION="${PROJECT_VERSION}")
 behave_warnings(behave_io)
 

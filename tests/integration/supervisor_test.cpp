@@ -195,6 +195,35 @@ TEST(Supervisor, AStepStuckPastTheHardLimitEndsTheDaemonAndStaysQuarantinedAfter
   EXPECT_EQ(hostile_status(rig)["quarantined"], false);
 }
 
+// A step that keeps 1 MiB each time: over its per-step memory budget (64 KiB) three times,
+// it is quarantined, and the behaviour below it drives; the daemon never runs out.
+TEST(Supervisor, AStepThatLeaksIsQuarantinedAndTheNextBehaviourDrives) {
+  DaemonRig rig(test::shipped_world("seed-arena"));
+  rig.start_daemon(
+      rig.write_config(hostile("leak") + test::scripted_behaviour("cruise", 100, 100)));
+  ASSERT_TRUE(rig.wait_for([](const Rx& rx) { return drive_at(rx, 200); }, 15s));
+  ASSERT_TRUE(rig.wait_for(cruising, 5s)) << "the next behaviour never took over";
+  const auto status = hostile_status(rig);
+  EXPECT_EQ(status["quarantined"], true) << status.dump();
+  EXPECT_THAT(status.value("reason", ""), ::testing::HasSubstr("memory"));
+  EXPECT_FALSE(rig.wait_for([](const Rx& rx) { return drive_at(rx, 200); }, 1s));
+  rig.daemon().signal(SIGTERM);
+  EXPECT_EQ(rig.daemon().wait_exit(10s), 0);
+}
+
+// abort() or a segfault in step: the fatal-signal handler writes the stop, and the process
+// dies of its signal (a failure: systemd restarts it).
+TEST(ExitGuard, APluginThatAbortsOrSegfaultsStopsTheRobotAndDiesOfItsSignal) {
+  for (const auto& [fault, signo] : {std::pair{"abort", SIGABRT}, std::pair{"segfault", SIGSEGV}}) {
+    DaemonRig rig(test::shipped_world("seed-arena"));
+    rig.start_daemon(rig.write_config(hostile(fault)));
+    ASSERT_TRUE(rig.wait_for(moving, 15s)) << fault;
+    EXPECT_EQ(rig.daemon().wait_exit(10s), 128 + signo) << fault;
+    ASSERT_TRUE(rig.wait_for(zero_drive, 5s)) << fault;
+    EXPECT_FALSE(rig.wait_for(moving, 1s)) << fault;
+  }
+}
+
 // exit() from a plugin: the stop is written on the way out and the status says it was not
 // asked for (Restart=on-failure restarts it).
 TEST(ExitGuard, APluginThatCallsExitStopsTheRobotAndTheStatusIsNotZero) {

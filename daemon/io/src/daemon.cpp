@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <random>
 
+#include "behave/alloc/held_bytes.hpp"
 #include "behave/core/behaviour_set.hpp"
 #include "behave/io/fatal_signals.hpp"
 #include "behave/io/log.hpp"
@@ -81,6 +82,7 @@ Status Daemon::init() {
   controller_ =
       std::make_unique<core::Controller>(core::controller_config(config_, seed),
                                          std::move(*behaviours), thread_cpu_now, monotonic_now);
+  controller_->meter_held_bytes(alloc::thread_held_bytes);
   spdlog::info("{} behaviours loaded from {}; seed {}", names_.size(),
                config_.plugin_dir.empty() ? options_.plugin_dir : config_.plugin_dir, seed);
   return {};

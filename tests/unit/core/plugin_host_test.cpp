@@ -236,6 +236,68 @@ TEST(Guard, WallOverrunsThatAreNotInARowAreForgiven) {
   EXPECT_FALSE(b.quarantined());
 }
 
+// A fake allocator count: each step keeps `kept_per_step` bytes (the meter is read before
+// and after every step).
+std::int64_t kept_per_step = 0;
+std::int64_t held_reads = 0;
+std::int64_t fake_held() {
+  return (held_reads++ + 1) / 2 * kept_per_step;
+}
+
+std::optional<Proposal> step_metered(GuardedBehaviour& b) {
+  static SensorFrame frame;
+  std::mt19937_64 rng(1);
+  return b.step(Context{frame, TimePoint{}, 15ms, false, rng}, test::fake_now, nullptr, fake_held);
+}
+
+TEST(Guard, AStepThatKeepsMoreThanItsPerStepMemoryBudgetThreeTimesIsQuarantined) {
+  held_reads = 0;
+  kept_per_step = 100 * 1024;  // a 100 KiB leak each step; the budget is 64 KiB
+  auto b = scripted("leaky");
+  EXPECT_TRUE(step_metered(b));
+  EXPECT_TRUE(step_metered(b));
+  EXPECT_FALSE(b.quarantined());
+  EXPECT_FALSE(step_metered(b));
+  EXPECT_TRUE(b.quarantined());
+  EXPECT_THAT(std::string(b.quarantine_reason()), HasSubstr("per-step budget"));
+  EXPECT_EQ(b.stats().held_bytes, 3 * kept_per_step);
+}
+
+TEST(Guard, ASlowLeakIsQuarantinedOnceItHoldsMoreThanItsMemoryBudget) {
+  held_reads = 0;
+  kept_per_step = 1024;  // under the per-step budget, but it adds up
+  GuardPolicy policy;
+  policy.memory_budget_bytes = 64 * 1024;
+  auto b = scripted("slow_leak", {}, false, policy);
+  for (int i = 0; i < 64; ++i)
+    ASSERT_TRUE(step_metered(b)) << i;
+  EXPECT_FALSE(step_metered(b));  // the 65th KiB
+  EXPECT_TRUE(b.quarantined());
+  EXPECT_THAT(std::string(b.quarantine_reason()), HasSubstr("holds more memory than its budget"));
+}
+
+TEST(Guard, MemoryThatIsFreedAgainIsNotHeldAgainstIt) {
+  held_reads = 0;
+  kept_per_step = 0;  // allocates and frees within the step: nothing kept
+  auto b = scripted("tidy");
+  for (int i = 0; i < 1000; ++i)
+    ASSERT_TRUE(step_metered(b));
+  EXPECT_EQ(b.stats().held_bytes, 0);
+}
+
+// A quarantine from outside the tick (a stuck step, persisted) and enable clearing it.
+TEST(Guard, EnablingAQuarantinedBehaviourClearsItsQuarantine) {
+  auto b = scripted("stuck_before");
+  b.quarantine("stuck in step over 1000 ms before a restart");
+  EXPECT_TRUE(b.quarantined());
+  EXPECT_FALSE(step_once(b));
+  EXPECT_EQ(b.stats().steps, 0U);
+  b.set_enabled(true);
+  EXPECT_FALSE(b.quarantined());
+  EXPECT_EQ(std::string(b.quarantine_reason()), "");
+  EXPECT_TRUE(step_once(b));
+}
+
 TEST(Guard, ADisabledBehaviourIsNotStepped) {
   auto b = scripted("off");
   b.set_enabled(false);

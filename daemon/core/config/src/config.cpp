@@ -123,6 +123,12 @@ void read_behaviour(TomlFields& f, BehaviourConfig& b) {
   f.read("name", b.name, true).read("plugin", b.plugin).read("enabled", b.enabled);
   f.read("preempts_manual", b.preempts_manual).read_in("step_budget_ms", b.step_budget_ms, 0, 1000);
   f.read_in("wall_budget_ms", b.wall_budget_ms, 0, 1000);
+  f.read("step_memory_budget_kib", b.step_memory_budget_kib)
+      .read("memory_budget_mib", b.memory_budget_mib);
+  if (b.step_memory_budget_kib < 0 || b.step_memory_budget_kib > 1024 * 1024)
+    f.errors().add(f.node().source(), f.key_path("step_memory_budget_kib"), "must be 0..1048576");
+  if (b.memory_budget_mib < 0 || b.memory_budget_mib > 4096)
+    f.errors().add(f.node().source(), f.key_path("memory_budget_mib"), "must be 0..4096");
   if (b.plugin.empty()) b.plugin = b.name;
   if (const auto* params = f.table("params"))
     read_params(*params, f.key_path("params"), f.errors(), b.params);

@@ -27,6 +27,8 @@ Result<std::vector<GuardedBehaviour>> build_behaviours(const Config& config,
                              ? std::chrono::duration_cast<std::chrono::nanoseconds>(
                                    std::chrono::duration<double, std::milli>(b.wall_budget_ms))
                              : std::chrono::nanoseconds(0);
+    policy.step_memory_budget_bytes = b.step_memory_budget_kib * 1024;
+    policy.memory_budget_bytes = b.memory_budget_mib * 1024 * 1024;
     GuardedBehaviour guarded(b.name, std::move(*plugin), policy, b.enabled, b.preempts_manual);
     const auto status = guarded.configure(b.params);
     if (!status) {

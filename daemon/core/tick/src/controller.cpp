@@ -97,7 +97,7 @@ DriveCommand Controller::choose_drive(const ModeDecision& decision, const Sensor
     const auto arbitration = arbitrate(
         behaviours_, frame, now, period, rng_, clock_,
         [&](std::size_t i) { return !manual || behaviours_[i].preempts_manual(); }, stepping_,
-        wall_clock_);
+        wall_clock_, held_bytes_);
     if (arbitration.winner >= 0) {
       out.winner = arbitration.winner;
       out.action = arbitration.proposal.action;

@@ -46,15 +46,31 @@ void GuardedBehaviour::strike(std::string_view why) {
   deactivate();
 }
 
+bool GuardedBehaviour::within_memory_budgets(std::int64_t kept_bytes) {
+  stats_.held_bytes += kept_bytes;
+  if (policy_.memory_budget_bytes > 0 && stats_.held_bytes > policy_.memory_budget_bytes) {
+    strikes_ = policy_.strikes_to_quarantine - 1;  // a leak this size quarantines at once
+    strike("it holds more memory than its budget (a leak?)");
+    return false;
+  }
+  if (policy_.step_memory_budget_bytes > 0 && kept_bytes > policy_.step_memory_budget_bytes) {
+    strike("step kept more memory than its per-step budget");
+    return !quarantined_;
+  }
+  return true;
+}
+
 bool GuardedBehaviour::valid(const Proposal& p) const {
   const double limit = policy_.max_wheel_speed_mm_s;
   return p.drive.is_finite() && std::abs(p.drive.left_mm_s) <= limit &&
          std::abs(p.drive.right_mm_s) <= limit;
 }
 
-std::optional<Proposal> GuardedBehaviour::step(const Context& context, NowFn now, NowFn wall) {
+std::optional<Proposal> GuardedBehaviour::step(const Context& context, NowFn now, NowFn wall,
+                                               HeldBytesFn held) {
   last_proposal_.reset();
   if (!enabled_ || quarantined_) return std::nullopt;
+  const std::int64_t held_before = held ? held() : 0;
   const auto wall_started = wall ? wall() : std::chrono::nanoseconds(0);
   const auto started = now();
   std::optional<Proposal> proposal;
@@ -66,6 +82,7 @@ std::optional<Proposal> GuardedBehaviour::step(const Context& context, NowFn now
   }
   const auto took = now() - started;
   const auto wall_took = wall ? wall() - wall_started : std::chrono::nanoseconds(0);
+  const std::int64_t kept_bytes = held ? held() - held_before : 0;
   ++stats_.steps;
   stats_.last = took;
   stats_.total += took;
@@ -74,6 +91,7 @@ std::optional<Proposal> GuardedBehaviour::step(const Context& context, NowFn now
     strike("step threw an exception");
     return std::nullopt;
   }
+  if (!within_memory_budgets(kept_bytes)) return std::nullopt;
   // A late answer is still used (the tick is not lost), but it counts against the plugin.
   if (policy_.step_budget.count() > 0 && took > policy_.step_budget) {
     strike("step exceeded its time budget");

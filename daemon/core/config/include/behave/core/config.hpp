@@ -17,8 +17,10 @@ struct BehaviourConfig {
   bool preempts_manual = false;  // preempts_manual: may take over from manual driving
   double step_budget_ms = 2.0;   // step_budget_ms: a longer step counts against it (0: none)
   double wall_budget_ms = 10.0;  // wall_budget_ms: in wall time, counted when in a row (0: none)
-  Params params;                 // [behaviour.params]: handed to the plugin
-  std::string where;             // file:line:column of the entry
+  std::int64_t step_memory_budget_kib = 64;  // step_memory_budget_kib: kept by one step (0: none)
+  std::int64_t memory_budget_mib = 16;       // memory_budget_mib: held over all steps (0: none)
+  Params params;                             // [behaviour.params]: handed to the plugin
+  std::string where;                         // file:line:column of the entry
 };
 
 struct Config {

@@ -22,14 +22,14 @@ template <class Eligible>
 Arbitration arbitrate(std::span<GuardedBehaviour> behaviours, const SensorFrame& frame,
                       TimePoint now, std::chrono::nanoseconds period, std::mt19937_64& rng,
                       NowFn clock, Eligible eligible, std::atomic<int>& stepping,
-                      NowFn wall_clock = nullptr) {
+                      NowFn wall_clock = nullptr, HeldBytesFn held = nullptr) {
   Arbitration result;
   for (std::size_t i = 0; i < behaviours.size(); ++i) {
     auto& b = behaviours[i];
     stepping.store(static_cast<int>(i), std::memory_order_relaxed);
     const bool preempted = b.last_proposal().has_value() && !b.won_last_tick();
     const Context context{frame, now, period, b.won_last_tick(), rng, preempted};
-    auto proposal = b.step(context, clock, wall_clock);
+    auto proposal = b.step(context, clock, wall_clock, held);
     if (proposal && result.winner < 0 && eligible(i)) {
       result.winner = static_cast<int>(i);
       result.proposal = *proposal;

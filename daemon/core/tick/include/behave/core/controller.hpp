@@ -56,6 +56,8 @@ class Controller {
 
   ControlOutput step(const SensorFrame& frame, TimePoint now,
                      std::span<const ControlRequest> requests = {});
+  // Counts what each step keeps on the heap against the behaviours' memory budgets.
+  void meter_held_bytes(HeldBytesFn held) { held_bytes_ = held; }
 
   std::span<GuardedBehaviour> behaviours() { return behaviours_; }
   std::span<const GuardedBehaviour> behaviours() const { return behaviours_; }
@@ -82,6 +84,7 @@ class Controller {
   std::vector<GuardedBehaviour> behaviours_;
   NowFn clock_;
   NowFn wall_clock_;
+  HeldBytesFn held_bytes_ = nullptr;
   ModeManager modes_;
   SafetyFilter safety_;
   std::mt19937_64 rng_;

@@ -15,6 +15,8 @@ namespace behave::core {
 
 // Monotonic nanoseconds; the daemon passes the steady clock, tests a fake.
 using NowFn = std::chrono::nanoseconds (*)();
+// Bytes the calling thread holds on the heap; the daemon passes its allocator hooks' count.
+using HeldBytesFn = std::int64_t (*)();
 
 struct GuardPolicy {
   std::chrono::nanoseconds step_budget{std::chrono::milliseconds(2)};  // CPU time; 0 = none
@@ -23,6 +25,11 @@ struct GuardPolicy {
   // preempted once (without SCHED_FIFO, on a busy machine) is not the plugin's fault.
   std::chrono::nanoseconds wall_budget{std::chrono::milliseconds(10)};  // 0 = none
   int strikes_to_quarantine = 3;
+  // Memory a step keeps (allocates and does not free): more than this in one step is a
+  // strike; more than memory_budget_bytes held over all its steps quarantines at once.
+  // Counted only where a HeldBytesFn is given; 0 = none.
+  std::int64_t step_memory_budget_bytes = 64 * 1024;
+  std::int64_t memory_budget_bytes = 16 * 1024 * 1024;
   double max_wheel_speed_mm_s = create2::max_wheel_speed_mm_s;
 };
 
@@ -33,6 +40,7 @@ struct StepStats {
   std::chrono::nanoseconds total{0};
   std::uint64_t proposals = 0;
   std::uint64_t wins = 0;
+  std::int64_t held_bytes = 0;  // kept over all its steps (allocated minus freed)
 };
 
 class GuardedBehaviour {
@@ -44,8 +52,10 @@ class GuardedBehaviour {
   Status configure(const Params& params);
 
   // Steps the plugin: nullopt if it has no opinion, is disabled, quarantined, or failed.
-  // `cpu` times the step against step_budget, `wall` (if given) against wall_budget.
-  std::optional<Proposal> step(const Context& context, NowFn cpu, NowFn wall = nullptr);
+  // `cpu` times the step against step_budget, `wall` (if given) against wall_budget;
+  // `held` (if given) measures the memory it keeps against the memory budgets.
+  std::optional<Proposal> step(const Context& context, NowFn cpu, NowFn wall = nullptr,
+                               HeldBytesFn held = nullptr);
 
   // Joins or leaves the running set; the plugin's hooks are guarded too. Enabling clears a
   // quarantine: the user has asked for it to run again.
@@ -71,6 +81,8 @@ class GuardedBehaviour {
 
  private:
   void strike(std::string_view why);
+  // What the step kept; false if that quarantined it.
+  bool within_memory_budgets(std::int64_t kept_bytes);
   bool valid(const Proposal& proposal) const;
 
   std::string name_;
