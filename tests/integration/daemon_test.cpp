@@ -315,6 +315,16 @@ TEST(Daemon, TheShippedConfigStartsAsAnyUserAndNeverDrivesUntilAsked) {
   ASSERT_TRUE(reply);
   EXPECT_EQ((*reply)["class"], "OK") << reply->dump();
   EXPECT_TRUE(rig.wait_for(moving, 10s));
+  rig.wait_for([](const Rx&) { return false; }, 2s);  // let them run a while
+  // The real daemon's allocator hooks: the shipped behaviours' steps keep nothing.
+  const auto stats = c.request({{"class", "stats"}});
+  ASSERT_TRUE(stats);
+  ASSERT_EQ((*stats)["behaviours"].size(), 3U);
+  for (const auto& b : (*stats)["behaviours"]) {
+    EXPECT_GT(b["steps"].get<int>(), 0) << b.dump();
+    EXPECT_EQ(b["held_bytes"], 0) << b.dump();
+    EXPECT_EQ(b["quarantined"], false) << b.dump();
+  }
   rig.daemon().signal(SIGTERM);
   EXPECT_EQ(rig.daemon().wait_exit(10s), 0) << rig.daemon().stderr_text();
 }

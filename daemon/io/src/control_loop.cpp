@@ -152,6 +152,7 @@ void ControlLoop::publish_status(TimePoint now, const core::ControlOutput& out) 
     std::memcpy(s.quarantine_reason.data(), reason.data(), n);
     s.quarantine_reason[n] = '\0';
     s.steps = b.stats().steps;
+    s.held_bytes = b.stats().held_bytes;
     s.last_step = b.stats().last;
     s.max_step = b.stats().max;
     s.mean_step = b.stats().steps ? b.stats().total / static_cast<std::int64_t>(b.stats().steps)

@@ -162,6 +162,7 @@ json stats_json(const StatusSnapshot& s, const std::vector<std::string>& names,
                           {"last_step_us", us(b.last_step)},
                           {"mean_step_us", us(b.mean_step)},
                           {"max_step_us", us(b.max_step)},
+                          {"held_bytes", b.held_bytes},
                           {"quarantined", b.quarantined}});
   }
   json jitter_buckets = json::array();

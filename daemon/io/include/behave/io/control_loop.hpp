@@ -34,6 +34,7 @@ struct BehaviourStatus {
   std::chrono::nanoseconds last_step{0};
   std::chrono::nanoseconds max_step{0};
   std::chrono::nanoseconds mean_step{0};
+  std::int64_t held_bytes = 0;  // what its steps kept on the heap, in all
 };
 
 struct LoopStats {
