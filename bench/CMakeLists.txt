@@ -22,6 +22,15 @@ if(BEHAVE_BUILD_TESTS)  # these load the scripted test plugin
   target_compile_definitions(bench_loop_jitter PRIVATE BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")
   add_dependencies(bench_loop_jitter test_scripted)
   behave_warnings(bench_loop_jitter)
+
+  # The real daemon and simulator with the hostile test plugins (the integration tests' rig).
+  add_executable(bench_supervisor supervisor_faults.cpp)
+  target_link_libraries(bench_supervisor PRIVATE behave_test_support)
+  target_compile_definitions(bench_supervisor PRIVATE
+    BEHAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BEHAVE_SIM_BIN="$<TARGET_FILE:behave-sim>"
+    BEHAVE_DAEMON_BIN="$<TARGET_FILE:behaved>" BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")
+  add_dependencies(bench_supervisor behaved behave-sim test_hostile test_scripted)
+  behave_warnings(bench_supervisor)
 endif()
 
 find_package(nlohmann_json 3.11 REQUIRED)

@@ -99,13 +99,15 @@ void write_svg(const Simulation& sim, const std::string& path) {
   if (!out) std::cerr << "behave-sim: cannot write " << path << '\n';
 }
 
-// One line per command: "rx t=SECONDS op=OPCODE data=B,B,... mode=MODE".
+// One line per command: "rx t=SECONDS op=OPCODE data=B,B,... mode=MODE wall=SECONDS"; wall
+// is CLOCK_MONOTONIC when the command was taken off the pty (for timing from outside).
 void echo_commands(Simulation& sim) {
   sim.observe_commands([](SimDuration at, const oi::RobotCommand& c, OiMode mode) {
+    const double wall = std::chrono::duration<double>(WallClock::now().time_since_epoch()).count();
     std::printf("rx t=%.3f op=%u data=", std::chrono::duration<double>(at).count(), c.opcode);
     for (std::size_t i = 0; i < c.data.size(); ++i)
       std::printf(i ? ",%u" : "%u", c.data[i]);
-    std::printf(" mode=%s\n", std::string(name(mode)).c_str());
+    std::printf(" mode=%s wall=%.6f\n", std::string(name(mode)).c_str(), wall);
     std::fflush(stdout);
   });
 }

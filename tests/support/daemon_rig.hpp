@@ -18,6 +18,7 @@ struct Rx {
   std::vector<int> data;
   std::string mode;
   std::string event;  // set for "event" lines instead
+  double wall = 0;    // CLOCK_MONOTONIC seconds when the simulator took the command
 };
 
 inline std::optional<Rx> parse_echo(const std::string& line) {
@@ -34,6 +35,7 @@ inline std::optional<Rx> parse_echo(const std::string& line) {
     }
     const auto key = field.substr(0, eq), value = field.substr(eq + 1);
     if (key == "t") rx.t = std::stod(value);
+    if (key == "wall") rx.wall = std::stod(value);
     if (key == "op") rx.op = std::stoi(value);
     if (key == "mode") rx.mode = value;
     if (key == "data") {
