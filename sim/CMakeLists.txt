@@ -20,7 +20,8 @@ behave_warnings(behave_sim)
 # The lockstep runner: the real control core and plugins against the simulated robot.
 find_package(nlohmann_json 3.11 REQUIRED)
 add_library(behave_sim_runner STATIC src/runner.cpp src/run_command.cpp)
-target_link_libraries(behave_sim_runner PUBLIC behave_sim behave::core nlohmann_json::nlohmann_json)
+target_link_libraries(behave_sim_runner PUBLIC behave_sim behave::core behave::alloc
+                                               nlohmann_json::nlohmann_json)
 behave_warnings(behave_sim_runner)
 
 add_executable(behave-sim src/main.cpp)

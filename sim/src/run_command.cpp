@@ -49,7 +49,8 @@ json summary_json(const Summary& s) {
           {"wall_error_rms_mm", s.wall_error_rms_mm},
           {"max_dwell_s", s.max_dwell_s},
           {"max_at_edge_s", s.max_at_edge_s},
-          {"falls", s.falls}};
+          {"falls", s.falls},
+          {"quarantines", s.quarantines}};
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <map>
 #include <numbers>
 
+#include "behave/alloc/held_bytes.hpp"
 #include "behave/core/behaviour_set.hpp"
 #include "behave/oi/sensor_stream.hpp"
 #include "behave/sim/svg.hpp"
@@ -85,6 +86,9 @@ Result<TrialResult> run_trial(const RunSetup& setup, const TrialOptions& options
   auto controller_settings = core::controller_config(setup.config, options.seed);
   controller_settings.start_mode = core::DaemonMode::automatic;
   core::Controller controller(controller_settings, std::move(*behaviours), sim_now);
+  // The daemon's memory budgets hold here too (allocation counts do not depend on the
+  // machine, unlike step times).
+  controller.meter_held_bytes(alloc::thread_held_bytes);
   Simulation sim(setup.world, {options.seed, options.start_index, {}});
   oi::SensorStream stream(setup.config.stream_packets);
   sim.receive(oi::encode_start());  // what the serial link sends on open
@@ -186,6 +190,7 @@ Summary summarise(const std::vector<TrialResult>& results, bool success_is_docki
     s.max_dwell_s = std::max(s.max_dwell_s, r.max_dwell_s);
     s.max_at_edge_s = std::max(s.max_at_edge_s, r.max_at_edge_s);
     s.falls += r.fell;
+    s.quarantines += r.quarantines;
     wall_sq += r.wall_error_rms_mm * r.wall_error_rms_mm * static_cast<double>(r.wall_samples);
     wall_samples += r.wall_samples;
   }

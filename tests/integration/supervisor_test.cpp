@@ -211,10 +211,11 @@ TEST(Supervisor, AStepThatLeaksIsQuarantinedAndTheNextBehaviourDrives) {
   EXPECT_EQ(rig.daemon().wait_exit(10s), 0);
 }
 
-// abort() or a segfault in step: the fatal-signal handler writes the stop, and the process
-// dies of its signal (a failure: systemd restarts it).
+// abort(), std::terminate() or a segfault in step: the fatal-signal handler writes the stop, and
+// the process dies of its signal (a failure: systemd restarts it).
 TEST(ExitGuard, APluginThatAbortsOrSegfaultsStopsTheRobotAndDiesOfItsSignal) {
-  for (const auto& [fault, signo] : {std::pair{"abort", SIGABRT}, std::pair{"segfault", SIGSEGV}}) {
+  for (const auto& [fault, signo] : {std::pair{"abort", SIGABRT}, std::pair{"terminate", SIGABRT},
+                                     std::pair{"segfault", SIGSEGV}}) {
     DaemonRig rig(test::shipped_world("seed-arena"));
     rig.start_daemon(rig.write_config(hostile(fault)));
     ASSERT_TRUE(rig.wait_for(moving, 15s)) << fault;

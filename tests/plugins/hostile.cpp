@@ -2,8 +2,8 @@
 // supervisor's tests:
 //   fault = "loop" (spins in step for ever) | "sleep" (sleeps sleep_ms in every step) |
 //           "block" (waits for ever on a value nobody sets) | "exit" | "quick_exit" (status 0,
-//           from step) | "abort" | "segfault" | "leak" (keeps leak_bytes more every step) |
-//           "exit_in_configure" | "slow_configure" (configure takes configure_ms, then it
+//           from step) | "abort" | "terminate" | "segfault" | "leak" (keeps leak_bytes more every
+//           step) | "exit_in_configure" | "slow_configure" (configure takes configure_ms, then it
 //           behaves)
 //   after_steps: how many good steps (driving at drive_mm_s) before the fault starts
 #include <chrono>
@@ -46,6 +46,7 @@ class Hostile : public behave::Behaviour {
     if (fault_ == "exit") std::exit(0);
     if (fault_ == "quick_exit") std::quick_exit(0);
     if (fault_ == "abort") std::abort();
+    if (fault_ == "terminate") std::terminate();
     if (fault_ == "segfault") {
       volatile int* nowhere = nullptr;
       *nowhere = 1;

@@ -29,6 +29,7 @@ target_compile_definitions(unit_sim PRIVATE BEHAVE_SOURCE_DIR="${PROJECT_SOURCE_
 behave_unit_test(unit_core
   core/config_test.cpp
   core/plugin_host_test.cpp
+  core/quarantine_store_test.cpp
   core/arbiter_test.cpp
   core/mode_manager_test.cpp
   core/controller_test.cpp

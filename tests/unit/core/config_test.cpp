@@ -79,7 +79,8 @@ TEST(Config, NanAndInfinityAreRefusedForEveryFloatKey) {
   for (const std::string key :
        {"[control]\nmax_wheel_speed_mm_s", "[control]\nmanual_timeout_ms", "[control]\nperiod_ms",
         "[control]\nstale_after_ms", "[control]\ncliff_hold_ms", "[control]\nbump_creep_mm_s",
-        "[robot]\nreconnect_max_s", "[robot]\nstream_timeout_ms", "[robot]\nkeep_awake_s"}) {
+        "[robot]\nreconnect_max_s", "[robot]\nstream_timeout_ms", "[robot]\nkeep_awake_s",
+        "[control]\nstuck_limit_ms"}) {
     for (const std::string value : {"nan", "inf", "-inf"}) {
       const auto path = write_config(key + " = " + value + "\n");
       auto c = load_config(path);
@@ -88,6 +89,25 @@ TEST(Config, NanAndInfinityAreRefusedForEveryFloatKey) {
       EXPECT_THAT(c.error(), HasSubstr("must be a finite number")) << c.error();
     }
   }
+}
+
+TEST(Config, TheSupervisorsAndTheGuardsLimitsAreBounded) {
+  EXPECT_THAT(load_config(write_config("[control]\nstuck_limit_ms = 10\n")).error(),
+              HasSubstr("control.stuck_limit_ms: must be a finite number between 100 and 60000"));
+  const std::string entry = "[[behaviour]]\nname = \"a\"\n";
+  EXPECT_THAT(load_config(write_config(entry + "step_memory_budget_kib = -1\n")).error(),
+              HasSubstr("step_memory_budget_kib: must be 0..1048576"));
+  EXPECT_THAT(load_config(write_config(entry + "memory_budget_mib = 5000\n")).error(),
+              HasSubstr("memory_budget_mib: must be 0..4096"));
+  auto c =
+      load_config(write_config("[control]\nstuck_limit_ms = 250\n[plugins]\n"
+                               "state_dir = \"/var/tmp/b\"\n" +
+                               entry + "step_memory_budget_kib = 8\nmemory_budget_mib = 2\n"));
+  ASSERT_TRUE(c) << c.error();
+  EXPECT_EQ(c->stuck_limit_ms, 250.0);
+  EXPECT_EQ(c->state_dir, "/var/tmp/b");
+  EXPECT_EQ(c->behaviours[0].step_memory_budget_kib, 8);
+  EXPECT_EQ(c->behaviours[0].memory_budget_mib, 2);
 }
 
 TEST(Config, AStreamThatDoesNotFitTheSlotIsRefused) {

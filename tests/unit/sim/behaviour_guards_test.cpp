@@ -42,11 +42,15 @@ TEST(Guards, TheShippedBehavioursDockFromTheOriginalsApproachAndStayDocked) {
 }
 
 TEST(Guards, TheShippedBehavioursFindAndReachTheDockInTheSeedArena) {
-  EXPECT_GE(run(shipped_setup("seed-arena"), 50).success_rate, 0.9);
+  const auto s = run(shipped_setup("seed-arena"), 50);
+  EXPECT_GE(s.success_rate, 0.9);
+  EXPECT_EQ(s.quarantines, 0U) << "the memory budgets are metered in the runner too";
 }
 
 TEST(Guards, TheShippedBehavioursFindAndReachTheDockInAFurnishedRoom) {
-  EXPECT_GE(run(shipped_setup("room"), 40).success_rate, 0.85);
+  const auto s = run(shipped_setup("room"), 40);
+  EXPECT_GE(s.success_rate, 0.85);
+  EXPECT_EQ(s.quarantines, 0U);
 }
 
 // Docking beside a stairwell, in Full mode, where only behaved's safety filter stands

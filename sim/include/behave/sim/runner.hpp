@@ -63,6 +63,7 @@ struct Summary {
   double max_dwell_s = 0.0;
   double max_at_edge_s = 0.0;
   int falls = 0;
+  std::uint64_t quarantines = 0;  // behaviours quarantined, over all trials
   double wall_error_rms_mm = 0.0;
   double bumps_per_m = 0.0;
 };
