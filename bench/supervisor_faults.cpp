@@ -102,12 +102,21 @@ double sigterm_to_stop_ms(bool stuck) {
       stuck ? rig.write_config(hostile("loop"), "behaved.toml", "stuck_limit_ms = 60000\n")
             : rig.write_config(behave::test::scripted_behaviour("cruise", 100, 100));
   rig.start_daemon(config);
-  if (!wire.next(moving, 15s)) return -1;
-  if (stuck && !wire.next(zero_drive, 10s)) return -1;  // the supervisor has it stopped
+  if (!wire.next(moving, 15s)) {
+    std::fprintf(stderr, "no sample: it never drove\n");
+    return -1;
+  }
+  if (stuck && !wire.next(zero_drive, 10s)) {  // the supervisor has it stopped
+    std::fprintf(stderr, "no sample: no zero drive while stuck\n");
+    return -1;
+  }
   const double sent = wall_s();
   rig.daemon().signal(SIGTERM);
   const auto start = wire.next([](const Rx& rx) { return rx.op == 128; }, 10s);
-  rig.daemon().wait_exit(10s);
+  const auto status = rig.daemon().wait_exit(10s);
+  if (!start)
+    std::fprintf(stderr, "no sample: no Start byte after SIGTERM (exit %d)\n%s\n",
+                 status.value_or(-1), rig.daemon().stderr_text().c_str());
   return start ? (start->wall - sent) * 1000 : -1;
 }
 
@@ -130,6 +139,14 @@ void report(const char* what, const std::vector<double>& v) {
 int main(int argc, char** argv) {
   const int runs = argc > 1 ? std::atoi(argv[1]) : 10;
   const int sigterm_runs = argc > 2 ? std::atoi(argv[2]) : 50;
+  if (runs == 0) {  // SIGTERM with a stuck plugin only
+    std::vector<double> v;
+    for (int i = 0; i < sigterm_runs; ++i) {
+      if (const double ms = sigterm_to_stop_ms(true); ms >= 0) v.push_back(ms);
+    }
+    report("with a plugin stuck in step", v);
+    return 0;
+  }
   std::printf("fault in step -> zero drive on the wire, -> process exit (%d runs each)\n", runs);
   for (const std::string fault :
        {"loop", "block", "sleep", "leak", "exit", "quick_exit", "abort", "segfault"}) {

@@ -1,7 +1,10 @@
 // The socket API against the real daemon, the real socket and behave-sim on a pty.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <memory>
 
@@ -262,6 +265,133 @@ TEST(Api, ClientsBeyondTheLimitAreTurnedAway) {
   ASSERT_TRUE(reply);
   EXPECT_EQ((*reply)["class"], "ERROR");
   EXPECT_THAT((*reply)["message"].get<std::string>(), HasSubstr("too many clients"));
+}
+
+// PROTOCOL.md promises the id back on every reply, errors included.
+TEST(Api, ErrorRepliesEchoTheIdOfTheirRequest) {
+  ApiRig api;
+  auto c = api.client();
+  for (const std::string bad :
+       {R"({"class":"launch","id":"a1"})", R"({"class":"drive","left_mm_s":"fast","id":"a1"})",
+        R"({"class":"watch","rate_hz":-5,"id":"a1"})"}) {
+    ASSERT_TRUE(c->send_raw(bad + "\n"));
+    const auto reply = c->receive();
+    ASSERT_TRUE(reply) << bad;
+    EXPECT_EQ((*reply)["class"], "ERROR") << bad;
+    EXPECT_EQ(reply->value("id", ""), "a1") << reply->dump();
+  }
+}
+
+// 1e-12 Hz once overflowed the timer's period: thousands of STATUS lines a second.
+TEST(Api, ATinyWatchRateIsClampedToTheSlowestTheDaemonServes) {
+  ApiRig api;
+  auto c = api.client();
+  const auto watch = c->request({{"class", "watch"}, {"rate_hz", 1e-12}});
+  ASSERT_TRUE(watch);
+  EXPECT_EQ((*watch)["class"], "WATCH") << watch->dump();
+  EXPECT_DOUBLE_EQ((*watch)["rate_hz"].get<double>(), 0.1);
+  int statuses = 0;
+  while (c->receive_class("STATUS", 2s))
+    ++statuses;
+  EXPECT_LE(statuses, 1);
+}
+
+// A client that says nothing and watches nothing is closed; a watcher is left alone.
+TEST(Api, SilentClientsAreClosedAfterTheIdleTimeoutButWatchersStay) {
+  ApiRig api("", "");
+  DaemonRig& rig = api.rig;
+  rig.daemon().signal(SIGTERM);
+  ASSERT_TRUE(rig.daemon().wait_exit(10s));
+  rig.start_daemon(rig.write_config(test::scripted_behaviour("drive", 100, 100), "idle.toml", "",
+                                    "idle_timeout_s = 1\n"));
+  ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
+  auto silent = api.client();
+  auto watcher = api.client();
+  ASSERT_TRUE(watcher->send({{"class", "watch"}, {"rate_hz", 2}}));
+  const auto closing = silent->receive(10s);
+  ASSERT_TRUE(closing);
+  EXPECT_THAT(closing->value("message", ""), HasSubstr("idle for 1 s"));
+  EXPECT_FALSE(silent->receive(5s));
+  EXPECT_TRUE(silent->eof());
+  EXPECT_TRUE(watcher->receive_class("STATUS", 5s));
+  EXPECT_TRUE(watcher->receive_class("STATUS", 5s)) << "the watcher was closed too";
+  EXPECT_FALSE(watcher->eof());
+}
+
+// 200 connections held by an unprivileged peer (uid nobody) do not lock out the operators:
+// a privileged client is still served, and the peer's own are capped.
+TEST(Api, TwoHundredConnectionsFromAnUnprivilegedPeerLeaveRoomForTheOperators) {
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root to connect as another uid";
+  ApiRig api;
+  ASSERT_TRUE(api.up);
+  // Any local user may connect (and read) here.
+  ASSERT_EQ(::chmod(api.rig.dir().c_str(), 0711), 0);
+  ASSERT_EQ(::chmod(api.rig.socket_path().c_str(), 0666), 0);
+  int ready[2], done[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  ASSERT_EQ(::pipe(done), 0);
+  const pid_t peer = ::fork();
+  if (peer == 0) {
+    ::close(ready[0]);
+    ::close(done[1]);
+    if (::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(2);
+    std::vector<std::unique_ptr<ApiClient>> held;
+    for (int i = 0; i < 200; ++i) {
+      held.push_back(std::make_unique<ApiClient>(api.rig.socket_path()));
+      held.back()->receive(5s);  // VERSION, or the ERROR that turns it away
+    }
+    [[maybe_unused]] const auto n = ::write(ready[1], "x", 1);
+    char hold;
+    [[maybe_unused]] const auto m = ::read(done[0], &hold, 1);  // until the parent is done
+    ::_exit(0);
+  }
+  ::close(ready[1]);
+  ::close(done[0]);
+  char ok = 0;
+  ASSERT_EQ(::read(ready[0], &ok, 1), 1) << "the unprivileged peer could not connect";
+  auto c = api.client();
+  const auto status = c->request({{"class", "status"}});
+  ASSERT_TRUE(status);
+  EXPECT_EQ((*status)["class"], "STATUS");
+  const auto stats = c->request({{"class", "stats"}});
+  ASSERT_TRUE(stats);
+  EXPECT_LE((*stats)["api"]["clients"].get<int>(), 8 + 1) << stats->dump();
+  EXPECT_GE((*stats)["api"]["refused_per_user"].get<int>(), 190);
+  EXPECT_TRUE((*c->request({{"class", "mode"}, {"mode", "idle"}}))["class"] == "OK");
+  ::close(done[1]);
+  int child_status = 0;
+  ::waitpid(peer, &child_status, 0);
+}
+
+// Out of descriptors, accept fails (EMFILE); it pauses and resumes once clients go, instead
+// of never accepting again.
+TEST(Api, AcceptingResumesAfterTheDaemonRanOutOfDescriptors) {
+  DaemonRig rig(test::shipped_world("seed-arena"));
+  const auto config = rig.write_config(test::scripted_behaviour("drive", 100, 100), "behaved.toml",
+                                       "", "max_clients = 1024\n");
+  rlimit saved{};
+  ::getrlimit(RLIMIT_NOFILE, &saved);
+  rlimit low = saved;
+  low.rlim_cur = 48;  // the daemon inherits it
+  ::setrlimit(RLIMIT_NOFILE, &low);
+  rig.start_daemon(config);
+  ::setrlimit(RLIMIT_NOFILE, &saved);
+  ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
+  {
+    std::vector<std::unique_ptr<ApiClient>> flood;
+    for (int i = 0; i < 80; ++i)
+      flood.push_back(std::make_unique<ApiClient>(rig.socket_path()));
+    int served = 0;
+    for (auto& f : flood)
+      served += f->receive_class("VERSION", 200ms).has_value();
+    EXPECT_LT(served, 80) << "the limit was never reached";
+  }
+  ApiClient late(rig.socket_path());
+  ASSERT_TRUE(late.receive_class("VERSION", 10s)) << rig.daemon().stderr_text();
+  const auto stats = late.request({{"class", "stats"}});
+  ASSERT_TRUE(stats);
+  EXPECT_GE((*stats)["api"]["accept_errors"].get<int>(), 1);
+  EXPECT_THAT(rig.daemon().stderr_text(), HasSubstr("accept failed"));
 }
 
 TEST(Api, AWatcherThatNeverReadsIsDroppedAndTheLoopGoesOn) {

@@ -16,7 +16,7 @@
 namespace behave::io {
 
 ApiServer::ApiServer(asio::io_context& io, ApiBackend& backend, ApiSettings settings)
-    : backend_(backend), settings_(std::move(settings)), acceptor_(io) {}
+    : backend_(backend), settings_(std::move(settings)), acceptor_(io), accept_retry_(io) {}
 
 ApiServer::~ApiServer() {
   close();
@@ -76,29 +76,65 @@ void ApiServer::close() {
 
 void ApiServer::accept() {
   acceptor_.async_accept([this](const boost::system::error_code& ec, Local::socket socket) {
-    if (ec) return;  // closed
-    if (sessions_.size() >= static_cast<std::size_t>(settings_.max_clients)) {
-      ++counters_.refused_full;
-      const auto busy = line_of(error_reply(
-          "too many clients (" + std::to_string(settings_.max_clients) + "); try later"));
-      boost::system::error_code ignored;
-      socket.non_blocking(true, ignored);
-      asio::write(socket, asio::buffer(busy), ignored);  // best effort; never waits
-      socket.close(ignored);
-    } else {
-      ++counters_.accepted;
-      auto session = std::make_shared<ApiSession>(*this, std::move(socket));
-      sessions_.insert(session);
-      counters_.clients = sessions_.size();
-      session->start();
-    }
+    if (ec == asio::error::operation_aborted || !acceptor_.is_open()) return;  // closed
+    if (ec) return accept_later(ec);
+    admit(std::move(socket));
     accept();
   });
+}
+
+// Out of descriptors or buffers: the error clears once clients go, so accepting pauses and
+// resumes; it never stops for good.
+void ApiServer::accept_later(const boost::system::error_code& ec) {
+  ++counters_.accept_errors;
+  if (const auto held = accept_error_log_.allow(0, LogLimiter::Clock::now()))
+    spdlog::warn("api: accept failed: {}; retrying in 100 ms ({} more since the last line)",
+                 ec.message(), *held);
+  accept_retry_.expires_after(std::chrono::milliseconds(100));
+  accept_retry_.async_wait([this](const boost::system::error_code& wait_ec) {
+    if (!wait_ec && acceptor_.is_open()) accept();
+  });
+}
+
+void ApiServer::admit(Local::socket socket) {
+  const auto peer = peer_of(socket);
+  const bool privileged = may_change(peer.uid, peer.gid);
+  const auto total = static_cast<int>(sessions_.size());
+  if (total >= settings_.max_clients) {
+    ++counters_.refused_full;
+    return turn_away(socket,
+                     "too many clients (" + std::to_string(settings_.max_clients) + "); try later");
+  }
+  if (!privileged && (total >= settings_.max_clients - settings_.reserved_clients ||
+                      sessions_by_uid_[peer.uid] >= settings_.max_clients_per_user)) {
+    ++counters_.refused_per_user;
+    if (const auto held = refusal_log_.allow(peer.uid, LogLimiter::Clock::now()))
+      spdlog::warn("api: turned away uid {}: at its connection cap ({} more since the last line)",
+                   peer.uid, *held);
+    return turn_away(socket, "too many clients from uid " + std::to_string(peer.uid) +
+                                 " (or only reserved slots left); try later");
+  }
+  ++counters_.accepted;
+  if (!privileged) ++sessions_by_uid_[peer.uid];
+  auto session = std::make_shared<ApiSession>(*this, std::move(socket), peer, privileged);
+  sessions_.insert(session);
+  counters_.clients = sessions_.size();
+  session->start();
+}
+
+void ApiServer::turn_away(Local::socket& socket, const std::string& why) {
+  const auto busy = line_of(error_reply(why));
+  boost::system::error_code ignored;
+  socket.non_blocking(true, ignored);
+  asio::write(socket, asio::buffer(busy), ignored);  // best effort; never waits
+  socket.close(ignored);
 }
 
 void ApiServer::forget(ApiSession* session) {
   for (auto it = sessions_.begin(); it != sessions_.end(); ++it) {
     if (it->get() == session) {
+      if (!session->privileged() && --sessions_by_uid_[session->uid()] <= 0)
+        sessions_by_uid_.erase(session->uid());
       sessions_.erase(it);
       break;
     }

@@ -4,6 +4,7 @@
 // not read. Private to api_server.cpp.
 #include <sys/socket.h>
 
+#include <algorithm>
 #include <deque>
 #include <memory>
 #include <string>
@@ -24,6 +25,21 @@ inline json error_reply(const std::string& message, const std::string& id = {}) 
   return reply;
 }
 
+struct Peer {
+  unsigned uid = 65534, gid = 65534;  // nobody, if the kernel will not say
+};
+
+inline Peer peer_of(Local::socket& socket) {
+  Peer peer;
+  ucred cred{};
+  socklen_t length = sizeof cred;
+  if (::getsockopt(socket.native_handle(), SOL_SOCKET, SO_PEERCRED, &cred, &length) == 0) {
+    peer.uid = cred.uid;
+    peer.gid = cred.gid;
+  }
+  return peer;
+}
+
 inline std::string line_of(const json& j) {
   // Replace invalid UTF-8 rather than throw: a reply must always be sent.
   return j.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
@@ -33,18 +49,15 @@ inline std::string line_of(const json& j) {
 
 class ApiSession : public std::enable_shared_from_this<ApiSession> {
  public:
-  ApiSession(ApiServer& server, Local::socket socket)
+  ApiSession(ApiServer& server, Local::socket socket, Peer peer, bool privileged)
       : server_(server),
         socket_(std::move(socket)),
         input_(server.settings_.max_line_bytes + 1),
-        watch_timer_(socket_.get_executor()) {
-    ucred cred{};
-    socklen_t length = sizeof cred;
-    if (::getsockopt(socket_.native_handle(), SOL_SOCKET, SO_PEERCRED, &cred, &length) == 0) {
-      uid_ = cred.uid;
-      gid_ = cred.gid;
-    }
-  }
+        watch_timer_(socket_.get_executor()),
+        idle_timer_(socket_.get_executor()),
+        uid_(peer.uid),
+        gid_(peer.gid),
+        privileged_(privileged) {}
 
   void start() {
     send(json{{"class", "VERSION"},
@@ -53,6 +66,9 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
               {"proto_minor", core::protocol_minor}});
     read();
   }
+
+  unsigned uid() const { return uid_; }
+  bool privileged() const { return privileged_; }
 
   void send(const json& message) {
     if (closed_) return;
@@ -75,19 +91,39 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
     closed_ = true;
     boost::system::error_code ignored;
     watch_timer_.cancel();
+    idle_timer_.cancel();
     socket_.close(ignored);
     server_.forget(this);
   }
 
  private:
   void read() {
+    arm_idle_timer();
     asio::async_read_until(socket_, input_, '\n',
                            [self = shared_from_this()](const boost::system::error_code& ec,
                                                        std::size_t n) { self->on_line(ec, n); });
   }
 
+  // A silent client holding no watch only takes a slot: closed after idle_timeout.
+  void arm_idle_timer() {
+    if (server_.settings_.idle_timeout.count() <= 0) return;
+    idle_timer_.expires_after(server_.settings_.idle_timeout);
+    idle_timer_.async_wait([weak = weak_from_this()](const boost::system::error_code& ec) {
+      auto self = weak.lock();
+      if (ec || !self || self->closed_) return;
+      if (self->watching_) return self->arm_idle_timer();
+      ++self->server_.counters_.closed_idle;
+      self->send(error_reply("idle for " +
+                             std::to_string(self->server_.settings_.idle_timeout.count() / 1000) +
+                             " s with no watch; closing"));
+      self->shutdown_after_writes_ = true;
+      if (self->writes_.empty()) self->close();
+    });
+  }
+
   void on_line(const boost::system::error_code& ec, std::size_t n) {
     if (closed_) return;
+    idle_timer_.cancel();
     if (ec == asio::error::not_found) {  // the buffer filled without a newline
       ++server_.counters_.errors;
       send(error_reply("request line longer than " +
@@ -117,14 +153,16 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
     auto request = core::parse_api_request(line);
     if (!request) {
       ++server_.counters_.errors;
-      send(error_reply(request.error()));
+      send(error_reply(request.error(), core::request_id(line)));
       return true;
     }
     if (request->changes() && !server_.may_change(uid_, gid_)) {
       ++server_.counters_.denied;
-      spdlog::warn(
-          "api: refused '{}' from uid {}: not root, the daemon's user or in the control group",
-          core::name(request->kind), uid_);
+      if (const auto held = server_.refusal_log_.allow(uid_, LogLimiter::Clock::now()))
+        spdlog::warn(
+            "api: refused '{}' from uid {}: not root, the daemon's user or in the control group "
+            "({} more refusals since the last line)",
+            core::name(request->kind), uid_, *held);
       send(
           error_reply("permission denied: uid " + std::to_string(uid_) + " may read but not change",
                       request->id));
@@ -170,7 +208,9 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
   json watch(const core::ApiRequest& r) {
     watching_ = r.watch_on;
     watch_timer_.cancel();
-    const double rate = std::min(r.rate_hz, server_.settings_.max_watch_rate_hz);
+    // Clamped both ways: a tiny rate would overflow the timer's period.
+    const double rate =
+        std::clamp(r.rate_hz, core::min_watch_rate_hz, server_.settings_.max_watch_rate_hz);
     if (watching_) {
       period_ = std::chrono::duration_cast<std::chrono::nanoseconds>(
           std::chrono::duration<double>(1.0 / rate));
@@ -212,10 +252,12 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
   Local::socket socket_;
   asio::streambuf input_;
   asio::steady_timer watch_timer_;
+  asio::steady_timer idle_timer_;
   std::deque<std::string> writes_;
   std::size_t queued_bytes_ = 0;
   std::chrono::nanoseconds period_{0};
   unsigned uid_ = 65534, gid_ = 65534;
+  bool privileged_ = false;
   bool watching_ = false;
   bool closed_ = false;
   bool shutdown_after_writes_ = false;

@@ -143,6 +143,9 @@ Status Daemon::open_api() {
   api.group = config_.socket_group;
   api.control_group = config_.control_group;
   api.max_clients = config_.max_clients;
+  api.max_clients_per_user = config_.max_clients_per_user;
+  api.reserved_clients = std::min(config_.reserved_clients, config_.max_clients - 1);
+  api.idle_timeout = ms_from(config_.idle_timeout_s * 1000);
   api.max_watch_rate_hz = 1000.0 / config_.period_ms;
   api_ = std::make_unique<ApiServer>(io_, *control_api_, api);
   events_ = std::make_unique<EventLog>(*api_, notifier_, names_);

@@ -206,7 +206,10 @@ json stats_json(const StatusSnapshot& s, const std::vector<std::string>& names,
             {"requests", api.requests},
             {"errors", api.errors},
             {"denied", api.denied},
-            {"dropped_slow", api.dropped_slow}}}};
+            {"dropped_slow", api.dropped_slow},
+            {"refused_per_user", api.refused_per_user},
+            {"closed_idle", api.closed_idle},
+            {"accept_errors", api.accept_errors}}}};
 }
 
 }  // namespace behave::io

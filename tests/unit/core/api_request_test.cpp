@@ -66,6 +66,25 @@ TEST(ApiRequest, EveryMalformedRequestSaysWhatIsWrong) {
   expect_error(R"({"class":"status","id":5})", "\"id\" must be a string");
 }
 
+// Every number a request carries is bounded, not only finite.
+TEST(ApiRequest, NumbersOutsideTheirBoundsAreRefused) {
+  expect_error(R"({"class":"drive","left_mm_s":501,"right_mm_s":1})", "within ±500 mm/s");
+  expect_error(R"({"class":"drive","left_mm_s":1,"right_mm_s":-1e300})", "within ±500 mm/s");
+  expect_error(R"({"class":"drive","left_mm_s":1,"right_mm_s":1,"for_s":1e9})", "in (0, 60]");
+  expect_error(R"({"class":"watch","rate_hz":1e12})", "in (0, 1000]");
+  expect_error(R"({"class":"watch","rate_hz":-1e-12})", "in (0, 1000]");
+  // A tiny rate parses; the server clamps it to its minimum (a test there shows it).
+  EXPECT_TRUE(parse_api_request(R"({"class":"watch","rate_hz":1e-12})"));
+}
+
+TEST(ApiRequest, TheIdOfALineThatFailsIsFoundForItsErrorReply) {
+  EXPECT_EQ(request_id(R"({"class":"launch","id":"x7"})"), "x7");
+  EXPECT_EQ(request_id(R"({"class":"drive","left_mm_s":"fast","id":"d1"})"), "d1");
+  EXPECT_EQ(request_id(R"({"class":"status","id":5})"), "");
+  EXPECT_EQ(request_id("not json"), "");
+  EXPECT_EQ(request_id("{\"id\":\"" + std::string(65, 'a') + "\"}"), "");
+}
+
 TEST(ApiRequest, HugeNumbersAreNotFinite) {
   EXPECT_FALSE(parse_api_request(R"({"class":"drive","left_mm_s":1e999,"right_mm_s":1})"));
 }

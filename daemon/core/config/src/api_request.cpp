@@ -54,12 +54,15 @@ Result<ApiRequest> read_fields(ApiRequest r, const json& j) {
       const auto right = finite_number(j, "right_mm_s");
       if (!left || !right)
         return Error{"drive: needs finite numbers \"left_mm_s\" and \"right_mm_s\""};
+      if (std::abs(*left) > max_request_wheel_speed_mm_s ||
+          std::abs(*right) > max_request_wheel_speed_mm_s)
+        return Error{"drive: wheel speeds must be within ±500 mm/s"};
       r.left_mm_s = *left;
       r.right_mm_s = *right;
       if (j.contains("for_s")) {
         r.for_s = finite_number(j, "for_s");
-        if (!r.for_s || *r.for_s <= 0)
-          return Error{"drive: \"for_s\" must be a positive number of seconds"};
+        if (!r.for_s || *r.for_s <= 0 || *r.for_s > max_drive_for_s)
+          return Error{"drive: \"for_s\" must be a number of seconds in (0, 60]"};
       }
       return r;
     }
@@ -70,7 +73,8 @@ Result<ApiRequest> read_fields(ApiRequest r, const json& j) {
       }
       if (j.contains("rate_hz")) {
         const auto rate = finite_number(j, "rate_hz");
-        if (!rate || *rate <= 0) return Error{"watch: \"rate_hz\" must be a positive number"};
+        if (!rate || *rate <= 0 || *rate > max_request_rate_hz)
+          return Error{"watch: \"rate_hz\" must be a number in (0, 1000]"};
         r.rate_hz = *rate;
       }
       return r;
@@ -80,7 +84,18 @@ Result<ApiRequest> read_fields(ApiRequest r, const json& j) {
   }
 }
 
+bool valid_id(const json& id) {
+  return id.is_string() && id.get<std::string>().size() <= 64;
+}
+
 }  // namespace
+
+std::string request_id(std::string_view line) {
+  const json j = json::parse(line.begin(), line.end(), nullptr, false);
+  if (!j.is_object()) return {};
+  const auto id = j.find("id");
+  return id != j.end() && valid_id(*id) ? id->get<std::string>() : std::string();
+}
 
 std::string_view name(ApiRequest::Kind kind) {
   for (const auto& k : kinds) {
@@ -97,8 +112,7 @@ Result<ApiRequest> parse_api_request(std::string_view line) {
   if (cls == j.end() || !cls->is_string()) return Error{"a request needs a \"class\" string"};
   ApiRequest r;
   if (const auto id = j.find("id"); id != j.end()) {
-    if (!id->is_string() || id->get<std::string>().size() > 64)
-      return Error{"\"id\" must be a string of at most 64 characters"};
+    if (!valid_id(*id)) return Error{"\"id\" must be a string of at most 64 characters"};
     r.id = id->get<std::string>();
   }
   const auto text = cls->get<std::string>();

@@ -89,12 +89,21 @@ void read_control(TomlFields& f, Config& c) {
 }
 
 void read_socket(TomlFields& f, Config& c) {
-  std::int64_t clients = c.max_clients;
+  std::int64_t clients = c.max_clients, per_user = c.max_clients_per_user,
+               reserved = c.reserved_clients;
   f.read("path", c.socket_path).read("mode", c.socket_mode).read("group", c.socket_group);
   f.read("control_group", c.control_group).read("max_clients", clients);
+  f.read("max_clients_per_user", per_user).read("reserved_clients", reserved);
+  f.read_in("idle_timeout_s", c.idle_timeout_s, 0, 86400);
   if (clients < 1 || clients > 1024)
     f.errors().add(f.node().source(), f.key_path("max_clients"), "must be 1..1024");
+  if (per_user < 1 || per_user > 1024)
+    f.errors().add(f.node().source(), f.key_path("max_clients_per_user"), "must be 1..1024");
+  if (reserved < 0 || reserved > 1023)
+    f.errors().add(f.node().source(), f.key_path("reserved_clients"), "must be 0..1023");
   c.max_clients = static_cast<int>(clients);
+  c.max_clients_per_user = static_cast<int>(per_user);
+  c.reserved_clients = static_cast<int>(reserved);
   if (c.socket_mode.empty() || c.socket_mode.find_first_not_of("01234567") != std::string::npos) {
     f.errors().add(f.node().source(), f.key_path("mode"), "must be an octal mode such as \"0660\"");
   }

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -13,6 +14,7 @@
 #include "behave/core/api_request.hpp"
 #include "behave/drive_command.hpp"
 #include "behave/io/asio.hpp"
+#include "behave/io/log_limiter.hpp"
 
 namespace behave::io {
 
@@ -22,6 +24,13 @@ struct ApiSettings {
   std::string group;          // owner group of the socket file ("" = the daemon's)
   std::string control_group;  // its members may change things
   int max_clients = 64;
+  // An unprivileged peer (not root, the daemon's user or the control group) may hold at most
+  // max_clients_per_user connections, and never the last reserved_clients slots, so that
+  // no local user can lock the operators out.
+  int max_clients_per_user = 8;
+  int reserved_clients = 8;
+  // A client that sends nothing and watches nothing for this long is closed (0: never).
+  std::chrono::milliseconds idle_timeout{std::chrono::seconds(30)};
   std::size_t max_line_bytes = 4096;
   std::size_t max_queued_bytes = 256 * 1024;  // a client further behind than this is dropped
   double max_watch_rate_hz = 66.7;            // the tick rate
@@ -34,6 +43,9 @@ struct ApiCounters {
   std::uint64_t errors = 0;
   std::uint64_t denied = 0;
   std::uint64_t dropped_slow = 0;
+  std::uint64_t refused_per_user = 0;  // an unprivileged peer at its cap or at the reserve
+  std::uint64_t closed_idle = 0;
+  std::uint64_t accept_errors = 0;  // EMFILE, ENFILE, ENOBUFS...: accepting resumes after a pause
   std::uint64_t clients = 0;
 };
 
@@ -74,13 +86,20 @@ class ApiServer {
  private:
   friend class ApiSession;
   void accept();
+  void accept_later(const boost::system::error_code& ec);
+  void admit(asio::local::stream_protocol::socket socket);
+  void turn_away(asio::local::stream_protocol::socket& socket, const std::string& why);
   bool may_change(unsigned uid, unsigned gid) const;
   void forget(ApiSession* session);
 
   ApiBackend& backend_;
   ApiSettings settings_;
   asio::local::stream_protocol::acceptor acceptor_;
+  asio::steady_timer accept_retry_;
   std::set<std::shared_ptr<ApiSession>> sessions_;
+  std::map<unsigned, int> sessions_by_uid_;           // unprivileged peers only
+  LogLimiter refusal_log_{std::chrono::seconds(10)};  // by uid
+  LogLimiter accept_error_log_{std::chrono::seconds(10)};
   ApiCounters counters_;
   unsigned control_gid_ = 0;
   bool has_control_group_ = false;

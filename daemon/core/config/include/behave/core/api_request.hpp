@@ -14,6 +14,13 @@ namespace behave::core {
 inline constexpr int protocol_major = 1;
 inline constexpr int protocol_minor = 0;
 
+// Bounds on the numbers a request may carry (beyond them a request is refused, not clamped,
+// except the watch rate, which is clamped into what the daemon serves).
+inline constexpr double max_request_wheel_speed_mm_s = 500;  // the OI's own limit
+inline constexpr double max_drive_for_s = 60;                // the dead-man caps it further
+inline constexpr double max_request_rate_hz = 1000;
+inline constexpr double min_watch_rate_hz = 0.1;
+
 struct ApiRequest {
   enum class Kind { status, watch, mode, enable, disable, drive, reload, stats };
   Kind kind = Kind::status;
@@ -36,5 +43,8 @@ std::string_view name(ApiRequest::Kind kind);
 
 // Errors say what was wrong with the line, for the ERROR reply.
 Result<ApiRequest> parse_api_request(std::string_view line);
+
+// The line's "id" if it has a valid one, for an ERROR reply to a line that failed otherwise.
+std::string request_id(std::string_view line);
 
 }  // namespace behave::core

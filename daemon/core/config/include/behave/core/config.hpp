@@ -62,6 +62,9 @@ struct Config {
   std::string socket_group;          // socket.group: owner group
   std::string control_group;         // socket.control_group: may change
   int max_clients = 64;              // socket.max_clients
+  int max_clients_per_user = 8;      // socket.max_clients_per_user: an unprivileged peer's cap
+  int reserved_clients = 8;          // socket.reserved_clients: only privileged peers use these
+  double idle_timeout_s = 30.0;      // socket.idle_timeout_s: a silent non-watcher is closed
 
   std::string plugin_dir;  // plugins.dir (empty: the built-in default)
   std::string state_dir;   // plugins.state_dir: persisted quarantines ("" = $STATE_DIRECTORY, else
