@@ -21,6 +21,7 @@ add_library(behave_io STATIC
   io/src/control_api.cpp
   io/src/control_loop.cpp
   io/src/daemon.cpp
+  io/src/device_claim.cpp
   io/src/event_log.cpp
   io/src/fatal_signals.cpp
   io/src/housekeeping.cpp

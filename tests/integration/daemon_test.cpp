@@ -329,6 +329,33 @@ TEST(Daemon, TheShippedConfigStartsAsAnyUserAndNeverDrivesUntilAsked) {
   EXPECT_EQ(rig.daemon().wait_exit(10s), 0) << rig.daemon().stderr_text();
 }
 
+// One daemon per robot. A second one on the same socket finds the first one answering; one
+// on another socket finds the serial device claimed. Both exit 1 naming the first's pid,
+// and the first drives on, still reachable.
+TEST(Daemon, ASecondDaemonForTheSameRobotIsRefusedNamingTheFirst) {
+  DaemonRig rig(shipped_world("seed-arena"));
+  const auto config = rig.write_config(scripted_behaviour("drive", 100, 100));
+  rig.start_daemon(config);
+  ASSERT_TRUE(rig.wait_for([](const Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
+  const std::string first = "pid " + std::to_string(rig.daemon().pid());
+
+  test::Process same_socket({BEHAVE_DAEMON_BIN, "--config", config});
+  EXPECT_EQ(same_socket.wait_exit(10s), 1);
+  EXPECT_THAT(same_socket.stderr_text(), HasSubstr("another behaved (" + first + ") is serving"));
+
+  test::Process other_socket(
+      {BEHAVE_DAEMON_BIN, "--config", config, "--socket", rig.dir() + "/second.sock"});
+  EXPECT_EQ(other_socket.wait_exit(10s), 1);
+  EXPECT_THAT(other_socket.stderr_text(), HasSubstr("create2 is in use by " + first));
+
+  EXPECT_TRUE(rig.wait_for([](const Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
+  test::ApiClient c(rig.socket_path());
+  ASSERT_TRUE(c.receive_class("VERSION"));
+  EXPECT_EQ((*c.request({{"class", "status"}}))["class"], "STATUS");
+  rig.daemon().signal(SIGTERM);
+  EXPECT_EQ(rig.daemon().wait_exit(10s), 0);
+}
+
 TEST(Daemon, AFatalSignalStillStopsTheWheels) {
   test::DaemonRig rig(test::shipped_world("seed-arena"));
   rig.start_daemon(rig.write_config(test::scripted_behaviour("drive", 100, 100)));

@@ -4,6 +4,7 @@
 #include <pwd.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
+#include <sys/un.h>
 #include <unistd.h>
 
 #include <deque>
@@ -14,6 +15,28 @@
 #include "behave/io/log.hpp"
 
 namespace behave::io {
+namespace {
+
+// The pid of a process that answers on the socket at `path`, or -1 (no file, or a stale one
+// that refuses connections).
+pid_t live_server_on(const std::string& path) {
+  sockaddr_un address{};
+  if (path.size() >= sizeof address.sun_path) return -1;
+  address.sun_family = AF_UNIX;
+  std::memcpy(address.sun_path, path.c_str(), path.size() + 1);
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  if (fd < 0) return -1;
+  pid_t pid = -1;
+  if (::connect(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address) == 0) {
+    ucred cred{};
+    socklen_t length = sizeof cred;
+    pid = ::getsockopt(fd, SOL_SOCKET, SO_PEERCRED, &cred, &length) == 0 ? cred.pid : 0;
+  }
+  ::close(fd);
+  return pid;
+}
+
+}  // namespace
 
 ApiServer::ApiServer(asio::io_context& io, ApiBackend& backend, ApiSettings settings)
     : backend_(backend), settings_(std::move(settings)), acceptor_(io), accept_retry_(io) {}
@@ -27,6 +50,12 @@ Status ApiServer::open() {
   const auto parent = std::filesystem::path(settings_.path).parent_path();
   if (!parent.empty() && !std::filesystem::is_directory(parent, fs_ec)) {
     return Error{"api socket " + settings_.path + ": no directory " + parent.string()};
+  }
+  // A socket on which a daemon answers is never taken over: one daemon per robot.
+  if (const pid_t other = live_server_on(settings_.path); other >= 0) {
+    return Error{"api socket " + settings_.path + ": another behaved" +
+                 (other > 0 ? " (pid " + std::to_string(other) + ")" : "") +
+                 " is serving it; not replacing it"};
   }
   // Bound under a temporary name, given its mode and group, then renamed into place: no
   // client ever sees the socket with other permissions than the configured ones.
@@ -48,7 +77,7 @@ Status ApiServer::open() {
                    std::strerror(errno)};
     }
   }
-  // Replaces a stale socket from an earlier run in the same step.
+  // Replaces a stale socket from an earlier run (nobody answered on it) in the same step.
   if (::rename(staging.c_str(), settings_.path.c_str()) != 0) {
     return Error{"api socket " + settings_.path + ": rename: " + std::strerror(errno)};
   }

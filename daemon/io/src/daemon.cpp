@@ -8,6 +8,7 @@
 
 #include "behave/alloc/held_bytes.hpp"
 #include "behave/core/behaviour_set.hpp"
+#include "behave/io/device_claim.hpp"
 #include "behave/io/fatal_signals.hpp"
 #include "behave/io/log.hpp"
 #include "behave/io/status_json.hpp"
@@ -104,7 +105,12 @@ int Daemon::run() {
   wait_for_outputs();
   housekeeping_->start();
   supervisor_->start();
-  link_->start();
+  if (const auto started = link_->start(); !started) {
+    spdlog::error("{}", started.error());
+    loop_->stop();
+    api_->close();
+    return 1;
+  }
   spdlog::info("behaved {} on {}, control period {} ms", BEHAVE_VERSION, config_.device,
                config_.period_ms);
   // Again, now that everything with a static lifetime exists: exit handlers run last-in
@@ -253,6 +259,7 @@ void Daemon::give_up_on_stuck_tick(int behaviour) {
           : "");
   spdlog::default_logger()->flush();
   link_->write_now(stop_sequence());
+  release_device(link_->native_handle());
   std::_Exit(stuck_tick_exit_status);
 }
 
@@ -412,6 +419,7 @@ void Daemon::shutdown() {
             ? names_[static_cast<std::size_t>(in)]
             : "none");
     link_->write_now(stop_sequence());
+    release_device(link_->native_handle());
     spdlog::default_logger()->flush();
     std::_Exit(1);  // its code is still running: no destructor may pull it from under it
   }

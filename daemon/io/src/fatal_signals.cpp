@@ -3,6 +3,8 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include "behave/io/device_claim.hpp"
+
 #include <atomic>
 #include <cstdlib>
 
@@ -57,6 +59,7 @@ void write_fatal_stop() {
   const int fd = serial_fd.load();
   if (fd >= 0) {
     [[maybe_unused]] const auto n = ::write(fd, stop_bytes, sizeof stop_bytes);
+    release_device(fd);  // the process is going: let the next daemon open it
   }
 }
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "behave/io/device_claim.hpp"
 #include "behave/io/log.hpp"
 
 namespace behave::io {
@@ -28,17 +29,27 @@ void SerialLink::set_state(LinkState state, const std::string& why) {
   on_state_(state, why);
 }
 
-void SerialLink::start() {
-  open();
+Status SerialLink::start() {
+  if (open() == Opened::held) return Error{"cannot start: " + in_use_message(settings_.device)};
+  return {};
 }
 
-void SerialLink::open() {
+SerialLink::Opened SerialLink::open() {
   set_state(LinkState::opening, "opening " + settings_.device);
   boost::system::error_code ec;
   port_.open(settings_.device, ec);
+  if (ec == boost::system::errc::device_or_resource_busy) {  // TIOCEXCL: another one has it
+    schedule_reopen(in_use_message(settings_.device));
+    return Opened::held;
+  }
   if (ec) {
     schedule_reopen("cannot open " + settings_.device + ": " + ec.message());
-    return;
+    return Opened::retrying;
+  }
+  if (const auto claimed = claim_device(port_.native_handle(), settings_.device); !claimed) {
+    port_.close(ec);
+    schedule_reopen(claimed.error());
+    return Opened::held;
   }
   using base = asio::serial_port_base;
   port_.set_option(base::baud_rate(settings_.baud), ec);
@@ -48,7 +59,7 @@ void SerialLink::open() {
   if (!ec) port_.set_option(base::flow_control(base::flow_control::none), ec);
   if (ec) {
     lost("cannot configure " + settings_.device + ": " + ec.message());
-    return;
+    return Opened::retrying;
   }
   if (settings_.set_latency_timer) set_latency_timer();
   backoff_ = std::chrono::milliseconds(100);
@@ -58,6 +69,7 @@ void SerialLink::open() {
   request_stream();
   read();
   arm_watchdog();
+  return Opened::yes;
 }
 
 // Start puts the OI in Passive from any mode, Off included; the stream follows. The mode
@@ -74,7 +86,7 @@ void SerialLink::schedule_reopen(const std::string& why) {
   reopen_timer_.expires_after(backoff_);
   backoff_ = std::min(backoff_ * 2, settings_.reconnect_max);
   reopen_timer_.async_wait([this](const boost::system::error_code& ec) {
-    if (!ec) open();
+    if (!ec) static_cast<void>(open());
   });
 }
 
@@ -88,7 +100,10 @@ void SerialLink::close() {
   boost::system::error_code ignored;
   watchdog_.cancel();
   brc_timer_.cancel();
-  if (port_.is_open()) port_.close(ignored);
+  if (port_.is_open()) {
+    release_device(port_.native_handle());
+    port_.close(ignored);
+  }
   writes_.clear();
   writing_ = false;
 }

@@ -11,6 +11,7 @@
 #include "behave/io/asio.hpp"
 #include "behave/oi/commands.hpp"
 #include "behave/oi/sensor_stream.hpp"
+#include "behave/result.hpp"
 #include "behave/sensor_frame.hpp"
 
 namespace behave::io {
@@ -45,7 +46,9 @@ class SerialLink {
   SerialLink(asio::io_context& io, LinkSettings settings, FrameHandler on_frame,
              StateHandler on_state);
 
-  void start();
+  // Opens the device (or starts retrying if it is not there); an error if another process
+  // holds it: one daemon per robot.
+  Status start();
   // Queues one whole command; dropped while the port is closed.
   void send(oi::Bytes command);
   // Writes these at once, blocking, bypassing the queue (shutdown and fatal paths).
@@ -59,7 +62,8 @@ class SerialLink {
   int native_handle();
 
  private:
-  void open();
+  enum class Opened { yes, retrying, held };
+  Opened open();
   void schedule_reopen(const std::string& why);
   void lost(const std::string& why);
   void request_stream();
