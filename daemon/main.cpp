@@ -17,8 +17,19 @@
 
 namespace {
 
+speed_t termios_speed(int baud) {
+  switch (baud) {
+    case 19200:
+      return B19200;
+    case 57600:
+      return B57600;
+    default:
+      return B115200;
+  }
+}
+
 // --safe-stop: zero drive, Start, Stop, written to the device directly (ExecStopPost).
-int safe_stop(const std::string& device) {
+int safe_stop(const std::string& device, int baud) {
   const int fd = ::open(device.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) {
     std::cerr << "behaved: --safe-stop: cannot open " << device << ": " << std::strerror(errno)
@@ -28,7 +39,7 @@ int safe_stop(const std::string& device) {
   termios raw{};
   if (::tcgetattr(fd, &raw) == 0) {
     ::cfmakeraw(&raw);
-    ::cfsetspeed(&raw, B115200);
+    ::cfsetspeed(&raw, termios_speed(baud));
     ::tcsetattr(fd, TCSANOW, &raw);
   }
   int failures = 0;
@@ -60,7 +71,12 @@ static int run_main(int argc, char** argv) {
                                "plugins, then exit")
                     ->expected(0, 1)
                     ->type_name("[FILE]");
-  app.add_option("--safe-stop", safe_stop_device, "write the stop sequence to DEVICE and exit");
+  auto* safe_stop_option =
+      app.add_option("--safe-stop", safe_stop_device,
+                     "write the stop sequence to the robot (DEVICE, else --device, else "
+                     "robot.device, at robot.baud) and exit")
+          ->expected(0, 1)
+          ->type_name("[DEVICE]");
   app.add_flag("--version", version, "print the version and exit");
   app.add_flag("--debug", debug, "log debug messages");
   try {
@@ -74,7 +90,16 @@ static int run_main(int argc, char** argv) {
               << ")\n";
     return 0;
   }
-  if (!safe_stop_device.empty()) return safe_stop(safe_stop_device);
+  if (safe_stop_option->count() > 0) {
+    // The stop must go out even if the config cannot be read: then the defaults.
+    auto config = behave::core::load_config(config_path);
+    if (!config) std::cerr << "behaved: --safe-stop: " << config.error() << "; using defaults\n";
+    const behave::core::Config settings = config ? *config : behave::core::Config{};
+    const std::string target = !safe_stop_device.empty() ? safe_stop_device
+                               : !device.empty()         ? device
+                                                         : settings.device;
+    return safe_stop(target, settings.baud);
+  }
 
   const bool check_only = check->count() > 0;
   if (check_only && !check_path.empty()) config_path = check_path;

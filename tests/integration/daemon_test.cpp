@@ -2,6 +2,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <poll.h>
+#include <fcntl.h>
+#include <termios.h>
+
+#include <fstream>
 #include <signal.h>
 
 #include "behave/oi/packets.hpp"
@@ -228,6 +232,26 @@ TEST(Daemon, SafeStopWritesTheStopSequence) {
   EXPECT_TRUE(is_zero_drive(*z));
   EXPECT_TRUE(rig.wait_for_op(op_start));
   EXPECT_TRUE(rig.wait_for_op(op_stop));
+}
+
+// As the unit runs it: the device and the baud from the config (a ttyACM cable at 57600
+// needs no change to the unit).
+TEST(Daemon, SafeStopTakesTheDeviceAndTheBaudFromTheConfig) {
+  DaemonRig rig(shipped_world("seed-arena"));
+  const auto config = rig.dir() + "/acm.toml";
+  std::ofstream(config) << "[robot]\ndevice = \"" << rig.dir() << "/create2\"\nbaud = 57600\n";
+  test::Process stop({BEHAVE_DAEMON_BIN, "--safe-stop", "--config", config});
+  EXPECT_EQ(stop.wait_exit(10s), 0) << stop.stderr_text();
+  const auto z = rig.wait_for_op(op_drive_direct);
+  ASSERT_TRUE(z);
+  EXPECT_TRUE(is_zero_drive(*z));
+  EXPECT_TRUE(rig.wait_for_op(op_stop));
+  const int port = ::open((rig.dir() + "/create2").c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
+  ASSERT_GE(port, 0);
+  termios t{};
+  EXPECT_EQ(::tcgetattr(port, &t), 0);
+  EXPECT_EQ(::cfgetospeed(&t), B57600);
+  ::close(port);
 }
 
 TEST(Daemon, UsageErrorsExitTwoAndVersionExitsZero) {

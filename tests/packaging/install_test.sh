@@ -28,7 +28,7 @@ expect_grep "behaviour-based control daemon" "$prefix/share/man/man8/behaved.8"
 # The unit names this prefix's binaries and config.
 unit=$prefix/lib/systemd/system/behaved.service
 expect_grep "^ExecStart=$prefix/bin/behaved --config $prefix/etc/behaved/behaved.toml$" "$unit"
-expect_grep "^ExecStopPost=-$prefix/bin/behaved --safe-stop /dev/create2$" "$unit"
+expect_grep "^ExecStopPost=-$prefix/bin/behaved --safe-stop --config $prefix/etc/behaved/behaved.toml$" "$unit"
 
 # No --config and no --plugin-dir: the installed daemon uses <prefix>/etc and <prefix>/lib.
 out=$(cd / && "$prefix/bin/behaved" --check-config 2>&1) || fail "installed --check-config: $out"
