@@ -1,5 +1,6 @@
 #include "behave/toml/toml_fields.hpp"
 
+#include <filesystem>
 #include <sstream>
 
 namespace behave {
@@ -117,6 +118,10 @@ void TomlFields::reject_unknown_keys() {
 }
 
 Result<toml::table> parse_toml_file(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) return Error{path + ": no such file"};
+  if (!std::filesystem::is_regular_file(status)) return Error{path + ": not a regular file"};
   try {
     return toml::parse_file(path);
   } catch (const toml::parse_error& e) {
@@ -125,6 +130,11 @@ Result<toml::table> parse_toml_file(const std::string& path) {
     out << path << ':' << where.begin.line << ':' << where.begin.column << ": " << e.description();
     return Error{out.str()};
   }
+}
+
+void TomlFields::reject(std::string_view key, std::string_view what) {
+  const toml::node* value = table_.get(key);
+  errors_.add(value ? value->source() : table_.source(), key_path(key), what);
 }
 
 }  // namespace behave

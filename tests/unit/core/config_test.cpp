@@ -110,6 +110,41 @@ TEST(Config, TheSupervisorsAndTheGuardsLimitsAreBounded) {
   EXPECT_EQ(c->behaviours[0].memory_budget_mib, 2);
 }
 
+// What passed the check and then failed only at start, each now refused with the key's place.
+TEST(Config, EveryValueThatWouldFailAtStartIsRefusedAtItsKey) {
+  struct Case {
+    std::string text, where, message;
+  };
+  const std::vector<Case> cases{
+      {"[robot]\n\nbaud = 9600\n", ":3:8", "robot.baud: must be 19200, 57600 or 115200"},
+      {"[socket]\nmode = \"7777777777777777777777777777\"\n", ":2:8",
+       "socket.mode: must be an octal mode no more than 0777"},
+      {"[socket]\nmode = \"1777\"\n", ":2:8", "socket.mode: must be an octal mode"},
+      {"[socket]\ngroup = \"no-such-group-here\"\n", ":2:9",
+       "socket.group: no such group 'no-such-group-here'"},
+      {"[socket]\ncontrol_group = \"nobody-group-x\"\n", ":2:17",
+       "socket.control_group: no such group"},
+      {"[control]\nquarantine_after = 0\n", ":2:20", "control.quarantine_after: must be"},
+      {"[robot]\nstream_retries = 4294967296\n", ":2:18", "robot.stream_retries: must be"},
+  };
+  for (const auto& c : cases) {
+    const auto path = write_config(c.text);
+    auto loaded = load_config(path);
+    ASSERT_FALSE(loaded) << c.text;
+    EXPECT_THAT(loaded.error(), HasSubstr(path + c.where + ": " + c.message)) << loaded.error();
+  }
+}
+
+TEST(Config, AMissingFileOrADirectoryIsSaidPlainly) {
+  auto missing = load_config("/nonexistent/behaved.toml");
+  ASSERT_FALSE(missing);
+  EXPECT_EQ(missing.error(), "/nonexistent/behaved.toml: no such file");
+  const auto dir = std::filesystem::temp_directory_path().string();
+  auto directory = load_config(dir);
+  ASSERT_FALSE(directory);
+  EXPECT_EQ(directory.error(), dir + ": not a regular file");
+}
+
 TEST(Config, AStreamThatDoesNotFitTheSlotIsRefused) {
   auto c = load_config(write_config("[robot]\nstream_packets = [100, 6, 101, 4]\n"));
   ASSERT_FALSE(c);

@@ -1,5 +1,7 @@
 #include "behave/core/config.hpp"
 
+#include <grp.h>
+
 #include <set>
 #include <sstream>
 
@@ -42,12 +44,12 @@ void read_robot(TomlFields& f, Config& c) {
     }
   }
   const std::set<std::int64_t> bauds{19200, 57600, 115200};
-  if (!bauds.contains(baud))
-    f.errors().add(f.node().source(), f.key_path("baud"), "must be 19200, 57600 or 115200");
+  if (!bauds.contains(baud)) f.reject("baud", "must be 19200, 57600 or 115200");
   if (c.oi_mode != "safe" && c.oi_mode != "full") {
-    f.errors().add(f.node().source(), f.key_path("oi_mode"), "must be \"safe\" or \"full\"");
+    f.reject("oi_mode", "must be \"safe\" or \"full\"");
   }
   c.baud = static_cast<int>(baud);
+  if (retries < 0 || retries > 100) f.reject("stream_retries", "must be 0..100");
   c.stream_retries = static_cast<int>(retries);
 }
 
@@ -71,17 +73,14 @@ void read_control(TomlFields& f, Config& c) {
       .read_in("undock_speed_mm_s", c.undock_speed_mm_s, 10, 500)
       .read_in("undock_time_s", c.undock_time_s, 0.1, 30)
       .read("after_undock", c.after_undock);
-  if (priority < 0 || priority > 99)
-    f.errors().add(f.node().source(), f.key_path("realtime_priority"), "must be 0..99");
-  if (strikes < 1)
-    f.errors().add(f.node().source(), f.key_path("quarantine_after"), "must be at least 1");
-  if (evidence < 1 || evidence > 20)
-    f.errors().add(f.node().source(), f.key_path("evidence_frames"), "must be 1..20");
+  if (priority < 0 || priority > 99) f.reject("realtime_priority", "must be 0..99");
+  if (strikes < 1 || strikes > 1000) f.reject("quarantine_after", "must be 1..1000");
+  if (evidence < 1 || evidence > 20) f.reject("evidence_frames", "must be 1..20");
   if (!parse_start_mode(c.start_mode)) {
-    f.errors().add(f.node().source(), f.key_path("start_mode"), "must be idle, auto or manual");
+    f.reject("start_mode", "must be idle, auto or manual");
   }
   if (!parse_start_mode(c.after_undock)) {
-    f.errors().add(f.node().source(), f.key_path("after_undock"), "must be idle, auto or manual");
+    f.reject("after_undock", "must be idle, auto or manual");
   }
   c.realtime_priority = static_cast<int>(priority);
   c.quarantine_after = static_cast<int>(strikes);
@@ -95,17 +94,22 @@ void read_socket(TomlFields& f, Config& c) {
   f.read("control_group", c.control_group).read("max_clients", clients);
   f.read("max_clients_per_user", per_user).read("reserved_clients", reserved);
   f.read_in("idle_timeout_s", c.idle_timeout_s, 0, 86400);
-  if (clients < 1 || clients > 1024)
-    f.errors().add(f.node().source(), f.key_path("max_clients"), "must be 1..1024");
-  if (per_user < 1 || per_user > 1024)
-    f.errors().add(f.node().source(), f.key_path("max_clients_per_user"), "must be 1..1024");
-  if (reserved < 0 || reserved > 1023)
-    f.errors().add(f.node().source(), f.key_path("reserved_clients"), "must be 0..1023");
+  if (clients < 1 || clients > 1024) f.reject("max_clients", "must be 1..1024");
+  if (per_user < 1 || per_user > 1024) f.reject("max_clients_per_user", "must be 1..1024");
+  if (reserved < 0 || reserved > 1023) f.reject("reserved_clients", "must be 0..1023");
   c.max_clients = static_cast<int>(clients);
   c.max_clients_per_user = static_cast<int>(per_user);
   c.reserved_clients = static_cast<int>(reserved);
-  if (c.socket_mode.empty() || c.socket_mode.find_first_not_of("01234567") != std::string::npos) {
-    f.errors().add(f.node().source(), f.key_path("mode"), "must be an octal mode such as \"0660\"");
+  if (c.socket_mode.empty() || c.socket_mode.size() > 4 ||
+      c.socket_mode.find_first_not_of("01234567") != std::string::npos ||
+      std::stoul(c.socket_mode, nullptr, 8) > 0777) {
+    f.reject("mode", "must be an octal mode no more than 0777, such as \"0660\"");
+  }
+  // Checked here, so that --check-config finds what would otherwise fail only at start.
+  for (const auto& [key, group] :
+       {std::pair{"group", c.socket_group}, std::pair{"control_group", c.control_group}}) {
+    if (!group.empty() && !::getgrnam(group.c_str()))
+      f.reject(key, "no such group '" + group + "'");
   }
 }
 
@@ -135,9 +139,9 @@ void read_behaviour(TomlFields& f, BehaviourConfig& b) {
   f.read("step_memory_budget_kib", b.step_memory_budget_kib)
       .read("memory_budget_mib", b.memory_budget_mib);
   if (b.step_memory_budget_kib < 0 || b.step_memory_budget_kib > 1024 * 1024)
-    f.errors().add(f.node().source(), f.key_path("step_memory_budget_kib"), "must be 0..1048576");
+    f.reject("step_memory_budget_kib", "must be 0..1048576");
   if (b.memory_budget_mib < 0 || b.memory_budget_mib > 4096)
-    f.errors().add(f.node().source(), f.key_path("memory_budget_mib"), "must be 0..4096");
+    f.reject("memory_budget_mib", "must be 0..4096");
   if (b.plugin.empty()) b.plugin = b.name;
   if (const auto* params = f.table("params"))
     read_params(*params, f.key_path("params"), f.errors(), b.params);

@@ -41,6 +41,8 @@ class TomlFields {
   void reject_unknown_keys();
 
   std::string key_path(std::string_view key) const;
+  // Reports `what` about `key`, at the key's value if it is there, else at the table.
+  void reject(std::string_view key, std::string_view what);
   TomlErrors& errors() { return errors_; }
   const toml::table& node() const { return table_; }
 
