@@ -1,5 +1,7 @@
 // behaved: the behaviour-based control daemon for the iRobot Create 2.
 #include <fcntl.h>
+#include <malloc.h>
+#include <pthread.h>
 #include <termios.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
@@ -125,7 +127,20 @@ static int run_main(int argc, char** argv) {
   return daemon.run();
 }
 
+// Before any thread exists: one malloc arena (a thread's own arena reserves 64 MiB of address
+// space, which mlockall would have to count) and a 1 MiB default stack for threads behaved
+// does not create itself (the logging thread's).
+void set_process_defaults() {
+  ::mallopt(M_ARENA_MAX, 1);
+  pthread_attr_t attr;
+  ::pthread_attr_init(&attr);
+  ::pthread_attr_setstacksize(&attr, 1 << 20);
+  ::pthread_setattr_default_np(&attr);
+  ::pthread_attr_destroy(&attr);
+}
+
 int main(int argc, char** argv) {
+  set_process_defaults();
   behave::io::install_exit_guard();  // a plugin's exit(), even in configure, is not ours
   try {
     const int code = run_main(argc, argv);

@@ -29,6 +29,8 @@ class Process {
   // Everything the child wrote to stderr so far (read without blocking).
   std::string stderr_text();
   int pid() const { return pid_; }
+  // The read end of the child's stderr pipe (to shrink it, say: a slow reader).
+  int stderr_fd() const { return stderr_fd_; }
   // Why the last read_line gave nothing, when it was not a timeout.
   const std::string& last_error() const { return last_error_; }
 

@@ -90,6 +90,7 @@ Status Daemon::init() {
 }
 
 int Daemon::run() {
+  log_asynchronously();  // from here no thread waits for the journal or a slow pipe
   const int wake_fd = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
   channels_.wake_io_fd = wake_fd;
   wake_.assign(wake_fd);
@@ -257,7 +258,7 @@ void Daemon::give_up_on_stuck_tick(int behaviour) {
       known && quarantine_store_
           ? "; it stays quarantined (" + quarantine_store_->file().string() + ")"
           : "");
-  spdlog::default_logger()->flush();
+  flush_logs_within(std::chrono::milliseconds(200));
   link_->write_now(stop_sequence());
   release_device(link_->native_handle());
   std::_Exit(stuck_tick_exit_status);
@@ -420,7 +421,7 @@ void Daemon::shutdown() {
             : "none");
     link_->write_now(stop_sequence());
     release_device(link_->native_handle());
-    spdlog::default_logger()->flush();
+    flush_logs_within(std::chrono::milliseconds(200));
     std::_Exit(1);  // its code is still running: no destructor may pull it from under it
   }
   // What the last ticks decided is not sent: the robot has been told to stop.
@@ -437,7 +438,7 @@ void Daemon::shutdown() {
   if (reload_worker_->busy()) {
     // Its thread is in a plugin's configure: nothing may be destroyed under it.
     spdlog::warn("a reload was still loading plugins: exiting without waiting for it");
-    spdlog::default_logger()->flush();
+    flush_logs_within(std::chrono::milliseconds(200));
     request_exit();
     std::_Exit(0);
   }

@@ -1,7 +1,11 @@
 #include "behave/io/log.hpp"
 
+#include <spdlog/async.h>
 #include <spdlog/pattern_formatter.h>
 #include <spdlog/sinks/stdout_sinks.h>
+
+#include <chrono>
+#include <thread>
 
 namespace behave::io {
 namespace {
@@ -20,16 +24,47 @@ class JournalPrefix : public spdlog::custom_flag_formatter {
   }
 };
 
+constexpr std::size_t queue_lines = 4096;
+bool asynchronous = false;
+
+void configure(spdlog::logger& logger, bool debug) {
+  auto formatter = std::make_unique<spdlog::pattern_formatter>();
+  formatter->add_flag<JournalPrefix>('*').set_pattern("%*%v");
+  logger.set_formatter(std::move(formatter));
+  logger.set_level(debug ? spdlog::level::debug : spdlog::level::info);
+  logger.flush_on(spdlog::level::debug);
+}
+
 }  // namespace
 
 void init_logging(bool debug) {
   auto logger = spdlog::stderr_logger_mt("behaved");
-  auto formatter = std::make_unique<spdlog::pattern_formatter>();
-  formatter->add_flag<JournalPrefix>('*').set_pattern("%*%v");
-  logger->set_formatter(std::move(formatter));
-  logger->set_level(debug ? spdlog::level::debug : spdlog::level::info);
-  logger->flush_on(spdlog::level::debug);
+  configure(*logger, debug);
   spdlog::set_default_logger(logger);
+}
+
+void log_asynchronously() {
+  if (asynchronous) return;
+  const bool debug = spdlog::default_logger()->should_log(spdlog::level::debug);
+  spdlog::init_thread_pool(queue_lines, 1);
+  auto sink = std::make_shared<spdlog::sinks::stderr_sink_mt>();
+  auto logger = std::make_shared<spdlog::async_logger>(
+      "behaved-async", sink, spdlog::thread_pool(), spdlog::async_overflow_policy::overrun_oldest);
+  configure(*logger, debug);
+  spdlog::set_default_logger(logger);
+  asynchronous = true;
+}
+
+std::uint64_t log_lines_dropped() {
+  return asynchronous ? spdlog::thread_pool()->overrun_counter() : 0;
+}
+
+void flush_logs_within(std::chrono::milliseconds limit) {
+  spdlog::default_logger()->flush();
+  if (!asynchronous) return;
+  const auto until = std::chrono::steady_clock::now() + limit;
+  while (spdlog::thread_pool()->queue_size() > 0 && std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
 }
 
 }  // namespace behave::io

@@ -1,5 +1,7 @@
 #include "behave/io/status_json.hpp"
 
+#include "behave/io/log.hpp"
+
 #include "behave/oi/packets.hpp"
 
 namespace behave::io {
@@ -209,7 +211,8 @@ json stats_json(const StatusSnapshot& s, const std::vector<std::string>& names,
             {"dropped_slow", api.dropped_slow},
             {"refused_per_user", api.refused_per_user},
             {"closed_idle", api.closed_idle},
-            {"accept_errors", api.accept_errors}}}};
+            {"accept_errors", api.accept_errors}}},
+          {"log", {{"lines_dropped", log_lines_dropped()}}}};
 }
 
 }  // namespace behave::io

@@ -2,8 +2,20 @@
 // Logging to stderr with journald's level prefixes (<3> error ... <7> debug), via spdlog.
 #include <spdlog/spdlog.h>
 
+#include <chrono>
+#include <cstdint>
+
 namespace behave::io {
 
+// Synchronous: for start-up and the one-shot commands (--check-config), whose lines must
+// all come out before they exit.
 void init_logging(bool debug);
+// From here on a line is queued (at most 4096) and written by a logging thread: a journal
+// or a pipe that reads slowly never blocks the I/O thread (or anyone); when the queue is
+// full the oldest line is dropped and counted.
+void log_asynchronously();
+std::uint64_t log_lines_dropped();
+// Before an exit that runs no destructor: waits, at most `limit`, for the queue to drain.
+void flush_logs_within(std::chrono::milliseconds limit);
 
 }  // namespace behave::io
