@@ -12,6 +12,7 @@ write_config() {  # write_config BUILD_DIR EXTRA_SOCKET_LINES > FILE
 device = "$dir/create2"
 [control]
 seed = 1
+start_mode = "auto"
 [socket]
 path = "$dir/behaved.sock"
 $2

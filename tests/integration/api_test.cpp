@@ -340,6 +340,9 @@ TEST(Api, TwoHundredConnectionsFromAnUnprivilegedPeerLeaveRoomForTheOperators) {
       held.push_back(std::make_unique<ApiClient>(api.rig.socket_path()));
       held.back()->receive(5s);  // VERSION, or the ERROR that turns it away
     }
+    // And a flood of changes it may not make: each refused, the log told once.
+    for (int i = 0; i < 100; ++i)
+      held.front()->request({{"class", "mode"}, {"mode", "idle"}});
     [[maybe_unused]] const auto n = ::write(ready[1], "x", 1);
     char hold;
     [[maybe_unused]] const auto m = ::read(done[0], &hold, 1);  // until the parent is done
@@ -358,6 +361,18 @@ TEST(Api, TwoHundredConnectionsFromAnUnprivilegedPeerLeaveRoomForTheOperators) {
   EXPECT_LE((*stats)["api"]["clients"].get<int>(), 8 + 1) << stats->dump();
   EXPECT_GE((*stats)["api"]["refused_per_user"].get<int>(), 190);
   EXPECT_TRUE((*c->request({{"class", "mode"}, {"mode", "idle"}}))["class"] == "OK");
+  EXPECT_EQ((*stats)["api"]["denied"].get<int>(), 100);
+  // The refusals' log: one line for the first, the rest held back (10 s interval).
+  std::string log;
+  for (int i = 0; i < 50 && log.find("refused 'mode' from uid 65534") == std::string::npos; ++i) {
+    log += api.rig.daemon().stderr_text();
+    c->receive(100ms);  // a bounded wait for the logging thread
+  }
+  std::size_t lines = 0;
+  for (auto at = log.find("refused 'mode'"); at != std::string::npos;
+       at = log.find("refused 'mode'", at + 1))
+    ++lines;
+  EXPECT_EQ(lines, 1U) << log;
   ::close(done[1]);
   int child_status = 0;
   ::waitpid(peer, &child_status, 0);
@@ -366,6 +381,11 @@ TEST(Api, TwoHundredConnectionsFromAnUnprivilegedPeerLeaveRoomForTheOperators) {
 // Out of descriptors, accept fails (EMFILE); it pauses and resumes once clients go, instead
 // of never accepting again.
 TEST(Api, AcceptingResumesAfterTheDaemonRanOutOfDescriptors) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  // The sanitizer runtimes need descriptors of their own (UBSan probes memory through a
+  // pipe): out of them, they report errors that are theirs. The plain build runs this.
+  GTEST_SKIP() << "not under a sanitizer runtime";
+#endif
   DaemonRig rig(test::shipped_world("seed-arena"));
   const auto config = rig.write_config(test::scripted_behaviour("drive", 100, 100), "behaved.toml",
                                        "", "max_clients = 1024\n");

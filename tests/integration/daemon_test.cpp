@@ -1,12 +1,12 @@
 // The real behaved against the real behave-sim on a real pty, read off the wire.
+#include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <poll.h>
-#include <fcntl.h>
 #include <termios.h>
 
-#include <fstream>
 #include <signal.h>
+#include <fstream>
 
 #include "behave/oi/packets.hpp"
 #include "support/api_client.hpp"
@@ -380,16 +380,19 @@ TEST(Daemon, ASecondDaemonForTheSameRobotIsRefusedNamingTheFirst) {
   EXPECT_EQ(rig.daemon().wait_exit(10s), 0);
 }
 
+// SIGXCPU is what LimitRTTIME sends a real-time thread that spins.
 TEST(Daemon, AFatalSignalStillStopsTheWheels) {
-  test::DaemonRig rig(test::shipped_world("seed-arena"));
-  rig.start_daemon(rig.write_config(test::scripted_behaviour("drive", 100, 100)));
-  ASSERT_TRUE(rig.wait_for([](const test::Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
-  rig.daemon().signal(SIGSEGV);
-  EXPECT_EQ(rig.daemon().wait_exit(10s), 128 + SIGSEGV);
-  EXPECT_TRUE(rig.wait_for([](const test::Rx& rx) { return is_zero_drive(rx); }, 5s));
-  const auto start = rig.wait_for_op(op_start, 5s);
-  ASSERT_TRUE(start);
-  EXPECT_EQ(start->mode, "passive");
+  for (const int signo : {SIGSEGV, SIGXCPU}) {
+    test::DaemonRig rig(test::shipped_world("seed-arena"));
+    rig.start_daemon(rig.write_config(test::scripted_behaviour("drive", 100, 100)));
+    ASSERT_TRUE(rig.wait_for([](const test::Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
+    rig.daemon().signal(signo);
+    EXPECT_EQ(rig.daemon().wait_exit(10s), 128 + signo);
+    EXPECT_TRUE(rig.wait_for([](const test::Rx& rx) { return is_zero_drive(rx); }, 5s)) << signo;
+    const auto start = rig.wait_for_op(op_start, 5s);
+    ASSERT_TRUE(start) << signo;
+    EXPECT_EQ(start->mode, "passive");
+  }
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "support/api_client.hpp"
@@ -53,6 +54,13 @@ void expect_stopped_and_reported(DaemonRig& rig) {
   EXPECT_EQ((*status)["stalled_in"], "hostile");
   EXPECT_EQ((*status)["drive"]["left_mm_s"], 0.0);
   EXPECT_EQ((*status)["fresh"], false);
+  // Both the I/O thread and the stop thread of its own (which a spinning real-time control
+  // thread cannot starve) wrote zero drives.
+  const auto stats = c.request({{"class", "stats"}});
+  ASSERT_TRUE(stats);
+  EXPECT_EQ((*stats)["supervisor"]["stalled"], true);
+  EXPECT_GT((*stats)["supervisor"]["stops_written"].get<int>(), 0);
+  EXPECT_GT((*stats)["supervisor"]["direct_stops_written"].get<int>(), 0);
 }
 
 void expect_sigterm_stops_and_exits(DaemonRig& rig) {
@@ -195,12 +203,15 @@ TEST(Supervisor, AStepStuckPastTheHardLimitEndsTheDaemonAndStaysQuarantinedAfter
   EXPECT_EQ(hostile_status(rig)["quarantined"], false);
 }
 
-// A step that keeps 1 MiB each time: over its per-step memory budget (64 KiB) three times,
-// it is quarantined, and the behaviour below it drives; the daemon never runs out.
+// A step that keeps 256 KiB each time: over its per-step memory budget (64 KiB) three times,
+// it is quarantined, and the behaviour below it drives; the daemon never runs out. (Its time
+// budgets are wide: touching the memory is slow in a sanitizer build, and only the memory
+// budget is under test.)
 TEST(Supervisor, AStepThatLeaksIsQuarantinedAndTheNextBehaviourDrives) {
   DaemonRig rig(test::shipped_world("seed-arena"));
-  rig.start_daemon(
-      rig.write_config(hostile("leak") + test::scripted_behaviour("cruise", 100, 100)));
+  auto leaky = hostile("leak") + "leak_bytes = 262144\n";
+  leaky.insert(leaky.find("[behaviour.params]"), "step_budget_ms = 500\nwall_budget_ms = 500\n");
+  rig.start_daemon(rig.write_config(leaky + test::scripted_behaviour("cruise", 100, 100)));
   ASSERT_TRUE(rig.wait_for([](const Rx& rx) { return drive_at(rx, 200); }, 15s));
   ASSERT_TRUE(rig.wait_for(cruising, 5s)) << "the next behaviour never took over";
   const auto status = hostile_status(rig);
@@ -217,7 +228,11 @@ TEST(ExitGuard, APluginThatAbortsOrSegfaultsStopsTheRobotAndDiesOfItsSignal) {
   for (const auto& [fault, signo] : {std::pair{"abort", SIGABRT}, std::pair{"terminate", SIGABRT},
                                      std::pair{"segfault", SIGSEGV}}) {
     DaemonRig rig(test::shipped_world("seed-arena"));
-    rig.start_daemon(rig.write_config(hostile(fault)));
+    // In a sanitizer build the runtime's own SIGSEGV handler would report and exit 1 before
+    // behaved's: let behaved's run, as it does in production.
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    rig.start_daemon(rig.write_config(hostile(fault)), {},
+                     {"ASAN_OPTIONS=" + std::string(asan ? asan : "") + ":handle_segv=0"});
     ASSERT_TRUE(rig.wait_for(moving, 15s)) << fault;
     EXPECT_EQ(rig.daemon().wait_exit(10s), 128 + signo) << fault;
     ASSERT_TRUE(rig.wait_for(zero_drive, 5s)) << fault;

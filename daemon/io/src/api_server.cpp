@@ -137,7 +137,7 @@ void ApiServer::admit(Local::socket socket) {
   if (!privileged && (total >= settings_.max_clients - settings_.reserved_clients ||
                       sessions_by_uid_[peer.uid] >= settings_.max_clients_per_user)) {
     ++counters_.refused_per_user;
-    if (const auto held = refusal_log_.allow(peer.uid, LogLimiter::Clock::now()))
+    if (const auto held = turned_away_log_.allow(peer.uid, LogLimiter::Clock::now()))
       spdlog::warn("api: turned away uid {}: at its connection cap ({} more since the last line)",
                    peer.uid, *held);
     return turn_away(socket, "too many clients from uid " + std::to_string(peer.uid) +

@@ -158,7 +158,7 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
     }
     if (request->changes() && !server_.may_change(uid_, gid_)) {
       ++server_.counters_.denied;
-      if (const auto held = server_.refusal_log_.allow(uid_, LogLimiter::Clock::now()))
+      if (const auto held = server_.denial_log_.allow(uid_, LogLimiter::Clock::now()))
         spdlog::warn(
             "api: refused '{}' from uid {}: not root, the daemon's user or in the control group "
             "({} more refusals since the last line)",

@@ -179,6 +179,7 @@ void Daemon::start_loop() {
   watch.stuck_limit = std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::chrono::duration<double, std::milli>(config_.stuck_limit_ms));
   watch.on_stuck = [this](int behaviour) { give_up_on_stuck_tick(behaviour); };
+  watch.control_priority = config_.realtime_priority;
   supervisor_ = std::make_unique<Supervisor>(io_, watch, *loop_, *controller_, *link_, names_);
   ReloadSettings reload;
   reload.config_path = options_.config_path;
@@ -389,7 +390,11 @@ void Daemon::reload_took_effect() {
 }
 
 nlohmann::json Daemon::stats() const {
-  return stats_json(status_, names_, link_->counters(), api_->counters(), sense_to_act_);
+  auto j = stats_json(status_, names_, link_->counters(), api_->counters(), sense_to_act_);
+  j["supervisor"] = {{"stalled", supervisor_->stalled()},
+                     {"stops_written", supervisor_->stops_written()},
+                     {"direct_stops_written", supervisor_->direct_stops_written()}};
+  return j;
 }
 
 void Daemon::log_statistics() const {

@@ -40,6 +40,10 @@ void arm_fatal_stop(int fd) {
   serial_fd.store(fd);
 }
 
+int armed_serial_fd() {
+  return serial_fd.load();
+}
+
 void install_fatal_signal_handlers() {
   struct sigaction action {};
   action.sa_handler = on_fatal;

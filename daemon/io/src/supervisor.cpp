@@ -1,5 +1,13 @@
 #include "behave/io/supervisor.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <cstring>
+
+#include "behave/io/fatal_signals.hpp"
 #include "behave/io/log.hpp"
 #include "behave/oi/commands.hpp"
 
@@ -15,8 +23,62 @@ Supervisor::Supervisor(asio::io_context& io, SupervisorSettings settings, const 
       link_(link),
       names_(names) {}
 
+Supervisor::~Supervisor() {
+  running_ = false;
+  stop_thread_.join();
+}
+
 void Supervisor::start() {
   arm();
+  running_ = true;
+  const auto started =
+      stop_thread_.start([this] { stop_thread_body(); }, 256 * 1024, "behaved-stopper");
+  if (!started) {
+    spdlog::warn("{}: the I/O thread alone stops the robot on a stall", started.error());
+    return;
+  }
+  if (settings_.control_priority <= 0) return;
+  sched_param param{};
+  param.sched_priority = std::min(settings_.control_priority + 1, 99);
+  if (const int rc = ::pthread_setschedparam(stop_thread_.native_handle(), SCHED_FIFO, &param);
+      rc != 0) {
+    spdlog::warn(
+        "SCHED_FIFO {} refused for the stop thread ({}): a spinning control thread "
+        "could delay the stop on a single core",
+        param.sched_priority, std::strerror(rc));
+  }
+}
+
+bool Supervisor::overdue(std::chrono::nanoseconds* since_out) const {
+  const auto heartbeat = loop_.heartbeat();
+  if (heartbeat.count() == 0) return false;  // not ticked yet
+  // A tick is due every period; one that has not finished `margin` periods after that is
+  // overdue, whatever it is doing.
+  const auto since = Clock::now().time_since_epoch() - heartbeat;
+  if (since_out) *since_out = since;
+  return since > settings_.period * (1 + settings_.margin_periods);
+}
+
+// Async-signal-safe work only: an atomic read, a clock, one write().
+void Supervisor::stop_thread_body() {
+  static constexpr unsigned char zero_drive[] = {145, 0, 0, 0, 0};
+  const auto half = settings_.period / 2;
+  timespec next{};
+  ::clock_gettime(CLOCK_MONOTONIC, &next);
+  while (running_.load()) {
+    next.tv_nsec += static_cast<long>(half.count());
+    while (next.tv_nsec >= 1'000'000'000) {
+      next.tv_nsec -= 1'000'000'000;
+      ++next.tv_sec;
+    }
+    while (::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr) == EINTR) {
+    }
+    if (!overdue()) continue;
+    const int fd = armed_serial_fd();
+    if (fd < 0) continue;
+    if (::write(fd, zero_drive, sizeof zero_drive) == static_cast<ssize_t>(sizeof zero_drive))
+      ++direct_stops_;
+  }
 }
 
 void Supervisor::arm() {
@@ -29,13 +91,8 @@ void Supervisor::arm() {
 }
 
 void Supervisor::check() {
-  const auto heartbeat = loop_.heartbeat();
-  if (heartbeat.count() == 0) return;  // not ticked yet
-  // A tick is due every period; one that has not finished `margin` periods after that is
-  // overdue, whatever it is doing.
-  const auto since = Clock::now().time_since_epoch() - heartbeat;
-  const bool overdue = since > settings_.period * (1 + settings_.margin_periods);
-  if (!overdue) {
+  std::chrono::nanoseconds since{0};
+  if (!overdue(&since)) {
     if (stalled_) spdlog::warn("control thread ticking again after a stall in '{}'", stalled_in_);
     stalled_ = false;
     return;

@@ -127,7 +127,7 @@ TEST(Guard, AThrowingConfigureIsCaught) {
   GuardedBehaviour b("t", std::move(*plugin), {}, true, false);
   const auto status = b.configure(test::make_params({{"fault", std::string("throw_configure")}}));
   ASSERT_FALSE(status);
-  EXPECT_THAT(status.error(), HasSubstr("configure threw: configure exploded"));
+  EXPECT_THAT(status.error(), HasSubstr("test_scripted.so threw: configure exploded"));
 }
 
 TEST(Guard, AnUnknownParamIsAnError) {

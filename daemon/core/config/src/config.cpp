@@ -73,7 +73,8 @@ void read_control(TomlFields& f, Config& c) {
       .read_in("undock_speed_mm_s", c.undock_speed_mm_s, 10, 500)
       .read_in("undock_time_s", c.undock_time_s, 0.1, 30)
       .read("after_undock", c.after_undock);
-  if (priority < 0 || priority > 99) f.reject("realtime_priority", "must be 0..99");
+  if (priority < 0 || priority > 98)  // the stop thread runs one above it
+    f.reject("realtime_priority", "must be 0..98");
   if (strikes < 1 || strikes > 1000) f.reject("quarantine_after", "must be 1..1000");
   if (evidence < 1 || evidence > 20) f.reject("evidence_frames", "must be 1..20");
   if (!parse_start_mode(c.start_mode)) {

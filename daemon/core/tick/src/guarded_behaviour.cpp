@@ -19,9 +19,11 @@ Status GuardedBehaviour::configure(const Params& params) {
   try {
     status = plugin_.behaviour().configure(params);
   } catch (const std::exception& e) {
-    return Error{"behaviour '" + name_ + "': configure threw: " + e.what()};
+    return Error{"behaviour '" + name_ + "': configure in " + plugin_.path() +
+                 " threw: " + e.what()};
   } catch (...) {
-    return Error{"behaviour '" + name_ + "': configure threw a non-exception"};
+    return Error{"behaviour '" + name_ + "': configure in " + plugin_.path() +
+                 " threw a non-exception"};
   }
   if (!status) return Error{"behaviour '" + name_ + "': " + status.error()};
   if (!params.errors().empty()) {

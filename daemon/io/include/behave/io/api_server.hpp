@@ -98,7 +98,8 @@ class ApiServer {
   asio::steady_timer accept_retry_;
   std::set<std::shared_ptr<ApiSession>> sessions_;
   std::map<unsigned, int> sessions_by_uid_;           // unprivileged peers only
-  LogLimiter refusal_log_{std::chrono::seconds(10)};  // by uid
+  LogLimiter turned_away_log_{std::chrono::seconds(10)};  // by uid: connections refused
+  LogLimiter denial_log_{std::chrono::seconds(10)};       // by uid: changes refused
   LogLimiter accept_error_log_{std::chrono::seconds(10)};
   ApiCounters counters_;
   unsigned control_gid_ = 0;

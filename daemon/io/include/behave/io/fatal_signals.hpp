@@ -9,6 +9,8 @@ inline constexpr int stuck_tick_exit_status = 75;  // EX_TEMPFAIL: a tick stuck 
 
 // The descriptor may change as the link reconnects; -1 disarms.
 void arm_fatal_stop(int serial_fd);
+// The descriptor armed now (-1: none), for the supervisor's stop thread.
+int armed_serial_fd();
 void install_fatal_signal_handlers();
 // From the start of main: any exit before request_exit() is one nobody asked for. Call it
 // again once everything is built, so that it runs before any later static's destructor.
