@@ -234,7 +234,7 @@ TEST(ExitGuard, APluginThatAbortsOrSegfaultsStopsTheRobotAndDiesOfItsSignal) {
     rig.start_daemon(rig.write_config(hostile(fault)), {},
                      {"ASAN_OPTIONS=" + std::string(asan ? asan : "") + ":handle_segv=0"});
     ASSERT_TRUE(rig.wait_for(moving, 15s)) << fault;
-    EXPECT_EQ(rig.daemon().wait_exit(10s), 128 + signo) << fault;
+    EXPECT_EQ(rig.daemon().wait_exit(10s), 128 + signo) << fault << rig.daemon().stderr_text();
     ASSERT_TRUE(rig.wait_for(zero_drive, 5s)) << fault;
     EXPECT_FALSE(rig.wait_for(moving, 1s)) << fault;
   }

@@ -6,6 +6,8 @@
 //           step) | "exit_in_configure" | "slow_configure" (configure takes configure_ms, then it
 //           behaves)
 //   after_steps: how many good steps (driving at drive_mm_s) before the fault starts
+#include <sys/mman.h>
+
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -48,8 +50,10 @@ class Hostile : public behave::Behaviour {
     if (fault_ == "abort") std::abort();
     if (fault_ == "terminate") std::terminate();
     if (fault_ == "segfault") {
-      volatile int* nowhere = nullptr;
-      *nowhere = 1;
+      // A real fault, on a page with no access (not a null store, which UBSan would report
+      // first).
+      void* page = ::mmap(nullptr, 4096, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+      *static_cast<volatile int*>(page) = 1;
     }
     if (fault_ == "leak") {
       // Touched, so that it is really memory and not just address space.

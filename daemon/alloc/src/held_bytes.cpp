@@ -1,5 +1,6 @@
-// Replaces the four operator new/delete forms the others route through (libstdc++'s array,
-// nothrow and sized forms call these). Counting is one thread-local add per call.
+// Replaces every form of operator new and delete: libstdc++ routes the array, nothrow and
+// sized forms through the plain ones, but a sanitizer runtime replaces each form itself, so
+// each is counted here. Counting is one thread-local add per call.
 #include "behave/alloc/held_bytes.hpp"
 
 #include <malloc.h>
@@ -58,5 +59,69 @@ void operator delete(void* p, std::size_t) noexcept {
 }
 
 void operator delete(void* p, std::size_t, std::align_val_t align) noexcept {
+  ::operator delete(p, align);
+}
+
+void* operator new[](std::size_t size) {
+  return ::operator new(size);
+}
+
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  try {
+    return ::operator new(size);
+  } catch (...) {
+    return nullptr;
+  }
+}
+
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
+  return ::operator new(size, std::nothrow);
+}
+
+void* operator new[](std::size_t size, std::align_val_t align) {
+  return ::operator new(size, align);
+}
+
+void* operator new(std::size_t size, std::align_val_t align, const std::nothrow_t&) noexcept {
+  try {
+    return ::operator new(size, align);
+  } catch (...) {
+    return nullptr;
+  }
+}
+
+void* operator new[](std::size_t size, std::align_val_t align, const std::nothrow_t&) noexcept {
+  return ::operator new(size, align, std::nothrow);
+}
+
+void operator delete[](void* p) noexcept {
+  ::operator delete(p);
+}
+
+void operator delete[](void* p, std::size_t) noexcept {
+  ::operator delete(p);
+}
+
+void operator delete(void* p, const std::nothrow_t&) noexcept {
+  ::operator delete(p);
+}
+
+void operator delete[](void* p, const std::nothrow_t&) noexcept {
+  ::operator delete(p);
+}
+
+void operator delete[](void* p, std::align_val_t align) noexcept {
+  ::operator delete(p, align);
+}
+
+void operator delete[](void* p, std::size_t, std::align_val_t align) noexcept {
+  ::operator delete(p, align);
+}
+
+void operator delete(void* p, std::align_val_t align, const std::nothrow_t&) noexcept {
+  ::operator delete(p, align);
+}
+
+void operator delete[](void* p, std::align_val_t align, const std::nothrow_t&) noexcept {
   ::operator delete(p, align);
 }
