@@ -97,7 +97,7 @@ class ApiServer {
   asio::local::stream_protocol::acceptor acceptor_;
   asio::steady_timer accept_retry_;
   std::set<std::shared_ptr<ApiSession>> sessions_;
-  std::map<unsigned, int> sessions_by_uid_;           // unprivileged peers only
+  std::map<unsigned, int> sessions_by_uid_;               // unprivileged peers only
   LogLimiter turned_away_log_{std::chrono::seconds(10)};  // by uid: connections refused
   LogLimiter denial_log_{std::chrono::seconds(10)};       // by uid: changes refused
   LogLimiter accept_error_log_{std::chrono::seconds(10)};
