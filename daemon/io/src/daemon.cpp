@@ -39,7 +39,7 @@ std::uint64_t seed_from(std::int64_t configured) {
   return std::random_device{}();
 }
 
-// Zero drive, Start (Passive), Stop (Off): what the robot is left with.
+// Which file each behaviour's plugin came from, by priority.
 std::vector<std::pair<std::string, core::FileIdentity>> plugin_files(
     const std::vector<core::GuardedBehaviour>& behaviours) {
   std::vector<std::pair<std::string, core::FileIdentity>> out;
@@ -48,6 +48,7 @@ std::vector<std::pair<std::string, core::FileIdentity>> plugin_files(
   return out;
 }
 
+// Zero drive, Start (Passive), Stop (Off): what the robot is left with.
 std::vector<oi::Bytes> stop_sequence() {
   return {oi::encode_drive_direct(DriveCommand::stop()), oi::encode_start(), oi::encode_stop()};
 }

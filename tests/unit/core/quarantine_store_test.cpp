@@ -75,9 +75,12 @@ TEST(QuarantineStore, ARecordQuarantinesItsBehaviourUntilThePluginFileChanges) {
   auto changed = same;
   changed.behaviour = "a";
   changed.identity.modified_ns += 1;
-  const auto kept = apply_quarantines({same, changed}, set);
-  ASSERT_EQ(kept.size(), 1U);
+  auto absent = same;
+  absent.behaviour = "not_in_this_set";
+  const auto kept = apply_quarantines({same, changed, absent}, set);
+  ASSERT_EQ(kept.size(), 2U);
   EXPECT_EQ(kept[0], same);
+  EXPECT_EQ(kept[1], absent) << "kept for when it comes back";
   EXPECT_FALSE(set[0].quarantined());
   EXPECT_TRUE(set[1].quarantined());
   EXPECT_EQ(std::string(set[1].quarantine_reason()), "stuck in step over 1000 ms");

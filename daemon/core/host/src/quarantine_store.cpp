@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -91,13 +92,16 @@ std::vector<QuarantineRecord> apply_quarantines(const std::vector<QuarantineReco
                                                 std::vector<GuardedBehaviour>& behaviours) {
   std::vector<QuarantineRecord> kept;
   for (const auto& record : records) {
-    for (auto& b : behaviours) {
-      if (b.name() != record.behaviour || b.plugin().path() != record.plugin_path ||
-          !(b.plugin().identity() == record.identity))
-        continue;
-      b.quarantine(record.reason);
-      kept.push_back(record);
+    const auto same_name = [&](const GuardedBehaviour& b) { return b.name() == record.behaviour; };
+    const auto it = std::find_if(behaviours.begin(), behaviours.end(), same_name);
+    if (it == behaviours.end()) {
+      kept.push_back(record);  // not in this set: it still applies if it comes back
+      continue;
     }
+    if (it->plugin().path() != record.plugin_path || !(it->plugin().identity() == record.identity))
+      continue;  // another file: not the plugin that stuck
+    it->quarantine(record.reason);
+    kept.push_back(record);
   }
   return kept;
 }

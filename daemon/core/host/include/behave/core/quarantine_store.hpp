@@ -40,7 +40,8 @@ class QuarantineStore {
 };
 
 // Quarantines, in `behaviours`, each one a record names with the same plugin file as now
-// loaded; returns the records that still apply (a changed plugin file drops its record).
+// loaded; returns the records that still apply: a changed plugin file drops its record, and
+// a behaviour not in this set keeps its record for when it comes back.
 std::vector<QuarantineRecord> apply_quarantines(const std::vector<QuarantineRecord>& records,
                                                 std::vector<GuardedBehaviour>& behaviours);
 
