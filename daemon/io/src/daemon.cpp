@@ -436,10 +436,11 @@ void Daemon::shutdown() {
   }
   channels_.status.take(status_);
   log_statistics();
+  supervisor_->stop();  // the control thread has ended on purpose: nothing is overdue
   link_->write_now(stop_sequence());
+  arm_fatal_stop(-1);  // before the descriptor is closed (and its number free for reuse)
   link_->close();
   api_->close();
-  arm_fatal_stop(-1);
   io_.stop();
   if (reload_worker_->busy()) {
     // Its thread is in a plugin's configure: nothing may be destroyed under it.

@@ -24,8 +24,13 @@ Supervisor::Supervisor(asio::io_context& io, SupervisorSettings settings, const 
       names_(names) {}
 
 Supervisor::~Supervisor() {
+  stop();
+}
+
+void Supervisor::stop() {
   running_ = false;
   stop_thread_.join();
+  timer_.cancel();
 }
 
 void Supervisor::start() {

@@ -41,6 +41,8 @@ class Supervisor {
              const std::vector<std::string>& names);
   void start();  // returns warnings in the log if the stop thread cannot be real-time
   ~Supervisor();
+  // Ends the stop thread (an orderly shutdown, once the control thread has ended).
+  void stop();
 
   bool stalled() const { return stalled_; }
   // The behaviour that was in step when the stall began ("" if none was).
