@@ -132,11 +132,19 @@ bool cruising(const Rx& rx) {
   return rx.op == 145 && rx.data == std::vector<int>{0, 100, 0, 100};
 }
 
+// The first behaviour's entry in STATUS, once a tick has filled it in (an empty object if
+// none came).
 nlohmann::json hostile_status(DaemonRig& rig) {
   test::ApiClient c(rig.socket_path());
-  if (!c.receive_class("VERSION")) return {};
-  const auto status = c.request({{"class", "status"}});
-  return status ? (*status)["behaviours"][0] : nlohmann::json{};
+  if (!c.receive_class("VERSION")) return nlohmann::json::object();
+  for (int attempt = 0; attempt < 50; ++attempt) {
+    const auto status = c.request({{"class", "status"}});
+    if (!status || !status->is_object()) break;
+    const auto it = status->find("behaviours");
+    if (it != status->end() && it->is_array() && !it->empty()) return it->front();
+    c.receive(100ms);  // a bounded wait for the first tick
+  }
+  return nlohmann::json::object();
 }
 
 void expect_stuck_exit(DaemonRig& rig) {
