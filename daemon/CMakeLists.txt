@@ -22,6 +22,7 @@ add_library(behave_io STATIC
   io/src/control_loop.cpp
   io/src/daemon.cpp
   io/src/device_claim.cpp
+  io/src/device_watch.cpp
   io/src/event_log.cpp
   io/src/fatal_signals.cpp
   io/src/housekeeping.cpp

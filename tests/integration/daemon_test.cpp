@@ -93,6 +93,19 @@ TEST(Daemon, UnplugAndReplugReconnectsAndReinitialises) {
   EXPECT_THAT(rig.daemon().stderr_text(), HasSubstr("link down"));
 }
 
+// Away for 5 s, longer than the backoff's ceiling: the daemon still opens the device as
+// soon as it is back, because it waits for it with inotify instead of polling.
+TEST(Daemon, AfterALongUnplugItReconnectsWithinASecondOfTheReplug) {
+  DaemonRig rig(shipped_world("seed-arena"), {"--unplug-at", "2", "--unplug-for", "5"});
+  rig.start_daemon(rig.write_config(scripted_behaviour("drive", 100, 100)));
+  ASSERT_TRUE(rig.wait_for([](const Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
+  const auto start =
+      rig.wait_for([](const Rx& rx) { return rx.t >= 7.0 && rx.op == op_start; }, 30s);
+  ASSERT_TRUE(start) << rig.daemon().stderr_text();
+  EXPECT_LE(start->t - 7.0, 1.0);
+  EXPECT_TRUE(rig.wait_for([](const Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
+}
+
 TEST(Daemon, SigtermWritesZeroDriveStartStopAndExitsZero) {
   DaemonRig rig(shipped_world("seed-arena"));
   rig.start_daemon(rig.write_config(scripted_behaviour("drive", 100, 100)));

@@ -19,7 +19,8 @@ SerialLink::SerialLink(asio::io_context& io, LinkSettings settings, FrameHandler
       port_(io),
       reopen_timer_(io),
       watchdog_(io),
-      brc_timer_(io) {
+      brc_timer_(io),
+      device_watch_(io) {
   stream_.expect(settings_.stream_packets);
 }
 
@@ -41,6 +42,10 @@ SerialLink::Opened SerialLink::open() {
   if (ec == boost::system::errc::device_or_resource_busy) {  // TIOCEXCL: another one has it
     schedule_reopen(in_use_message(settings_.device));
     return Opened::held;
+  }
+  if (ec == boost::system::errc::no_such_file_or_directory) {
+    await_device("cannot open " + settings_.device + ": " + ec.message());
+    return Opened::retrying;
   }
   if (ec) {
     schedule_reopen("cannot open " + settings_.device + ": " + ec.message());
@@ -83,11 +88,40 @@ void SerialLink::request_stream() {
 void SerialLink::schedule_reopen(const std::string& why) {
   set_state(LinkState::closed, why);
   ++counters_.reconnects;
-  reopen_timer_.expires_after(backoff_);
+  reopen_after(backoff_);
   backoff_ = std::min(backoff_ * 2, settings_.reconnect_max);
-  reopen_timer_.async_wait([this](const boost::system::error_code& ec) {
-    if (!ec) static_cast<void>(open());
+}
+
+// One pending reopen at a time: a timer or watch that fires after another attempt began
+// finds a newer attempt number and does nothing.
+void SerialLink::reopen_after(std::chrono::milliseconds delay) {
+  reopen_timer_.expires_after(delay);
+  reopen_timer_.async_wait(
+      [this, attempt = ++reopen_attempt_](const boost::system::error_code& ec) {
+        if (!ec && attempt == reopen_attempt_) reopen();
+      });
+}
+
+void SerialLink::reopen() {
+  ++reopen_attempt_;
+  device_watch_.cancel();
+  reopen_timer_.cancel();
+  static_cast<void>(open());
+}
+
+// An absent device is waited for, not polled with a growing backoff: it is opened as soon as
+// it appears, however long it was away. The poll at the backoff's ceiling only covers an
+// event inotify cannot give (a full queue, a watch limit reached).
+void SerialLink::await_device(const std::string& why) {
+  set_state(LinkState::closed, why);
+  ++counters_.reconnects;
+  reopen_after(settings_.reconnect_max);
+  const bool watching = device_watch_.arm(settings_.device, [this, attempt = reopen_attempt_] {
+    if (attempt == reopen_attempt_) reopen();
   });
+  if (watching) return;
+  reopen_after(backoff_);  // no inotify: poll with the backoff, as for a failing device
+  backoff_ = std::min(backoff_ * 2, settings_.reconnect_max);
 }
 
 void SerialLink::lost(const std::string& why) {
@@ -97,6 +131,9 @@ void SerialLink::lost(const std::string& why) {
 
 void SerialLink::close() {
   ++generation_;
+  ++reopen_attempt_;
+  device_watch_.cancel();
+  reopen_timer_.cancel();
   boost::system::error_code ignored;
   watchdog_.cancel();
   brc_timer_.cancel();

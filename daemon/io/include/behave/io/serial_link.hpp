@@ -1,6 +1,7 @@
 #pragma once
 // The serial link to the robot's OI (Asio serial_port, 115200 8N1 raw): the start-up
-// sequence, the stream and its watchdog, link loss and reopening with backoff. Lives on the
+// sequence, the stream and its watchdog, link loss, and reopening: at once when an absent
+// device appears, with backoff while a present one fails. Lives on the
 // I/O thread; everything it writes is one whole command.
 #include <chrono>
 #include <deque>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "behave/io/asio.hpp"
+#include "behave/io/device_watch.hpp"
 #include "behave/oi/commands.hpp"
 #include "behave/oi/sensor_stream.hpp"
 #include "behave/result.hpp"
@@ -65,6 +67,9 @@ class SerialLink {
   enum class Opened { yes, retrying, held };
   Opened open();
   void schedule_reopen(const std::string& why);
+  void await_device(const std::string& why);
+  void reopen_after(std::chrono::milliseconds delay);
+  void reopen();
   void lost(const std::string& why);
   void request_stream();
   void read();
@@ -81,6 +86,7 @@ class SerialLink {
   asio::steady_timer reopen_timer_;
   asio::steady_timer watchdog_;
   asio::steady_timer brc_timer_;
+  DeviceWatch device_watch_;
   std::array<std::uint8_t, 1024> buffer_{};
   std::deque<oi::Bytes> writes_;
   bool writing_ = false;
@@ -90,7 +96,8 @@ class SerialLink {
   int retries_ = 0;
   std::chrono::milliseconds backoff_{100};
   LinkCounters counters_;
-  std::uint64_t generation_ = 0;  // bumps on every close: stale callbacks see a new value
+  std::uint64_t generation_ = 0;      // bumps on every close: stale callbacks see a new value
+  std::uint64_t reopen_attempt_ = 0;  // bumps on every reopen scheduled or begun
 };
 
 }  // namespace behave::io
