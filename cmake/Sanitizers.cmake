@@ -16,3 +16,14 @@ if(BEHAVE_SANITIZE_THREAD)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -Wno-tsan)
   add_link_options(-fsanitize=thread)
 endif()
+# BEHAVE_BUILD_FUZZERS instruments the whole tree for the fuzzers: coverage guidance
+# (fuzzer-no-link) and ASan/UBSan reach the parsers and validators the harnesses call, not
+# only the harness files. Only the fuzz_* targets link libFuzzer's main.
+if(BEHAVE_BUILD_FUZZERS)
+  if(BEHAVE_SANITIZE OR BEHAVE_SANITIZE_THREAD)
+    message(FATAL_ERROR "BEHAVE_BUILD_FUZZERS brings its own sanitizers")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()

@@ -5,12 +5,18 @@
 namespace behave::sim {
 namespace {
 
+// A world is at most a kilometre across each way; beyond that (or nan, or inf) the geometry
+// loses its precision, so it is a typo, not a home.
+constexpr double max_coordinate_mm = 1e6;
+
+bool is_coordinate(double mm) { return mm >= -max_coordinate_mm && mm <= max_coordinate_mm; }
+
 std::optional<Vec2> read_point(const toml::node& node) {
   const auto* pair = node.as_array();
   if (!pair || pair->size() != 2) return std::nullopt;
   auto x = (*pair)[0].value<double>();
   auto y = (*pair)[1].value<double>();
-  if (!x || !y) return std::nullopt;
+  if (!x || !y || !is_coordinate(*x) || !is_coordinate(*y)) return std::nullopt;
   return Vec2(*x, *y);
 }
 
@@ -25,7 +31,7 @@ Polygon read_polygon(TomlFields& fields, std::size_t min_points) {
     auto point = read_point(node);
     if (!point) {
       fields.errors().add(node.source(), fields.key_path("points"),
-                          "each point must be [x_mm, y_mm]");
+                          "each point must be [x_mm, y_mm], finite and within 1e6 mm of the origin");
       return polygon;
     }
     polygon.points.push_back(*point);
@@ -65,7 +71,9 @@ std::vector<Polygon> read_polygons(TomlFields& fields, std::string_view key,
 
 Pose read_pose(TomlFields& fields) {
   double x = 0, y = 0, heading = 0;
-  fields.read("x_mm", x, true).read("y_mm", y, true).read("heading_deg", heading, true);
+  fields.read_in("x_mm", x, -max_coordinate_mm, max_coordinate_mm, true)
+      .read_in("y_mm", y, -max_coordinate_mm, max_coordinate_mm, true)
+      .read_in("heading_deg", heading, -720, 720, true);
   return {Vec2(x, y), degrees_to_radians(heading)};
 }
 
@@ -155,10 +163,8 @@ Status apply_override(toml::table& root, const std::string& text) {
   return {};
 }
 
-}  // namespace
-
-Result<World> load_world(const std::string& path, const std::vector<std::string>& overrides) {
-  auto parsed = parse_toml_file(path);
+Result<World> world_from(Result<toml::table> parsed, const std::string& path,
+                         const std::vector<std::string>& overrides) {
   if (!parsed) return Error{parsed.error()};
   for (const auto& o : overrides) {
     if (auto applied = apply_override(*parsed, o); !applied) return Error{applied.error()};
@@ -193,6 +199,16 @@ Result<World> load_world(const std::string& path, const std::vector<std::string>
   f.reject_unknown_keys();
   if (!errors.ok()) return Error{errors.first};
   return w;
+}
+
+}  // namespace
+
+Result<World> load_world(const std::string& path, const std::vector<std::string>& overrides) {
+  return world_from(parse_toml_file(path), path, overrides);
+}
+
+Result<World> parse_world(std::string_view text, const std::string& source) {
+  return world_from(parse_toml_text(text, source), source, {});
 }
 
 }  // namespace behave::sim

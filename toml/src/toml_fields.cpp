@@ -117,6 +117,15 @@ void TomlFields::reject_unknown_keys() {
   }
 }
 
+namespace {
+Error parse_failure(const std::string& source, const toml::parse_error& e) {
+  std::ostringstream out;
+  const auto& where = e.source();
+  out << source << ':' << where.begin.line << ':' << where.begin.column << ": " << e.description();
+  return Error{out.str()};
+}
+}  // namespace
+
 Result<toml::table> parse_toml_file(const std::string& path) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
@@ -125,10 +134,15 @@ Result<toml::table> parse_toml_file(const std::string& path) {
   try {
     return toml::parse_file(path);
   } catch (const toml::parse_error& e) {
-    std::ostringstream out;
-    const auto& where = e.source();
-    out << path << ':' << where.begin.line << ':' << where.begin.column << ": " << e.description();
-    return Error{out.str()};
+    return parse_failure(path, e);
+  }
+}
+
+Result<toml::table> parse_toml_text(std::string_view text, const std::string& source) {
+  try {
+    return toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    return parse_failure(source, e);
   }
 }
 

@@ -38,6 +38,19 @@ TEST(Config, AnEmptyFileIsAllDefaults) {
   EXPECT_TRUE(c->behaviours.empty());
 }
 
+TEST(Config, TextInMemoryReadsAsAFileWouldUnderTheNameGiven) {
+  auto c = parse_config("[control]\nperiod_ms = 20\n", "mem.toml");
+  ASSERT_TRUE(c) << c.error();
+  EXPECT_EQ(c->period_ms, 20.0);
+  EXPECT_EQ(c->source, "mem.toml");
+  c = parse_config("[control]\nperiod_ms = nan\n", "mem.toml");
+  ASSERT_FALSE(c);
+  EXPECT_THAT(c.error(), HasSubstr("mem.toml:2:13: control.period_ms"));
+  c = parse_config("[control\n", "mem.toml");
+  ASSERT_FALSE(c);
+  EXPECT_THAT(c.error(), HasSubstr("mem.toml:1:"));
+}
+
 TEST(Config, ParamsKeepTheirTypesAndPositions) {
   const auto path = write_config(
       "[[behaviour]]\nname = \"w\"\n[behaviour.params]\nside = \"left\"\nkp = 0.5\nn = 3\non = "

@@ -93,6 +93,22 @@ TEST(WorldLoader, BadPointIsAnError) {
   EXPECT_THAT(world.error(), HasSubstr("wall[0].points: each point must be [x_mm, y_mm]"));
 }
 
+TEST(WorldLoader, ANanOrFarAwayCoordinateIsRefusedAtItsPosition) {
+  const std::string start = "[[start]]\nx_mm = 1\ny_mm = 2\nheading_deg = 0\n";
+  auto world = parse_world(start + "[[wall]]\npoints = [[0, 0], [nan, 5]]\n", "w.toml");
+  ASSERT_FALSE(world);
+  EXPECT_THAT(world.error(), HasSubstr("w.toml:6:19:"));
+  EXPECT_THAT(world.error(), HasSubstr("finite and within"));
+  world = parse_world(start + "[[wall]]\npoints = [[0, 0], [2e6, 5]]\n", "w.toml");
+  ASSERT_FALSE(world);
+  world = parse_world("[[start]]\nx_mm = inf\ny_mm = 2\nheading_deg = 0\n", "w.toml");
+  ASSERT_FALSE(world);
+  EXPECT_THAT(world.error(), HasSubstr("w.toml:2:8: start[0].x_mm: must be a finite number"));
+  world = parse_world("[[start]]\nx_mm = 1\ny_mm = 2\nheading_deg = nan\n", "w.toml");
+  ASSERT_FALSE(world);
+  EXPECT_THAT(world.error(), HasSubstr("start[0].heading_deg"));
+}
+
 TEST(WorldLoader, MissingFileIsAnError) {
   auto world = load_world("/nonexistent/world.toml");
   ASSERT_FALSE(world);

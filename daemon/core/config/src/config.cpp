@@ -158,10 +158,7 @@ void section(TomlFields& f, std::string_view key, Read read) {
   }
 }
 
-}  // namespace
-
-Result<Config> load_config(const std::string& path) {
-  auto parsed = parse_toml_file(path);
+Result<Config> config_from(const Result<toml::table>& parsed, const std::string& path) {
   if (!parsed) return Error{parsed.error()};
   TomlErrors errors{path, {}};
   TomlFields top(*parsed, "", errors);
@@ -195,6 +192,16 @@ Result<Config> load_config(const std::string& path) {
   top.reject_unknown_keys();
   if (!errors.ok()) return Error{errors.first};
   return c;
+}
+
+}  // namespace
+
+Result<Config> load_config(const std::string& path) {
+  return config_from(parse_toml_file(path), path);
+}
+
+Result<Config> parse_config(std::string_view text, const std::string& source) {
+  return config_from(parse_toml_text(text, source), source);
 }
 
 }  // namespace behave::core

@@ -57,5 +57,7 @@ class TomlFields {
 
 // Parses a file, reporting syntax errors with their position.
 Result<toml::table> parse_toml_file(const std::string& path);
+// The same for text already in memory; `source` names it in errors (the fuzzers use it).
+Result<toml::table> parse_toml_text(std::string_view text, const std::string& source);
 
 }  // namespace behave

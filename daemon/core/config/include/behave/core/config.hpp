@@ -2,6 +2,7 @@
 // behaved's configuration: one struct with in-class defaults; each field names its key.
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "behave/oi/packets.hpp"
@@ -74,5 +75,7 @@ struct Config {
 
 // Parses and validates; every error names file:line:column and the key.
 Result<Config> load_config(const std::string& path);
+// The same for text in memory, named `source` in errors (the config fuzzer uses it).
+Result<Config> parse_config(std::string_view text, const std::string& source);
 
 }  // namespace behave::core
