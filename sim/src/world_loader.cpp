@@ -9,7 +9,9 @@ namespace {
 // loses its precision, so it is a typo, not a home.
 constexpr double max_coordinate_mm = 1e6;
 
-bool is_coordinate(double mm) { return mm >= -max_coordinate_mm && mm <= max_coordinate_mm; }
+bool is_coordinate(double mm) {
+  return mm >= -max_coordinate_mm && mm <= max_coordinate_mm;
+}
 
 std::optional<Vec2> read_point(const toml::node& node) {
   const auto* pair = node.as_array();
@@ -30,8 +32,9 @@ Polygon read_polygon(TomlFields& fields, std::size_t min_points) {
   for (const auto& node : *points) {
     auto point = read_point(node);
     if (!point) {
-      fields.errors().add(node.source(), fields.key_path("points"),
-                          "each point must be [x_mm, y_mm], finite and within 1e6 mm of the origin");
+      fields.errors().add(
+          node.source(), fields.key_path("points"),
+          "each point must be [x_mm, y_mm], finite and within 1e6 mm of the origin");
       return polygon;
     }
     polygon.points.push_back(*point);

@@ -13,7 +13,9 @@ void require(bool ok) {
   if (!ok) std::abort();
 }
 
-void require_coordinate(double mm) { require(std::isfinite(mm) && std::abs(mm) <= 1e6); }
+void require_coordinate(double mm) {
+  require(std::isfinite(mm) && std::abs(mm) <= 1e6);
+}
 
 void check_polygons(const std::vector<behave::sim::Polygon>& polygons, std::size_t min_points) {
   for (const auto& p : polygons) {

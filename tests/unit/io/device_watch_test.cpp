@@ -30,7 +30,8 @@ class DeviceWatchTest : public ::testing::Test {
   bool fires_after(const std::function<void()>& change, std::chrono::milliseconds wait = 5s) {
     asio::post(io_, change);
     const auto deadline = std::chrono::steady_clock::now() + wait;
-    while (!fired_ && std::chrono::steady_clock::now() < deadline) io_.run_for(50ms);
+    while (!fired_ && std::chrono::steady_clock::now() < deadline)
+      io_.run_for(50ms);
     return fired_;
   }
   bool arm(const fs::path& device) {
