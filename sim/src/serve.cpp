@@ -112,13 +112,14 @@ void echo_commands(Simulation& sim) {
   });
 }
 
-// One line per event: "event t=SECONDS NAME".
+// One line per event: "event t=SECONDS NAME wall=SECONDS" (wall: when it was echoed).
 std::size_t echo_events(const Simulation& sim, std::size_t from) {
   const auto& events = sim.events();
+  const double wall = std::chrono::duration<double>(WallClock::now().time_since_epoch()).count();
   for (std::size_t i = from; i < events.size(); ++i) {
     if (events[i].kind == EventKind::unknown_opcode) continue;
-    std::printf("event t=%.3f %s\n", std::chrono::duration<double>(events[i].at).count(),
-                std::string(name(events[i].kind)).c_str());
+    std::printf("event t=%.3f %s wall=%.6f\n", std::chrono::duration<double>(events[i].at).count(),
+                std::string(name(events[i].kind)).c_str(), wall);
   }
   if (events.size() > from) std::fflush(stdout);
   return events.size();

@@ -81,6 +81,7 @@ TEST(Api, StatusShowsModesLinkBatteryAndTheBehaviourInControl) {
   EXPECT_GT(s["battery"]["voltage_mv"], 10000);
   EXPECT_TRUE(s["sensors"].contains("light_bump_signals"));
   const auto again = c->request({{"class", "status"}, {"id", "q1"}});
+  ASSERT_TRUE(again);
   EXPECT_EQ((*again)["id"], "q1");
 }
 
@@ -90,14 +91,22 @@ TEST(Api, ModeChangesAreTakenAndWatchersSeeTheEvent) {
   api.streaming_status(*watcher);
   watcher->request({{"class", "watch"}, {"rate_hz", 5}});
   auto c = api.client();
-  EXPECT_EQ((*c->request({{"class", "mode"}, {"mode", "idle"}}))["class"], "OK");
+  const auto asked = DaemonRig::mark();
+  const auto idle = c->request({{"class", "mode"}, {"mode", "idle"}});
+  ASSERT_TRUE(idle);
+  EXPECT_EQ((*idle)["class"], "OK");
   const auto event = watcher->receive_class("EVENT");
   ASSERT_TRUE(event);
   EXPECT_EQ((*event)["event"], "mode_changed");
   EXPECT_EQ((*event)["mode"], "idle");
-  EXPECT_TRUE(api.rig.wait_for([](const Rx& rx) { return rx.op == 128 && rx.mode == "passive"; }));
-  EXPECT_EQ((*c->request({{"class", "status"}}))["mode"], "idle");
+  // The Start that puts the robot in Passive, sent after the request, not the start-up one.
+  EXPECT_TRUE(api.rig.wait_for_after(
+      asked, [](const Rx& rx) { return rx.op == 128 && rx.mode == "passive"; }));
+  const auto status = c->request({{"class", "status"}});
+  ASSERT_TRUE(status);
+  EXPECT_EQ((*status)["mode"], "idle");
   const auto undock = c->request({{"class", "mode"}, {"mode", "undock"}});
+  ASSERT_TRUE(undock);
   EXPECT_EQ((*undock)["class"], "ERROR");
   EXPECT_THAT((*undock)["message"].get<std::string>(), HasSubstr("not docked"));
 }
@@ -147,14 +156,21 @@ TEST(Api, DisableStopsABehaviourAndEnableBringsItBack) {
   ApiRig api;
   auto c = api.client();
   api.streaming_status(*c);
+  const auto disabled_at = DaemonRig::mark();
   const auto disabled = c->request({{"class", "disable"}, {"name", "drive"}});
+  ASSERT_TRUE(disabled);
   EXPECT_EQ((*disabled)["class"], "OK");
   EXPECT_EQ((*disabled)["behaviour"], "drive");
   EXPECT_EQ((*disabled)["enabled"], false);
   EXPECT_EQ((*c->request({{"class", "status"}}))["behaviours"][0]["enabled"], false);
-  EXPECT_TRUE(api.rig.wait_for([](const Rx& rx) { return drives(rx, {0, 0, 0, 0}); }));
+  EXPECT_TRUE(api.rig.wait_for_after(disabled_at, [](const Rx& rx) {
+    return drives(rx, {0, 0, 0, 0});
+  }));
+  const auto enabled_at = DaemonRig::mark();
   EXPECT_EQ((*c->request({{"class", "enable"}, {"name", "drive"}}))["class"], "OK");
-  EXPECT_TRUE(api.rig.wait_for([](const Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
+  EXPECT_TRUE(api.rig.wait_for_after(enabled_at, [](const Rx& rx) {
+    return drives(rx, {0, 100, 0, 100});
+  }));
   const auto unknown = c->request({{"class", "enable"}, {"name", "ghost"}});
   EXPECT_EQ((*unknown)["class"], "ERROR");
   EXPECT_THAT((*unknown)["message"].get<std::string>(), HasSubstr("no behaviour 'ghost' (drive)"));
@@ -172,7 +188,7 @@ TEST(Api, AManualDriveRunsAndLapsesWhenTheClientGoesSilent) {
             "OK");
   const auto driving = api.rig.wait_for([](const Rx& rx) { return drives(rx, {0, 60, 0, 50}); });
   ASSERT_TRUE(driving);
-  // Silence: the dead-man timeout (500 ms) stops the wheels.
+  // Silence: the dead-man timeout (500 ms) stops the wheels (after the drive, as read in order).
   const auto stopped = api.rig.wait_for([](const Rx& rx) { return drives(rx, {0, 0, 0, 0}); });
   ASSERT_TRUE(stopped);
   EXPECT_LT(stopped->t - driving->t, 0.5 + 0.1);
@@ -187,7 +203,10 @@ TEST(Api, ReloadSaysWhetherTheNewConfigWasTaken) {
   EXPECT_EQ((*refused)["class"], "ERROR");
   EXPECT_THAT((*refused)["message"].get<std::string>(),
               HasSubstr("plugin 'nonexistent': no such file"));
-  EXPECT_TRUE(api.rig.wait_for([](const Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
+  // The running set still drives, after the refusal.
+  EXPECT_TRUE(api.rig.wait_for_after(DaemonRig::mark(), [](const Rx& rx) {
+    return drives(rx, {0, 100, 0, 100});
+  }));
 }
 
 TEST(Api, StatsCarryLoopLinkBehaviourAndApiCounters) {
@@ -429,7 +448,9 @@ TEST(Api, AWatcherThatNeverReadsIsDroppedAndTheLoopGoesOn) {
     if (!dropped) c->receive(50ms);  // bounded wait on the socket between polls
   }
   EXPECT_TRUE(dropped);
-  EXPECT_TRUE(api.rig.wait_for([](const Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
+  EXPECT_TRUE(api.rig.wait_for_after(DaemonRig::mark(), [](const Rx& rx) {
+    return drives(rx, {0, 100, 0, 100});
+  }));
   EXPECT_THAT(api.rig.daemon().stderr_text(), HasSubstr("it is not reading"));
 }
 

@@ -352,7 +352,9 @@ TEST(Daemon, TheShippedConfigStartsAsAnyUserAndNeverDrivesUntilAsked) {
   ASSERT_TRUE(reply);
   EXPECT_EQ((*reply)["class"], "OK") << reply->dump();
   EXPECT_TRUE(rig.wait_for(moving, 10s));
-  rig.wait_for([](const Rx&) { return false; }, 2s);  // let them run a while
+  int drives_seen = 0;  // let them run a while: 100 ticks' commands
+  EXPECT_TRUE(rig.wait_for(
+      [&](const Rx& rx) { return rx.op == op_drive_direct && ++drives_seen >= 100; }, 20s));
   // The real daemon's allocator hooks: the shipped behaviours' steps keep nothing.
   const auto stats = c.request({{"class", "stats"}});
   ASSERT_TRUE(stats);
@@ -385,10 +387,14 @@ TEST(Daemon, ASecondDaemonForTheSameRobotIsRefusedNamingTheFirst) {
   EXPECT_EQ(other_socket.wait_exit(10s), 1);
   EXPECT_THAT(other_socket.stderr_text(), HasSubstr("create2 is in use by " + first));
 
-  EXPECT_TRUE(rig.wait_for([](const Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
+  EXPECT_TRUE(rig.wait_for_after(DaemonRig::mark(), [](const Rx& rx) {
+    return drives(rx, {0, 100, 0, 100});
+  }));
   test::ApiClient c(rig.socket_path());
   ASSERT_TRUE(c.receive_class("VERSION"));
-  EXPECT_EQ((*c.request({{"class", "status"}}))["class"], "STATUS");
+  const auto status = c.request({{"class", "status"}});
+  ASSERT_TRUE(status);
+  EXPECT_EQ((*status)["class"], "STATUS");
   rig.daemon().signal(SIGTERM);
   EXPECT_EQ(rig.daemon().wait_exit(10s), 0);
 }
@@ -399,9 +405,12 @@ TEST(Daemon, AFatalSignalStillStopsTheWheels) {
     test::DaemonRig rig(test::shipped_world("seed-arena"));
     rig.start_daemon(rig.write_config(test::scripted_behaviour("drive", 100, 100)));
     ASSERT_TRUE(rig.wait_for([](const test::Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
+    const auto signalled_at = test::DaemonRig::mark();
     rig.daemon().signal(signo);
     EXPECT_EQ(rig.daemon().wait_exit(10s), 128 + signo);
-    EXPECT_TRUE(rig.wait_for([](const test::Rx& rx) { return is_zero_drive(rx); }, 5s)) << signo;
+    EXPECT_TRUE(rig.wait_for_after(
+        signalled_at, [](const test::Rx& rx) { return is_zero_drive(rx); }, 5s))
+        << signo;
     const auto start = rig.wait_for_op(op_start, 5s);
     ASSERT_TRUE(start) << signo;
     EXPECT_EQ(start->mode, "passive");

@@ -49,7 +49,8 @@ TEST(Reload, APluginRebuiltBetweenTwoReloadsRunsItsNewCode) {
       rig.write_config("[[behaviour]]\nname = \"cruise\"\nplugin = \"" + plugin + "\"\n"));
   ASSERT_TRUE(rig.wait_for([](const Rx& rx) { return drive_at(rx, 100); }, 15s));
   EXPECT_EQ(reload(rig).value("class", ""), "OK");  // unchanged: the same code
-  ASSERT_TRUE(rig.wait_for([](const Rx& rx) { return drive_at(rx, 100); }, 5s));
+  ASSERT_TRUE(rig.wait_for_after(
+      DaemonRig::mark(), [](const Rx& rx) { return drive_at(rx, 100); }, 5s));
 
   rebuild(test_plugin("test_versioned_2"), plugin);
   const auto reply = reload(rig);
@@ -59,7 +60,8 @@ TEST(Reload, APluginRebuiltBetweenTwoReloadsRunsItsNewCode) {
 
   rebuild(test_plugin("test_versioned_1"), plugin);
   EXPECT_EQ(reload(rig).value("class", ""), "OK");
-  EXPECT_TRUE(rig.wait_for([](const Rx& rx) { return drive_at(rx, 100); }, 5s))
+  EXPECT_TRUE(rig.wait_for_after(
+      DaemonRig::mark(), [](const Rx& rx) { return drive_at(rx, 100); }, 5s))
       << "back to the first build";
   rig.daemon().signal(SIGTERM);
   EXPECT_EQ(rig.daemon().wait_exit(10s), 0);
@@ -111,7 +113,8 @@ TEST(Reload, APluginThatExitsInConfigureIsRefusedAndTheRunningSetStays) {
   const auto reply = reload(rig);
   EXPECT_EQ(reply.value("class", ""), "ERROR") << reply.dump();
   EXPECT_THAT(reply.value("message", ""), ::testing::HasSubstr("test_hostile.so"));
-  EXPECT_TRUE(rig.wait_for([](const Rx& rx) { return drive_at(rx, 100); }, 5s));
+  EXPECT_TRUE(rig.wait_for_after(
+      DaemonRig::mark(), [](const Rx& rx) { return drive_at(rx, 100); }, 5s));
   EXPECT_FALSE(rig.daemon().wait_exit(0ms));
 }
 

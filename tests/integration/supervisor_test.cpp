@@ -114,9 +114,9 @@ TEST(Supervisor, AStepThatSleepsIsStoppedAndThenQuarantinedByItsWallTime) {
     }
   }
   ASSERT_TRUE(quarantined);
-  // Skip what was already on its way, then: no moving command at all.
-  rig.wait_for([](const Rx&) { return false; }, 200ms);
-  const auto moved = rig.wait_for(moving, 2s);
+  // Skip what was already on its way (commands of the ticks before the report), then: no
+  // moving command at all.
+  const auto moved = rig.wait_for_after(DaemonRig::mark() + 0.2, moving, 2s);
   EXPECT_FALSE(moved) << "a moving command at t=" << moved->t;
 }
 
@@ -188,13 +188,17 @@ TEST(Supervisor, AStepStuckPastTheHardLimitEndsTheDaemonAndStaysQuarantinedAfter
     ASSERT_TRUE(enabled);
     EXPECT_EQ((*enabled)["class"], "OK") << enabled->dump();
   }
+  const auto enabled_at = DaemonRig::mark();
   EXPECT_EQ(hostile_status(rig)["quarantined"], false);
-  EXPECT_TRUE(rig.wait_for([](const Rx& rx) { return drive_at(rx, 200); }, 5s));
+  EXPECT_TRUE(rig.wait_for_after(
+      enabled_at, [](const Rx& rx) { return drive_at(rx, 200); }, 5s));
   rig.daemon().signal(SIGTERM);
   EXPECT_EQ(rig.daemon().wait_exit(10s), 0);
+  const auto restarted_at = DaemonRig::mark();
   rig.start_daemon(behaves);
   ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
-  EXPECT_TRUE(rig.wait_for([](const Rx& rx) { return drive_at(rx, 200); }, 15s))
+  EXPECT_TRUE(rig.wait_for_after(
+      restarted_at, [](const Rx& rx) { return drive_at(rx, 200); }, 15s))
       << "enabled, the record is gone: it runs after a restart";
   EXPECT_EQ(hostile_status(rig)["quarantined"], false);
   rig.daemon().signal(SIGTERM);
@@ -205,8 +209,10 @@ TEST(Supervisor, AStepStuckPastTheHardLimitEndsTheDaemonAndStaysQuarantinedAfter
   // A rebuilt plugin is another file: its record no longer applies.
   std::filesystem::last_write_time(
       plugin, std::filesystem::last_write_time(plugin) + std::chrono::seconds(1));
+  const auto touched_at = DaemonRig::mark();
   rig.start_daemon(behaves);
-  EXPECT_TRUE(rig.wait_for([](const Rx& rx) { return drive_at(rx, 200); }, 15s))
+  EXPECT_TRUE(rig.wait_for_after(
+      touched_at, [](const Rx& rx) { return drive_at(rx, 200); }, 15s))
       << "a changed plugin file clears the quarantine";
   EXPECT_EQ(hostile_status(rig)["quarantined"], false);
 }

@@ -106,6 +106,20 @@ class DaemonRig {
       if (match(*rx)) return rx;
     }
   }
+  // Now, on the simulator's clock (CLOCK_MONOTONIC): taken when a test asks for something,
+  // so that its wait skips every record from before the request (a Start sent at start-up
+  // is no evidence that "idle" sent one).
+  using Mark = double;
+  static Mark mark() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+  }
+  // The next echo line received at or after `since` that satisfies `match`.
+  template <class Match>
+  std::optional<Rx> wait_for_after(Mark since, Match match,
+                                   std::chrono::milliseconds timeout = 15s) {
+    return wait_for([&](const Rx& rx) { return rx.wall >= since && match(rx); }, timeout);
+  }
   std::optional<Rx> wait_for_op(int op, std::chrono::milliseconds timeout = 15s) {
     return wait_for([op](const Rx& rx) { return rx.op == op; }, timeout);
   }

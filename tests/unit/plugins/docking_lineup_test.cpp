@@ -89,7 +89,7 @@ struct FakeDock {
 };
 
 std::string action(const std::optional<Proposal>& p) {
-  return p ? std::string(p->action.view()) : "no opinion";
+  return p ? std::string(p.value().action.view()) : "no opinion";
 }
 
 // Steps the plugin against the fake until `done` holds (true) or `limit_s` passes (false).
@@ -98,7 +98,7 @@ bool run_until(PluginRig& rig, FakeDock& robot, Done done, double limit_s = 120.
   for (int tick = 0; tick < static_cast<int>(limit_s / 0.015); ++tick) {
     const auto p = rig.step(robot.frame());
     if (done(p)) return true;
-    robot.drive(p ? p->drive : DriveCommand::stop(), 0.015);
+    robot.drive(p ? p.value().drive : DriveCommand::stop(), 0.015);
   }
   return false;
 }
@@ -139,7 +139,7 @@ TEST(DockingLineup, ReachesTheContactsOnTheLineFromOffCentre) {
     FakeDock robot{1300, y_mm, 0.0};  // facing away from the dock
     ASSERT_TRUE(run_until(rig, robot, is("charging"))) << "from y = " << y_mm;
     EXPECT_LE(std::abs(robot.y_mm), 35.0);
-    EXPECT_TRUE(rig.step(robot.frame())->drive.is_stop());
+    EXPECT_TRUE(rig.step(robot.frame()).value().drive.is_stop());
   }
 }
 
@@ -195,7 +195,7 @@ TEST(DockingLineup, TerminatesWhenCharging) {
   robot.charging = true;
   const auto p = rig.step(robot.frame());
   EXPECT_EQ(action(p), "charging");
-  EXPECT_TRUE(p->drive.is_stop());
+  EXPECT_TRUE(p.value().drive.is_stop());
 }
 
 TEST(DockingLineup, RefusesImpossibleSettingsAndTheOtherStrategysParams) {

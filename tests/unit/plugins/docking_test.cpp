@@ -32,7 +32,7 @@ PluginRig seed_table() {
 }
 
 std::string_view action(const std::optional<Proposal>& p) {
-  return p ? p->action.view() : "no opinion";
+  return p ? p.value().action.view() : "no opinion";
 }
 
 TEST(Docking, Row1TerminatesInAnyChargingStateEvenWhenBumped) {
@@ -41,8 +41,9 @@ TEST(Docking, Row1TerminatesInAnyChargingStateEvenWhenBumped) {
   f.charging_state = ChargingState::trickle;
   f.bump_left = true;
   const auto p = rig.step(f);
+  ASSERT_TRUE(p);
   EXPECT_EQ(action(p), "charging");
-  EXPECT_TRUE(p->drive.is_stop());
+  EXPECT_TRUE(p.value().drive.is_stop());
 }
 
 TEST(Docking, Row2DrivesBackOnABumpWithoutASample) {
@@ -51,7 +52,7 @@ TEST(Docking, Row2DrivesBackOnABumpWithoutASample) {
   f.bump_right = true;
   const auto p = rig.step(f);
   EXPECT_EQ(action(p), "drive_back");
-  EXPECT_LT(p->drive.forward_mm_s(), 0);
+  EXPECT_LT(p.value().drive.forward_mm_s(), 0);
 }
 
 TEST(Docking, Row2DrivesBackWhenCloseWithTheWrongRotation) {
@@ -64,14 +65,14 @@ TEST(Docking, Row3DrivesForwardOnRedAndGreenInTheFusedSample) {
   EXPECT_EQ(action(rig.step(ir(green, red))), "no opinion");  // still sampling
   const auto p = decide(rig, ir(green, red), 2);
   EXPECT_EQ(action(p), "drive_forward");
-  EXPECT_GT(p->drive.forward_mm_s(), 0);
+  EXPECT_GT(p.value().drive.forward_mm_s(), 0);
 }
 
 TEST(Docking, Row3DrivesForwardAtOnceWhenCloseWithTheCorrectRotation) {
   auto rig = seed_table();
   const auto p = rig.step(ir(green | 1, red | 1));
   EXPECT_EQ(action(p), "drive_forward");
-  EXPECT_LT(p->drive.forward_mm_s(), 100);  // slower inside the force field
+  EXPECT_LT(p.value().drive.forward_mm_s(), 100);  // slower inside the force field
 }
 
 TEST(Docking, Row3KeepsDrivingForwardWhenNothingIsDeterminedAfterForward) {
@@ -101,7 +102,7 @@ TEST(Docking, Row7RotatesRandomlyWhenTheCentreWasJustLostAfterAwaiting) {
   EXPECT_EQ(action(decide(rig, ir(0, 0, both))), "no opinion");  // centre on the omni only: await
   const auto p = decide(rig, ir(0, 0, green));                   // the centre is just lost
   ASSERT_TRUE(p);
-  EXPECT_TRUE(p->action.view() == "rotate_cw" || p->action.view() == "rotate_ccw");
+  EXPECT_TRUE(p.value().action.view() == "rotate_cw" || p.value().action.view() == "rotate_ccw");
 }
 
 TEST(Docking, Row8ReversesThePreviousActionWhenTheCentreWasJustLost) {

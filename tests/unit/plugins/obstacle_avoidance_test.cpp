@@ -36,13 +36,13 @@ TEST(ObstacleAvoidance, ABumpOnTheLeftBacksOffThenTurnsClockwiseForAKinematicTim
                 {{"min_turn_deg", 60.0}, {"max_turn_deg", 120.0}, {"spin_speed_mm_s", 150.0}});
   const auto first = rig.step(with([](SensorFrame& f) { f.bump_left = true; }));
   ASSERT_TRUE(first);
-  EXPECT_EQ(first->action.view(), "back_off");
-  EXPECT_LT(first->drive.forward_mm_s(), 0);
+  EXPECT_EQ(first.value().action.view(), "back_off");
+  EXPECT_LT(first.value().drive.forward_mm_s(), 0);
   EXPECT_NEAR(seconds(rig.run_while(calm(), "back_off")), 0.4, 0.03);  // 40 mm at 100 mm/s
   const auto turning = rig.step(calm());
   ASSERT_TRUE(turning);
-  EXPECT_EQ(turning->action.view(), "rotate_cw");
-  EXPECT_LT(turning->drive.turn_rate_rad_s(), 0);
+  EXPECT_EQ(turning.value().action.view(), "rotate_cw");
+  EXPECT_LT(turning.value().drive.turn_rate_rad_s(), 0);
   // θ / ω with ω = 2v/b: between 60° and 120° at 150 mm/s per wheel.
   const double omega = create2::spin_rate_rad_s(150);
   const double t = seconds(rig.run_while(calm(), "rotate_cw")) + 0.015;
@@ -55,14 +55,14 @@ TEST(ObstacleAvoidance, ABumpOnTheRightTurnsCounterClockwise) {
   PluginRig rig("obstacle_avoidance");
   rig.step(with([](SensorFrame& f) { f.bump_right = true; }));
   rig.run_while(calm(), "back_off");
-  EXPECT_EQ(rig.step(calm())->action.view(), "rotate_ccw");
+  EXPECT_EQ(rig.step(calm()).value().action.view(), "rotate_ccw");
 }
 
 TEST(ObstacleAvoidance, ACliffAheadLeftTurnsClockwise) {
   PluginRig rig("obstacle_avoidance");
   rig.step(with([](SensorFrame& f) { f.cliff_front_left = true; }));
   rig.run_while(calm(), "back_off");
-  EXPECT_EQ(rig.step(calm())->action.view(), "rotate_cw");
+  EXPECT_EQ(rig.step(calm()).value().action.view(), "rotate_cw");
 }
 
 TEST(ObstacleAvoidance, AWheelDropHoldsTheRobotStillUntilTheWheelIsDown) {
@@ -71,8 +71,8 @@ TEST(ObstacleAvoidance, AWheelDropHoldsTheRobotStillUntilTheWheelIsDown) {
   for (int i = 0; i < 20; ++i) {
     const auto p = rig.step(dropped);
     ASSERT_TRUE(p);
-    EXPECT_EQ(p->action.view(), "hold_wheel_drop");
-    EXPECT_TRUE(p->drive.is_stop());
+    EXPECT_EQ(p.value().action.view(), "hold_wheel_drop");
+    EXPECT_TRUE(p.value().drive.is_stop());
   }
   EXPECT_FALSE(rig.step(calm()));
 }
@@ -86,7 +86,7 @@ TEST(ObstacleAvoidance, RepeatedHitsKeepTheDirectionAndWidenTheTurn) {
   // Straight away the other side is hit (an acute corner): still clockwise, and wider.
   rig.step(with([](SensorFrame& f) { f.bump_right = true; }));
   rig.run_while(calm(), "back_off");
-  EXPECT_EQ(rig.step(calm())->action.view(), "rotate_cw");
+  EXPECT_EQ(rig.step(calm()).value().action.view(), "rotate_cw");
   const auto second_turn = rig.run_while(calm(), "rotate_cw") + 15ms;
   EXPECT_NEAR(seconds(second_turn) / seconds(first_turn + 15ms), 105.0 / 60.0, 0.15);
 }
@@ -99,7 +99,7 @@ TEST(ObstacleAvoidance, AHitLongAfterTheLastChoosesItsOwnDirection) {
   rig.advance(10s);
   rig.step(with([](SensorFrame& f) { f.bump_right = true; }));
   rig.run_while(calm(), "back_off");
-  EXPECT_EQ(rig.step(calm())->action.view(), "rotate_ccw");
+  EXPECT_EQ(rig.step(calm()).value().action.view(), "rotate_ccw");
 }
 
 TEST(ObstacleAvoidance, APreemptedManoeuvreIsAbandoned) {
@@ -115,7 +115,7 @@ TEST(ObstacleAvoidance, ABumperStillPressedAfterBackingOffPushesOutForwardsNextT
   for (int i = 0; i < 600; ++i) {
     const auto p = rig.step(pinched);
     ASSERT_TRUE(p) << "no opinion at tick " << i << " with the bumper pressed";
-    const std::string a(p->action.view());
+    const std::string a(p.value().action.view());
     if (actions.empty() || actions.back() != a) actions.push_back(a);
   }
   // Backing off, then the whole turn (not restarted by the bumper still pressed), then

@@ -53,15 +53,15 @@ TEST(WallFollowing, TurnsTowardsAFarWallAndAwayFromANearOneOnTheRight) {
   PluginRig far_rig("wall_following");
   const auto toward = far_rig.step(side_signal(200));
   ASSERT_TRUE(toward);
-  EXPECT_EQ(toward->action.view(), "follow_wall");
-  EXPECT_LT(toward->drive.turn_rate_rad_s(), 0);  // clockwise, to the right wall
+  EXPECT_EQ(toward.value().action.view(), "follow_wall");
+  EXPECT_LT(toward.value().drive.turn_rate_rad_s(), 0);  // clockwise, to the right wall
   PluginRig near_rig("wall_following");
-  EXPECT_GT(near_rig.step(side_signal(2000))->drive.turn_rate_rad_s(), 0);
+  EXPECT_GT(near_rig.step(side_signal(2000)).value().drive.turn_rate_rad_s(), 0);
 }
 
 TEST(WallFollowing, TheLeftSideMirrorsTheRight) {
   PluginRig rig("wall_following", {{"side", std::string("left")}});
-  EXPECT_GT(rig.step(side_signal(0, 200))->drive.turn_rate_rad_s(), 0);  // counter-clockwise
+  EXPECT_GT(rig.step(side_signal(0, 200)).value().drive.turn_rate_rad_s(), 0);  // counter-clockwise
 }
 
 TEST(WallFollowing, AWallAheadTurnsAwayFromTheFollowedSide) {
@@ -69,8 +69,8 @@ TEST(WallFollowing, AWallAheadTurnsAwayFromTheFollowedSide) {
   auto f = side_signal(700);
   f.light_bump_centre_left_signal = 1500;
   const auto p = rig.step(f);
-  EXPECT_EQ(p->action.view(), "turn_from_wall");
-  EXPECT_GT(p->drive.turn_rate_rad_s(), 0);
+  EXPECT_EQ(p.value().action.view(), "turn_from_wall");
+  EXPECT_GT(p.value().drive.turn_rate_rad_s(), 0);
 }
 
 TEST(WallFollowing, SeeksStraightAheadWhenNoWallIsSeenForLong) {
@@ -79,11 +79,12 @@ TEST(WallFollowing, SeeksStraightAheadWhenNoWallIsSeenForLong) {
   std::optional<Proposal> p;
   for (int i = 0; i < 100; ++i)
     p = rig.step(side_signal(0));  // 1.5 s without a wall
-  EXPECT_EQ(p->action.view(), "follow_wall");
+  EXPECT_EQ(p.value().action.view(), "follow_wall");
   for (int i = 0; i < 40; ++i)
     p = rig.step(side_signal(0));
-  EXPECT_EQ(p->action.view(), "seek_wall");
-  EXPECT_TRUE(p->drive.left_mm_s == p->drive.right_mm_s && p->drive.left_mm_s > 0);
+  EXPECT_EQ(p.value().action.view(), "seek_wall");
+  EXPECT_TRUE(p.value().drive.left_mm_s == p.value().drive.right_mm_s &&
+              p.value().drive.left_mm_s > 0);
 }
 
 TEST(WallFollowing, TurningBackAndForthIsBrokenByAnEscapeTurn) {
@@ -92,10 +93,10 @@ TEST(WallFollowing, TurningBackAndForthIsBrokenByAnEscapeTurn) {
   bool escaped = false;
   for (int i = 0; i < 200 && !escaped; ++i) {
     p = rig.step(side_signal(i % 6 < 3 ? 3000 : 0));  // too near, too far, near, far ...
-    escaped = p->action.view() == "escape_corner";
+    escaped = p.value().action.view() == "escape_corner";
   }
   EXPECT_TRUE(escaped);
-  EXPECT_GT(p->drive.turn_rate_rad_s(), 0);  // away from the right wall
+  EXPECT_GT(p.value().drive.turn_rate_rad_s(), 0);  // away from the right wall
 }
 
 TEST(WallFollowing, AWallCloseAheadTurnsOnTheSpot) {
@@ -103,17 +104,17 @@ TEST(WallFollowing, AWallCloseAheadTurnsOnTheSpot) {
   auto f = side_signal(700);
   f.light_bump_centre_right_signal = 2500;  // about 20 mm ahead
   const auto p = rig.step(f);
-  EXPECT_EQ(p->action.view(), "turn_from_wall");
-  EXPECT_EQ(p->drive.forward_mm_s(), 0.0);
-  EXPECT_GT(p->drive.turn_rate_rad_s(), 0);
+  EXPECT_EQ(p.value().action.view(), "turn_from_wall");
+  EXPECT_EQ(p.value().drive.forward_mm_s(), 0.0);
+  EXPECT_GT(p.value().drive.turn_rate_rad_s(), 0);
 }
 
 TEST(WallFollowing, WallsCloseOnBothSidesTurnOnTheSpotAwayFromTheFollowedOne) {
   PluginRig rig("wall_following");
   const auto p = rig.step(side_signal(700, 900));  // the far (left) wall is close too
-  EXPECT_EQ(p->action.view(), "turn_in_narrows");
-  EXPECT_EQ(p->drive.forward_mm_s(), 0.0);
-  EXPECT_GT(p->drive.turn_rate_rad_s(), 0);
+  EXPECT_EQ(p.value().action.view(), "turn_in_narrows");
+  EXPECT_EQ(p.value().drive.forward_mm_s(), 0.0);
+  EXPECT_GT(p.value().drive.turn_rate_rad_s(), 0);
 }
 
 // Encoders that follow the proposed wheel speeds, so the behaviour's odometry moves.
@@ -129,8 +130,8 @@ struct Wheels {
   }
   void drive(const std::optional<Proposal>& p) {
     if (!p) return;
-    left_mm += p->drive.left_mm_s * 0.015;
-    right_mm += p->drive.right_mm_s * 0.015;
+    left_mm += p.value().drive.left_mm_s * 0.015;
+    right_mm += p.value().drive.right_mm_s * 0.015;
   }
   double heading_deg() const {
     return (right_mm - left_mm) / create2::wheelbase_mm * 180.0 / std::numbers::pi;
@@ -149,13 +150,13 @@ TEST(WallFollowing, ACliffIsTakenForAWallAheadFromTheHeadingItWasHitAt) {
   rig.step(wheels.frame(side_signal(0)), true);
   rig.step(wheels.frame(side_signal(0)));  // back in control, and it won that tick
   std::optional<Proposal> p = rig.step(wheels.frame(side_signal(0)));
-  EXPECT_EQ(p->action.view(), "turn_along_cliff");
-  EXPECT_GT(p->drive.turn_rate_rad_s(), 0);  // to 90° CCW of the heading at the cliff
-  for (int i = 0; i < 400 && p->action.view() == "turn_along_cliff"; ++i) {
+  EXPECT_EQ(p.value().action.view(), "turn_along_cliff");
+  EXPECT_GT(p.value().drive.turn_rate_rad_s(), 0);  // to 90° CCW of the heading at the cliff
+  for (int i = 0; i < 400 && p.value().action.view() == "turn_along_cliff"; ++i) {
     wheels.drive(p);
     p = rig.step(wheels.frame(side_signal(0)));
   }
-  EXPECT_EQ(p->action.view(), "seek_wall");
+  EXPECT_EQ(p.value().action.view(), "seek_wall");
   EXPECT_NEAR(wheels.heading_deg(), 90.0, 5.0);
 }
 
@@ -166,7 +167,7 @@ TEST(WallFollowing, BumpsComingFastLeaveTheCornerOnceBackInControl) {
   std::optional<Proposal> p;
   for (int hit = 0; hit < 3; ++hit) {
     p = rig.step(side_signal(700));
-    EXPECT_NE(p->action.view(), "leave_wall");
+    EXPECT_NE(p.value().action.view(), "leave_wall");
     for (int i = 0; i < 10; ++i)
       rig.step(bumped, true);  // obstacle avoidance backs off and turns
     for (int i = 0; i < 60; ++i)
@@ -174,8 +175,8 @@ TEST(WallFollowing, BumpsComingFastLeaveTheCornerOnceBackInControl) {
   }
   rig.step(side_signal(700));
   p = rig.step(side_signal(700));
-  EXPECT_EQ(p->action.view(), "leave_wall");
-  EXPECT_GT(p->drive.turn_rate_rad_s(), 0);  // away from the right wall
+  EXPECT_EQ(p.value().action.view(), "leave_wall");
+  EXPECT_GT(p.value().drive.turn_rate_rad_s(), 0);  // away from the right wall
 }
 
 TEST(WallFollowing, OnceRoundAnIslandItLeavesIt) {
@@ -187,12 +188,13 @@ TEST(WallFollowing, OnceRoundAnIslandItLeavesIt) {
   std::optional<Proposal> p;
   while (travelled_mm < 5000) {
     p = rig.step(wheels.frame(side_signal(700)));
-    if (p->action.view() == "leave_wall") break;
+    ASSERT_TRUE(p) << "no proposal after " << travelled_mm << " mm";
+    if (p.value().action.view() == "leave_wall") break;
     wheels.left_mm += (v - omega * create2::wheelbase_mm / 2) * 0.015;
     wheels.right_mm += (v + omega * create2::wheelbase_mm / 2) * 0.015;
     travelled_mm += v * 0.015;
   }
-  EXPECT_EQ(p->action.view(), "leave_wall");
+  EXPECT_EQ(p.value().action.view(), "leave_wall");
   // Back within island_closes_mm (400) of where it started following, and not before.
   const double round_mm = 2 * std::numbers::pi * 700;
   EXPECT_GT(travelled_mm, round_mm - 450);
@@ -205,10 +207,11 @@ TEST(WallFollowing, TurningForALostWallThatNeverComesBackGivesWayToSeeking) {
   std::optional<Proposal> p;
   for (int i = 0; i < 2000; ++i) {
     p = rig.step(wheels.frame(side_signal(100)));  // a glimpse, never near
-    if (p->action.view() == "seek_wall") break;
+    ASSERT_TRUE(p) << "no proposal at step " << i;
+    if (p.value().action.view() == "seek_wall") break;
     wheels.drive(p);
   }
-  EXPECT_EQ(p->action.view(), "seek_wall");
+  EXPECT_EQ(p.value().action.view(), "seek_wall");
   EXPECT_LT(wheels.heading_deg(), -250.0);  // most of a clockwise turn first
 }
 
