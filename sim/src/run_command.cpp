@@ -1,5 +1,6 @@
 #include "behave/sim/run_command.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -14,13 +15,18 @@ using nlohmann::json;
 
 namespace {
 
+// JSON has no nan: a figure with no evidence behind it is null.
+json number_or_null(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
+
 json trial_json(const TrialResult& r) {
   json control = json::object();
   for (const auto& [name, s] : r.seconds_in_control)
     control[name] = s;
   return {{"class", "TRIAL"},
           {"seed", r.seed},
-          {"success", r.docked && !r.left_dock_after_contact},
+          {"success", r.docked && !r.left_dock_after_contact && r.charging_at_end},
           {"docked", r.docked},
           {"time_to_dock_s", r.docked ? json(r.time_to_dock_s) : json(nullptr)},
           {"left_dock_after_contact", r.left_dock_after_contact},
@@ -30,7 +36,11 @@ json trial_json(const TrialResult& r) {
           {"distance_m", r.distance_mm / 1000.0},
           {"simulated_s", r.simulated_s},
           {"seconds_in_control", control},
-          {"wall_error_rms_mm", r.wall_error_rms_mm},
+          {"charging_at_end", r.charging_at_end},
+          {"wall_error_rms_mm", number_or_null(r.wall_error_rms_mm)},
+          {"wall_samples", r.wall_samples},
+          {"wall_follow_s", r.wall_follow_s},
+          {"wall_away_s", r.wall_away_s},
           {"max_dwell_s", r.max_dwell_s},
           {"max_at_edge_s", r.max_at_edge_s},
           {"quarantines", r.quarantines}};
@@ -46,7 +56,9 @@ json summary_json(const Summary& s) {
           {"left_dock_after_contact", s.left_dock_after_contact},
           {"mean_bumps", s.mean_bumps},
           {"bumps_per_m", s.bumps_per_m},
-          {"wall_error_rms_mm", s.wall_error_rms_mm},
+          {"wall_error_rms_mm", number_or_null(s.wall_error_rms_mm)},
+          {"wall_samples", s.wall_samples},
+          {"wall_away_fraction", number_or_null(s.wall_away_fraction)},
           {"max_dwell_s", s.max_dwell_s},
           {"max_at_edge_s", s.max_at_edge_s},
           {"falls", s.falls},
@@ -95,16 +107,17 @@ int run_command(const RunOptions& o) {
   } else if (docking_goal) {
     std::printf(
         "%d trials of %s: docked %.1f%% (95%% CI %.1f-%.1f%%), median time to dock %.1f s, "
-        "%d left the dock after contact, %.2f bumps/m\n",
+        "%d left the dock in the %.0f s after contact, %.2f bumps/m\n",
         summary.trials, setup.world.name.c_str(), 100 * summary.success_rate, 100 * summary.ci_low,
         100 * summary.ci_high, summary.median_time_to_dock_s, summary.left_dock_after_contact,
-        summary.bumps_per_m);
+        TrialOptions{}.hold_after_charge_s, summary.bumps_per_m);
   } else {
     std::printf(
-        "%d trials of %s: no fall in %.1f%%, %.2f bumps/m, wall error %.1f mm RMS, "
-        "longest dwell %.1f s\n",
+        "%d trials of %s: no fall in %.1f%%, %.2f bumps/m, wall error %.1f mm RMS over %llu "
+        "samples, away from the wall %.1f%% of the following time, longest dwell %.1f s\n",
         summary.trials, setup.world.name.c_str(), 100 * summary.success_rate, summary.bumps_per_m,
-        summary.wall_error_rms_mm, summary.max_dwell_s);
+        summary.wall_error_rms_mm, static_cast<unsigned long long>(summary.wall_samples),
+        100 * summary.wall_away_fraction, summary.max_dwell_s);
   }
   return 0;
 }

@@ -26,21 +26,30 @@ double seconds(SimDuration d) {
 // Gap between the bumper and the nearest wall or obstacle on the follower's side, when that
 // is a straight stretch of wall (at least `corner_clear_mm` from either end; corners are
 // scored by the dwell and bump counts instead); infinity otherwise.
-double side_gap_mm(const Simulation& sim, bool right_side, double corner_clear_mm) {
+// Farther than this from any solid on its side, the wall follower holds no wall.
+constexpr double wall_near_mm = 300.0;
+
+// The nearest solid on the followed side (within ±60° of it), less the robot's radius, and
+// whether that nearest point is within `corner_clear_mm` of a segment's end.
+struct SideGap {
+  double mm = std::numeric_limits<double>::infinity();
+  bool near_corner = false;
+};
+
+SideGap side_gap(const Simulation& sim, bool right_side, double corner_clear_mm) {
   const auto& body = sim.body();
   const Pose& pose = body.pose();
   const Vec2 side = pose.to_world(Vec2(0, right_side ? -1 : 1)) - pose.position_mm;
-  double best = std::numeric_limits<double>::infinity();
-  bool near_corner = false;
+  SideGap gap;
   for (const auto& s : body.solid_segments()) {
     const Vec2 at = closest_point(s, pose.position_mm);
     const Vec2 towards = at - pose.position_mm;
     if (towards.dot(side) <= 0.5 * towards.norm()) continue;  // not on that side (within ±60°)
-    if (towards.norm() - robot_radius_mm >= best) continue;
-    best = towards.norm() - robot_radius_mm;
-    near_corner = (at - s.a).norm() < corner_clear_mm || (at - s.b).norm() < corner_clear_mm;
+    if (towards.norm() - robot_radius_mm >= gap.mm) continue;
+    gap.mm = towards.norm() - robot_radius_mm;
+    gap.near_corner = (at - s.a).norm() < corner_clear_mm || (at - s.b).norm() < corner_clear_mm;
   }
-  return near_corner ? std::numeric_limits<double>::infinity() : best;
+  return gap;
 }
 
 // Tracks the longest time the robot stayed within `radius` of one spot.
@@ -116,7 +125,7 @@ Result<TrialResult> run_trial(const RunSetup& setup, const TrialOptions& options
   Vec2 last_position = sim.body().pose().position_mm;
   SimDuration at_edge_since{};
   bool at_edge = false;
-  while (sim.now() < limit) {
+  while (sim.now() < limit || (r.docked && options.stop_when_docked)) {
     sim.step(period);
     const auto fed = stream.feed(sim.take_output(), TimePoint(sim.now()),
                                  [&frame](const SensorFrame& decoded) { frame = decoded; });
@@ -134,9 +143,13 @@ Result<TrialResult> run_trial(const RunSetup& setup, const TrialOptions& options
     for (const auto& e : out.events)
       r.quarantines += e.kind == core::EventKind::quarantined;
     if (who == setup.wall_follower) {
-      const double gap = side_gap_mm(sim, right_side, setup.wall_corner_clear_mm);
-      if (std::isfinite(gap) && gap < 300.0) {
-        wall_error_sq += (gap - setup.wall_target_gap_mm) * (gap - setup.wall_target_gap_mm);
+      // The error counts along straight walls; time with no wall near that side at all
+      // (lost, or seeking one) counts as away, so a follower that never holds a wall shows.
+      const auto gap = side_gap(sim, right_side, setup.wall_corner_clear_mm);
+      r.wall_follow_s += seconds(period);
+      if (gap.mm >= wall_near_mm) r.wall_away_s += seconds(period);
+      if (gap.mm < wall_near_mm && !gap.near_corner) {
+        wall_error_sq += (gap.mm - setup.wall_target_gap_mm) * (gap.mm - setup.wall_target_gap_mm);
         ++r.wall_samples;
       }
     }
@@ -161,12 +174,18 @@ Result<TrialResult> run_trial(const RunSetup& setup, const TrialOptions& options
       }
       if (kind == EventKind::dock_left && charged_once) r.left_dock_after_contact = true;
     }
-    if (r.docked && options.stop_when_docked) break;
+    // Docked is not done: the trial goes on for the hold, so that rolling or driving off the
+    // dock afterwards (the original program's failure) is seen.
+    if (r.docked && options.stop_when_docked &&
+        seconds(sim.now()) >= r.time_to_dock_s + options.hold_after_charge_s)
+      break;
     if (r.fell) break;
   }
+  r.charging_at_end = r.docked && sim.charging();
   r.simulated_s = seconds(sim.now());
-  r.wall_error_rms_mm =
-      r.wall_samples ? std::sqrt(wall_error_sq / static_cast<double>(r.wall_samples)) : 0.0;
+  r.wall_error_rms_mm = r.wall_samples
+                            ? std::sqrt(wall_error_sq / static_cast<double>(r.wall_samples))
+                            : std::numeric_limits<double>::quiet_NaN();
   r.max_dwell_s = dwell.longest_s();
   for (const auto& [name, s] : in_control)
     r.seconds_in_control.emplace_back(name, s);
@@ -179,9 +198,9 @@ Summary summarise(const std::vector<TrialResult>& results, bool success_is_docki
   s.trials = static_cast<int>(results.size());
   std::vector<double> times;
   double bumps = 0, metres = 0, wall_sq = 0;
-  std::uint64_t wall_samples = 0;
   for (const auto& r : results) {
-    const bool ok = success_is_docking ? r.docked && !r.left_dock_after_contact : !r.fell;
+    const bool ok =
+        success_is_docking ? r.docked && !r.left_dock_after_contact && r.charging_at_end : !r.fell;
     s.successes += ok;
     if (r.docked) times.push_back(r.time_to_dock_s);
     s.left_dock_after_contact += r.left_dock_after_contact;
@@ -191,8 +210,11 @@ Summary summarise(const std::vector<TrialResult>& results, bool success_is_docki
     s.max_at_edge_s = std::max(s.max_at_edge_s, r.max_at_edge_s);
     s.falls += r.fell;
     s.quarantines += r.quarantines;
-    wall_sq += r.wall_error_rms_mm * r.wall_error_rms_mm * static_cast<double>(r.wall_samples);
-    wall_samples += r.wall_samples;
+    if (r.wall_samples)
+      wall_sq += r.wall_error_rms_mm * r.wall_error_rms_mm * static_cast<double>(r.wall_samples);
+    s.wall_samples += r.wall_samples;
+    s.wall_follow_s += r.wall_follow_s;
+    s.wall_away_s += r.wall_away_s;
   }
   if (s.trials == 0) return s;
   const double n = s.trials, p = s.successes / n, z = 1.96;
@@ -207,7 +229,12 @@ Summary summarise(const std::vector<TrialResult>& results, bool success_is_docki
   }
   s.mean_bumps = bumps / n;
   s.bumps_per_m = metres > 0 ? bumps / metres : 0.0;
-  s.wall_error_rms_mm = wall_samples ? std::sqrt(wall_sq / static_cast<double>(wall_samples)) : 0.0;
+  s.distance_m = metres;
+  // No sample is no evidence: nan, which every threshold refuses, not a perfect 0.
+  s.wall_error_rms_mm = s.wall_samples ? std::sqrt(wall_sq / static_cast<double>(s.wall_samples))
+                                       : std::numeric_limits<double>::quiet_NaN();
+  s.wall_away_fraction = s.wall_follow_s > 0 ? s.wall_away_s / s.wall_follow_s
+                                             : std::numeric_limits<double>::quiet_NaN();
   return s;
 }
 

@@ -1,6 +1,9 @@
-// Loose guards against regressions in the shipped behaviours, with the shipped config in the
-// shipped worlds through the lockstep runner. The goals themselves (≥ 99% over 500 trials,
-// and so on) are measured by bench/behaviours.sh and recorded in bench/RESULTS.md.
+// Guards on the shipped behaviours, with the shipped config in the shipped worlds through
+// the lockstep runner. The claims are measured by bench/behaviours.sh (500 trials a row) and
+// recorded in bench/RESULTS.md; each guard's threshold is derived from its claim and its own
+// trial count, so that it passes while the claim holds and fails once it no longer does.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "behave/core/config.hpp"
@@ -35,27 +38,79 @@ Summary run(const RunSetup& setup, int trials, double limit_s = 300.0, int start
   return summarise(results, setup.world.has_dock);
 }
 
-TEST(Guards, TheShippedBehavioursDockFromTheOriginalsApproachAndStayDocked) {
-  const auto s = run(shipped_setup("dock-approach"), 50);
-  EXPECT_GE(s.success_rate, 0.9);
-  EXPECT_EQ(s.left_dock_after_contact, 0);
+// The most failures in `trials` that a behaviour failing at `failure_rate` shows with
+// probability 99%: the binomial quantile. A guard allowing this many passes 99 times in
+// 100 while the claim holds, and the larger the drop below it, the surer it fails.
+int allowed_failures(int trials, double failure_rate) {
+  double below = 0;  // P(X <= k)
+  for (int k = 0; k <= trials; ++k) {
+    below += std::exp(std::lgamma(trials + 1) - std::lgamma(k + 1) - std::lgamma(trials - k + 1) +
+                      k * std::log(failure_rate) + (trials - k) * std::log1p(-failure_rate));
+    if (below >= 0.99) return k;
+  }
+  return trials;
 }
 
-TEST(Guards, TheShippedBehavioursFindAndReachTheDockInTheSeedArena) {
-  const auto s = run(shipped_setup("seed-arena"), 50);
-  EXPECT_GE(s.success_rate, 0.9);
+// The same for a count that comes at `rate` per unit over `units`: the Poisson quantile.
+int allowed_count(double rate, double units) {
+  const double mean = rate * units;
+  double below = 0, term = std::exp(-mean);
+  for (int k = 0;; ++k) {
+    below += term;
+    if (below >= 0.99) return k;
+    term *= mean / (k + 1);
+  }
+}
+
+// A claim as recorded: the lower end of its 95% interval (the rate the guard must hold to)
+// and the median time to dock.
+struct DockingClaim {
+  double success_ci_low;
+  double median_time_to_dock_s;
+};
+
+void expect_holds(const Summary& s, const DockingClaim& claim) {
+  const int allowed = allowed_failures(s.trials, 1.0 - claim.success_ci_low);
+  EXPECT_LE(s.trials - s.successes, allowed)
+      << s.successes << " of " << s.trials << " docked; the claim's lower bound "
+      << claim.success_ci_low << " allows " << allowed << " failures";
+  // The median of some hundred trials moves by a few per cent between seed sets.
+  EXPECT_LT(s.median_time_to_dock_s, 1.2 * claim.median_time_to_dock_s);
+  EXPECT_EQ(s.left_dock_after_contact, 0) << "rolled or drove off within the hold";
   EXPECT_EQ(s.quarantines, 0U) << "the memory budgets are metered in the runner too";
 }
 
-TEST(Guards, TheShippedBehavioursFindAndReachTheDockInAFurnishedRoom) {
-  const auto s = run(shipped_setup("room"), 40);
-  EXPECT_GE(s.success_rate, 0.85);
-  EXPECT_EQ(s.quarantines, 0U);
+TEST(Guards, AllowedFailuresIsTheBinomialQuantile) {
+  EXPECT_EQ(allowed_failures(100, 0.01), 4);   // P(X <= 3) = 0.982, P(X <= 4) = 0.997
+  EXPECT_EQ(allowed_failures(300, 0.008), 7);  // P(X <= 6) = 0.989, P(X <= 7) = 0.997
+  // So a seed-arena that docks 95% of the time, not 99.2%, passes 300 trials with p = 0.016.
+  EXPECT_EQ(allowed_count(0.01, 100), 4);  // Poisson(1): P(X <= 3) = 0.981, P(X <= 4) = 0.996
 }
 
-// Docking beside a stairwell, in Full mode, where only behaved's safety filter stands
-// between the robot and the drop: no fall, and no trial held at the edge. (Before the filter
-// and docking's own cliff handling, Safe mode left robots frozen at this edge for minutes.)
+// bench/RESULTS.md: 100% (500/500), CI 99.2-100%, median 31.5 s.
+TEST(Guards, TheShippedBehavioursDockFromTheOriginalsApproachAndStayDocked) {
+  expect_holds(run(shipped_setup("dock-approach"), 300), {0.992, 31.5});
+}
+
+// In Full mode the firmware does not drop to Passive on the charger: only behaved's mode
+// manager keeps the robot there. (With its hold and docking's stop on charging both broken,
+// 0 of 300 trials pass here: each drives off within the hold.)
+TEST(Guards, InFullModeTooTheRobotStaysOnTheDockAfterCharging) {
+  auto setup = shipped_setup("dock-approach");
+  setup.config.oi_mode = "full";
+  expect_holds(run(setup, 300), {0.992, 31.5});
+}
+
+// bench/RESULTS.md: 100% (500/500), CI 99.2-100%, median 47.8 s.
+TEST(Guards, TheShippedBehavioursFindAndReachTheDockInTheSeedArena) {
+  expect_holds(run(shipped_setup("seed-arena"), 300), {0.992, 47.8});
+}
+
+// bench/RESULTS.md: 99.6% (498/500), CI 98.6-99.9%, median 86.4 s.
+TEST(Guards, TheShippedBehavioursFindAndReachTheDockInAFurnishedRoom) {
+  expect_holds(run(shipped_setup("room"), 300), {0.986, 86.4});
+}
+
 TEST(Guards, BesideAStairwellNothingFallsOrFreezesAtTheEdgeInSafeOrFullMode) {
   for (const auto* world : {"stairs-dock", "stairs-landing"}) {
     for (const auto* mode : {"safe", "full"}) {
@@ -70,15 +125,26 @@ TEST(Guards, BesideAStairwellNothingFallsOrFreezesAtTheEdgeInSafeOrFullMode) {
   }
 }
 
+// bench/RESULTS.md, 500 trials a side: RMS error 12.8 / 13.7 mm, 0.010 / 0.022 bumps per
+// metre, no trial with a dwell over 10 s, away from the wall WALL_AWAY of the time.
 TEST(Guards, WallFollowingOnEitherSideHoldsTheWallAndLeavesTheAcuteCorner) {
-  for (const auto* side : {"right", "left"}) {
+  struct Claim {
+    const char* side;
+    double rms_mm, bumps_per_m, away_fraction;
+  };
+  for (const auto& claim :
+       {Claim{"right", 12.8, 0.010, 0.063}, Claim{"left", 13.7, 0.022, 0.115}}) {
     auto setup = shipped_setup("corners");
     setup.config.behaviours.erase(setup.config.behaviours.begin());  // no dock here
-    setup.config.behaviours[1].params.set("side", std::string(side));
-    const auto s = run(setup, 10, 120.0, side == std::string("right") ? 0 : 1);
-    EXPECT_LT(s.wall_error_rms_mm, 30.0) << side;
-    EXPECT_LT(s.max_dwell_s, 15.0) << side;
-    EXPECT_LT(s.bumps_per_m, 0.2) << side;
+    setup.config.behaviours[1].params.set("side", std::string(claim.side));
+    const auto s = run(setup, 30, 120.0, claim.side == std::string("right") ? 0 : 1);
+    ASSERT_GT(s.wall_samples, 1000U) << claim.side << ": it never held a wall";
+    EXPECT_LT(s.wall_error_rms_mm, 1.2 * claim.rms_mm) << claim.side;
+    EXPECT_LT(s.wall_away_fraction, 1.2 * claim.away_fraction) << claim.side;
+    EXPECT_LE(s.max_dwell_s, 10.0) << claim.side;
+    // Bumps are counted over the metres driven: the Poisson bound at the claimed rate.
+    EXPECT_LE(s.mean_bumps * s.trials, allowed_count(claim.bumps_per_m, s.distance_m))
+        << claim.side;
   }
 }
 

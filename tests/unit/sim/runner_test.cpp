@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "support/sim_host.hpp"
 
 namespace behave::sim {
@@ -72,6 +74,39 @@ TEST(Runner, CountsBumpsAndTimeInControl) {
     if (name == "drive") drive_s = s;
   }
   EXPECT_GT(drive_s, 19.0);
+}
+
+// A "wall follower" that spins in place in the middle of a 6 m box never holds a wall: its
+// error has no sample, which is nan (no evidence), not a perfect 0, and all its time is away.
+TEST(Runner, AWallFollowerThatNeverHoldsAWallHasNoErrorSampleAndIsAwayAllTheTime) {
+  RunSetup setup{test::box_world(), scripted_config(-100, 100), BEHAVE_TEST_PLUGIN_DIR};
+  setup.wall_follower = "drive";
+  TrialOptions options;
+  options.time_limit_s = 10;
+  const auto r = run_trial(setup, options);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->wall_samples, 0U);
+  EXPECT_TRUE(std::isnan(r->wall_error_rms_mm));
+  EXPECT_GT(r->wall_follow_s, 9.0);
+  EXPECT_DOUBLE_EQ(r->wall_away_s, r->wall_follow_s);
+  const auto s = summarise({*r}, false);
+  EXPECT_TRUE(std::isnan(s.wall_error_rms_mm));
+  EXPECT_DOUBLE_EQ(s.wall_away_fraction, 1.0);
+}
+
+// Charging is not the end of a docking trial: it goes on for the hold, and a robot still on
+// the charger at its end succeeds.
+TEST(Runner, ADockedTrialGoesOnForTheHoldAfterCharging) {
+  RunSetup setup{dock_ahead(), scripted_config(100, 100), BEHAVE_TEST_PLUGIN_DIR};
+  TrialOptions options;
+  options.time_limit_s = 30;
+  options.hold_after_charge_s = 5;
+  const auto r = run_trial(setup, options);
+  ASSERT_TRUE(r) << r.error();
+  ASSERT_TRUE(r->docked);
+  EXPECT_NEAR(r->simulated_s, r->time_to_dock_s + 5.0, 0.05);
+  EXPECT_TRUE(r->charging_at_end);
+  EXPECT_EQ(summarise({*r}, true).successes, 1);
 }
 
 TEST(Runner, AMissingPluginIsAnError) {

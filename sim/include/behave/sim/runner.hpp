@@ -14,8 +14,9 @@ namespace behave::sim {
 
 struct TrialOptions {
   std::uint64_t seed = 1;
-  double time_limit_s = 300.0;   // five simulated minutes
-  bool stop_when_docked = true;  // end the trial at the first charging
+  double time_limit_s = 300.0;        // five simulated minutes
+  bool stop_when_docked = true;       // end the trial once it has held the dock after charging
+  double hold_after_charge_s = 10.0;  // how long after the first charging it must stay
   int start_index = -1;
   std::ostream* trace = nullptr;  // one line per tick: time, pose, who, action, IR, bumps
 };
@@ -25,6 +26,7 @@ struct TrialResult {
   bool docked = false;  // reached charging
   double time_to_dock_s = 0.0;
   bool left_dock_after_contact = false;  // rolled or drove off after first charging
+  bool charging_at_end = false;          // still on the charger when the hold ended
   int bumps = 0;
   int cliff_events = 0;
   bool fell = false;
@@ -32,7 +34,10 @@ struct TrialResult {
   double simulated_s = 0.0;
   std::vector<std::pair<std::string, double>> seconds_in_control;  // per behaviour, and "none"
   double wall_error_rms_mm = 0.0;  // wall following along straight walls: gap minus target
+                                   // (nan without a sample)
   std::uint64_t wall_samples = 0;
+  double wall_follow_s = 0.0;  // the wall follower in control
+  double wall_away_s = 0.0;    // of which with no wall within 300 mm on its side
   double max_dwell_s = 0.0;    // longest stay within 250 mm of one spot (stuck in a corner)
   double max_at_edge_s = 0.0;  // longest run of frames with a cliff sensor over a drop
   std::uint64_t quarantines = 0;
@@ -63,9 +68,13 @@ struct Summary {
   double max_dwell_s = 0.0;
   double max_at_edge_s = 0.0;
   int falls = 0;
-  std::uint64_t quarantines = 0;  // behaviours quarantined, over all trials
-  double wall_error_rms_mm = 0.0;
+  std::uint64_t quarantines = 0;   // behaviours quarantined, over all trials
+  double wall_error_rms_mm = 0.0;  // nan without a sample
+  std::uint64_t wall_samples = 0;
+  double wall_follow_s = 0.0, wall_away_s = 0.0;
+  double wall_away_fraction = 0.0;  // away / follow; nan if it never followed
   double bumps_per_m = 0.0;
+  double distance_m = 0.0;  // driven, over all trials
 };
 
 Summary summarise(const std::vector<TrialResult>& results, bool success_is_docking);

@@ -91,6 +91,7 @@ class Simulation {
   const RobotBody& body() const { return body_; }
   const OiState& oi() const { return oi_; }
   bool on_dock_contacts() const { return contact_; }
+  bool charging() const { return charging_; }
   const std::vector<SimEvent>& events() const { return events_; }
   const std::vector<TracePoint>& trace() const { return trace_; }
   const std::vector<std::string>& labels() const { return labels_; }
