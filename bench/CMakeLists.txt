@@ -35,7 +35,7 @@ endif()
 
 find_package(nlohmann_json 3.11 REQUIRED)
 add_executable(bench_api api_bench.cpp)
-target_link_libraries(bench_api PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(bench_api PRIVATE nlohmann_json::nlohmann_json behave::tick)
 behave_warnings(bench_api)
 
 add_executable(bench_link_faults link_faults.cpp)

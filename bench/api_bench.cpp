@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "../tests/support/api_client.hpp"
+#include "behave/core/histogram.hpp"
 
 namespace {
 
@@ -20,19 +21,27 @@ using nlohmann::json;
 using namespace std::chrono_literals;
 using SteadyClock = std::chrono::steady_clock;
 
+using behave::core::Histogram;
+
+// The daemon's wake-lateness counts, by bucket of behave::core::Histogram (each STATS entry
+// gives its bucket's upper bound).
 std::vector<std::uint64_t> buckets(ApiClient& c) {
   const auto stats = c.request({{"class", "stats"}});
-  std::vector<std::uint64_t> counts(72, 0);
+  std::vector<std::uint64_t> counts(Histogram::bucket_count, 0);
   for (const auto& b : (*stats)["loop"]["wake_lateness_buckets"]) {
-    const double le = b["le_us"];
-    const auto i =
-        static_cast<std::size_t>(std::lround(std::log(std::max(le, 1.0)) / std::log(1.25)));
-    counts[std::min<std::size_t>(i, 71)] = b["count"];
+    const double le_ns = b["le_us"].get<double>() * 1000.0;
+    counts[Histogram::bucket_of(static_cast<std::uint64_t>(std::llround(le_ns)) - 1)] = b["count"];
   }
   return counts;
 }
 
-// Quantile of the ticks between two snapshots, as a bucket bound in µs.
+// The middle of bucket i in µs (within 1.6% of any value in it).
+double middle_us(std::size_t i) {
+  return static_cast<double>(Histogram::bucket_low_ns(i) + Histogram::bucket_low_ns(i + 1)) /
+         2000.0;
+}
+
+// Quantile of the ticks between two snapshots, in µs.
 double quantile(const std::vector<std::uint64_t>& before, const std::vector<std::uint64_t>& after,
                 double q) {
   std::uint64_t total = 0;
@@ -42,7 +51,7 @@ double quantile(const std::vector<std::uint64_t>& before, const std::vector<std:
   std::uint64_t seen = 0;
   for (std::size_t i = 0; i < after.size(); ++i) {
     seen += after[i] - before[i];
-    if (seen > target) return std::pow(1.25, static_cast<double>(i));
+    if (seen > target) return middle_us(i);
   }
   return 0;
 }
@@ -54,9 +63,9 @@ void report(const char* what, const std::vector<std::uint64_t>& a,
     ticks += b[i] - a[i];
     if (b[i] > a[i]) top = i;
   }
-  std::printf("%-34s ticks %6llu  p50 <= %7.0f us  p99 <= %8.0f us  max <= %8.0f us\n", what,
-              static_cast<unsigned long long>(ticks), quantile(a, b, 0.5), quantile(a, b, 0.99),
-              std::pow(1.25, static_cast<double>(top)));
+  std::printf("%-34s ticks %6llu  p50 %7.0f us  p99 %8.0f us  max %8.0f us (each within 1.6%%)\n",
+              what, static_cast<unsigned long long>(ticks), quantile(a, b, 0.5),
+              quantile(a, b, 0.99), middle_us(top));
 }
 
 }  // namespace

@@ -9,6 +9,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 runs=${FUZZ_RUNS:-10000000}
+# Inputs up to this long (bytes): a kilobyte holds 14 whole stream frames or a long config.
+max_len=${FUZZ_MAX_LEN:-1024}
 build_dir=${BUILD_DIR:-build-fuzz}
 targets=(${FUZZ_TARGETS:-stream_parser sensor_stream command_reader api_request config world})
 FUZZ_SECONDS=0 FUZZ_BUILD_ONLY=1 scripts/fuzz
@@ -19,7 +21,7 @@ for target in "${targets[@]}"; do
   log=$(mktemp)
   start=$(date +%s)
   rc=0
-  "$build_dir/tests/fuzz/fuzz_$target" -runs="$runs" -max_len=4096 -print_final_stats=1 \
+  "$build_dir/tests/fuzz/fuzz_$target" -runs="$runs" -max_len="$max_len" -print_final_stats=1 \
     "$work" >"$log" 2>&1 || rc=$?
   seconds=$(($(date +%s) - start))
   done_line=$(grep -E '^#[0-9]+ +DONE' "$log" | tail -n 1 || true)
@@ -31,7 +33,7 @@ for target in "${targets[@]}"; do
   fi
   if [ "${MERGE:-0}" = 1 ]; then
     merged=$(mktemp -d)
-    "$build_dir/tests/fuzz/fuzz_$target" -merge=1 -max_len=4096 "$merged" \
+    "$build_dir/tests/fuzz/fuzz_$target" -merge=1 -max_len="$max_len" "$merged" \
       tests/fuzz/corpus/"$target" "$work" >/dev/null 2>&1
     rm -f tests/fuzz/corpus/"$target"/*
     for f in "$merged"/*; do cp "$f" tests/fuzz/corpus/"$target"/; done
