@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The measured goals of the behaviours (bench/RESULTS.md), with the shipped config's
 # behaviours and defaults, in behave-sim's lockstep runner:
-#   docking: dock-approach, seed-arena and room, TRIALS seeded trials each (default 500);
+#   docking: dock-approach, seed-arena and room, TRIALS seeded trials each (default 500); a
+#     trial succeeds when it charges within 5 minutes and is still charging 10 s later;
 #   robustness: seed-arena and room with each uncertain (⚠) dock and receiver value at the
 #     ends of its plausible range, with sensor noise on, and with everything at its worst;
 #   wall following: corners, both sides.
@@ -34,7 +35,7 @@ PY
 
 echo "### Docking, $trials trials per world"
 echo
-echo "| variant | world | docked within 5 min | 95% CI | median time to dock | left the dock after contact | bumps/m |"
+echo "| variant | world | docked within 5 min, still charging 10 s later | 95% CI | median time to dock | left the dock in the 10 s after charging | bumps/m |"
 echo "|---|---|---|---|---|---|---|"
 for world in dock-approach seed-arena room; do
   docking_row "shipped defaults" "$world"
@@ -44,18 +45,20 @@ noise=(--set noise.ir_dropout=0.1 --set noise.light_bump_sd=30 --set noise.cliff
   --set noise.wheel_slip_sd=0.05)
 worst=(--set dock.buoy_lobe_deg=25 --set dock.buoy_overlap_deg=6 --set dock.buoy_range_mm=1500
   --set dock.force_field_radius_mm=500 --set receivers.side_fov_deg=60
-  --set receivers.omni_fov_deg=220 --set receivers.side_range_scale=0.7 "${noise[@]}")
+  --set receivers.omni_fov_deg=220 --set receivers.side_range_scale=0.7
+  --set receivers.side_yaw_deg=20 --set receivers.omni_forward_mm=110 "${noise[@]}")
 echo
 echo "### Robustness, $trials trials per row"
 echo
-echo "| variant | world | docked within 5 min | 95% CI | median time to dock | left the dock after contact | bumps/m |"
+echo "| variant | world | docked within 5 min, still charging 10 s later | 95% CI | median time to dock | left the dock in the 10 s after charging | bumps/m |"
 echo "|---|---|---|---|---|---|---|"
 for world in seed-arena room; do
   for set in dock.buoy_lobe_deg=25 dock.buoy_lobe_deg=30 dock.buoy_overlap_deg=6 \
       dock.buoy_overlap_deg=14 dock.buoy_range_mm=1500 dock.buoy_range_mm=2500 \
       dock.force_field_radius_mm=500 dock.force_field_radius_mm=600 \
       receivers.side_fov_deg=60 receivers.side_fov_deg=140 receivers.side_yaw_deg=20 \
-      receivers.side_yaw_deg=50 receivers.omni_fov_deg=220 receivers.side_range_scale=0.7; do
+      receivers.side_yaw_deg=50 receivers.omni_fov_deg=220 receivers.side_range_scale=0.7 \
+      receivers.omni_forward_mm=110 receivers.omni_forward_mm=180; do
     docking_row "\`$set\`" "$world" --set "$set"
   done
   docking_row "sensor noise on (IR dropout 10%, light-bump and cliff σ 30, wheel slip σ 5%)" \
@@ -80,8 +83,8 @@ done
 echo
 echo "### Wall following in corners, $trials trials per side, 120 s each"
 echo
-echo "| side | RMS wall-distance error, straight walls (target gap 30 mm) | bumps per metre | longest dwell within 250 mm, worst trial | trials with a dwell over 10 s |"
-echo "|---|---|---|---|---|"
+echo "| side | RMS wall-distance error, straight walls (target gap 30 mm) | error samples | time away from any wall (> 300 mm), of the following time | bumps per metre | longest dwell within 250 mm, worst trial | trials with a dwell over 10 s |"
+echo "|---|---|---|---|---|---|---|"
 for side in right left; do
   start=0
   [ "$side" = left ] && start=1
@@ -93,6 +96,8 @@ side, path = sys.argv[1], sys.argv[2]
 rows = [json.loads(l) for l in open(path)]
 s = rows[-1]
 over = sum(1 for r in rows[:-1] if r["max_dwell_s"] > 10)
-print(f"| {side} | {s['wall_error_rms_mm']:.1f} mm | {s['bumps_per_m']:.3f} | {s['max_dwell_s']:.1f} s | {over} of {s['trials']} |")
+rms = "no samples" if s['wall_error_rms_mm'] is None else f"{s['wall_error_rms_mm']:.1f} mm"
+away = "never followed" if s['wall_away_fraction'] is None else f"{100*s['wall_away_fraction']:.1f}%"
+print(f"| {side} | {rms} | {s['wall_samples']} | {away} | {s['bumps_per_m']:.3f} | {s['max_dwell_s']:.1f} s | {over} of {s['trials']} |")
 PY
 done

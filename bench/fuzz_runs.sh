@@ -24,9 +24,9 @@ for target in "${targets[@]}"; do
   "$build_dir/tests/fuzz/fuzz_$target" -runs="$runs" -max_len="$max_len" -print_final_stats=1 \
     "$work" >"$log" 2>&1 || rc=$?
   seconds=$(($(date +%s) - start))
-  done_line=$(grep -E '^#[0-9]+ +DONE' "$log" | tail -n 1 || true)
+  done_line=$(grep -E '^#[0-9]+[[:space:]]+DONE' "$log" | tail -n 1 || true)
   executed=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
-  echo "fuzz $target: runs=$executed rc=$rc seconds=$seconds ${done_line#* DONE }"
+  echo "fuzz $target: runs=$executed rc=$rc seconds=$seconds max_len=$max_len ${done_line#*DONE}"
   if [ "$rc" -ne 0 ]; then
     tail -n 40 "$log"
     exit "$rc"
@@ -37,7 +37,9 @@ for target in "${targets[@]}"; do
       tests/fuzz/corpus/"$target" "$work" >/dev/null 2>&1
     rm -f tests/fuzz/corpus/"$target"/*
     for f in "$merged"/*; do cp "$f" tests/fuzz/corpus/"$target"/; done
-    echo "fuzz $target: corpus kept: $(ls tests/fuzz/corpus/"$target" | wc -l) inputs"
+    kept_cov=$("$build_dir/tests/fuzz/fuzz_$target" -runs=0 -max_len="$max_len" \
+      tests/fuzz/corpus/"$target" 2>&1 | grep -Eo 'INITED cov: [0-9]+ ft: [0-9]+' | tail -n 1)
+    echo "fuzz $target: corpus kept: $(ls tests/fuzz/corpus/"$target" | wc -l) inputs, ${kept_cov#INITED }"
     rm -rf "$merged"
   fi
   rm -rf "$work" "$log"

@@ -13,7 +13,6 @@ constexpr double pi = std::numbers::pi;
 // Cliff sensor positions, robot frame, mm (create2-oi.md §7 ⚠): L, FL, FR, R.
 const std::array<Vec2, 4> cliff_sensor_mm{Vec2(70, 140), Vec2(150, 40), Vec2(150, -40),
                                           Vec2(70, -140)};
-constexpr double omni_x_mm = 145.0;
 
 std::uint16_t clamp_signal(double value) {
   return static_cast<std::uint16_t>(std::clamp(std::lround(value), 0L, 4095L));
@@ -140,8 +139,9 @@ IrReading read_ir(const World& world, const RobotBody& body, const std::vector<S
     return chance(rng, world.noise.ir_dropout) ? IrCharacter{} : home_base_character(beams);
   };
   IrReading out;
-  out.omni = receive(beams_at(world, occluders, pose.to_world(Vec2(omni_x_mm, 0)), pose.heading_rad,
-                              degrees_to_radians(r.omni_fov_deg), 1.0));
+  out.omni =
+      receive(beams_at(world, occluders, pose.to_world(Vec2(world.receivers.omni_forward_mm, 0)),
+                       pose.heading_rad, degrees_to_radians(r.omni_fov_deg), 1.0));
   const Vec2 left_at = pose.to_world(unit_vector(side_yaw) * robot_radius_mm);
   const Vec2 right_at = pose.to_world(unit_vector(-side_yaw) * robot_radius_mm);
   out.left = receive(beams_at(world, occluders, left_at, pose.heading_rad + side_yaw, side_fov,

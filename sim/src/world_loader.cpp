@@ -108,7 +108,8 @@ void read_models(TomlFields& f, World& w) {
     r.read_in("omni_fov_deg", w.receivers.omni_fov_deg, 1, 360)
         .read_in("side_yaw_deg", w.receivers.side_yaw_deg, 0, 180)
         .read_in("side_fov_deg", w.receivers.side_fov_deg, 1, 360)
-        .read_in("side_range_scale", w.receivers.side_range_scale, 0.1, 2);
+        .read_in("side_range_scale", w.receivers.side_range_scale, 0.1, 2)
+        .read_in("omni_forward_mm", w.receivers.omni_forward_mm, 0, 200);
   });
   read_table(f, "light_bumps", [&](TomlFields& l) {
     l.read_in("yaw_left_deg", w.light_bumps.yaw_left_deg, 0, 180)

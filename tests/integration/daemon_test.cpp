@@ -368,6 +368,46 @@ TEST(Daemon, TheShippedConfigStartsAsAnyUserAndNeverDrivesUntilAsked) {
   EXPECT_EQ(rig.daemon().wait_exit(10s), 0) << rig.daemon().stderr_text();
 }
 
+// The shipped config and plugins as installed, unmodified (only the robot, the socket and
+// the plugin directory are given on the command line), with their real-time priority and
+// memory locking: asked to go auto in front of the dock, the real docking plugin docks, the
+// daemon says docked, and the robot charges. CI runs this as root and as an ordinary user.
+TEST(Daemon, TheShippedConfigAndPluginsDockAndChargeWhenAsked) {
+  DaemonRig probe(shipped_world("seed-arena"));  // only for its scratch directory
+  const auto world = dock_ahead_world(probe);
+  DaemonRig rig(world);
+  rig.start_daemon(std::string(BEHAVE_SOURCE_DIR) + "/config/behaved.toml",
+                   {"--device", rig.dir() + "/create2", "--socket", rig.socket_path(),
+                    "--plugin-dir", BEHAVE_SHIPPED_PLUGIN_DIR});
+  ASSERT_TRUE(rig.wait_for_op(op_stream, 10s)) << rig.daemon().stderr_text();
+  ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
+  test::ApiClient c(rig.socket_path());
+  ASSERT_TRUE(c.receive_class("VERSION"));
+  const auto reply = c.request({{"class", "mode"}, {"mode", "auto"}});
+  ASSERT_TRUE(reply);
+  ASSERT_EQ((*reply)["class"], "OK") << reply->dump();
+  // 11 s on a quiet machine; a loaded one starves the simulator, whose late frames the
+  // daemon refuses to drive on, so the wait is generous.
+  ASSERT_TRUE(rig.wait_for_event("charging", 120s)) << rig.daemon().stderr_text();
+  // A new client: the first one was silent for longer than the shipped idle timeout.
+  test::ApiClient after(rig.socket_path());
+  ASSERT_TRUE(after.receive_class("VERSION"));
+  std::string mode;
+  for (int i = 0; i < 100 && mode != "docked"; ++i) {  // the daemon needs 3 frames to agree
+    const auto status = after.request({{"class", "status"}});
+    ASSERT_TRUE(status);
+    mode = (*status)["mode"];
+    if (mode != "docked") after.receive(50ms);  // a bounded wait on the socket between polls
+  }
+  EXPECT_EQ(mode, "docked");
+  const auto stats = after.request({{"class", "stats"}});
+  ASSERT_TRUE(stats);
+  for (const auto& b : (*stats)["behaviours"])
+    EXPECT_EQ(b["quarantined"], false) << b.dump();
+  rig.daemon().signal(SIGTERM);
+  EXPECT_EQ(rig.daemon().wait_exit(10s), 0) << rig.daemon().stderr_text();
+}
+
 // One daemon per robot. A second one on the same socket finds the first one answering; one
 // on another socket finds the serial device claimed. Both exit 1 naming the first's pid,
 // and the first drives on, still reachable.

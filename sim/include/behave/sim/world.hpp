@@ -28,10 +28,11 @@ struct DockModel {
 };
 
 struct Receivers {
-  double omni_fov_deg = 360.0;    // ⚠ omni on the bumper's top front
-  double side_yaw_deg = 35.0;     // ⚠ left receiver faces +yaw, right −yaw
-  double side_fov_deg = 100.0;    // ⚠ each side receiver's field of view
-  double side_range_scale = 1.0;  // ⚠ side receivers' range relative to the beams'
+  double omni_fov_deg = 360.0;     // ⚠ omni on the bumper's top front
+  double side_yaw_deg = 35.0;      // ⚠ left receiver faces +yaw, right −yaw
+  double side_fov_deg = 100.0;     // ⚠ each side receiver's field of view
+  double side_range_scale = 1.0;   // ⚠ side receivers' range relative to the beams'
+  double omni_forward_mm = 145.0;  // ⚠ the omni receiver ahead of the robot's centre
 };
 
 struct LightBumpModel {
