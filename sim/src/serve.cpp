@@ -1,6 +1,7 @@
 #include "behave/sim/serve.hpp"
 
 #include <poll.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -47,9 +48,15 @@ class Cable {
     std::uint8_t buffer[512];
     while (plugged()) {
       const ssize_t n = ::read(pty_.master_fd(), buffer, sizeof buffer);
-      if (n <= 0) break;  // EAGAIN, or EIO while no client has the slave open
+      if (n <= 0) break;  // EAGAIN
       sim.receive(std::span(buffer, static_cast<std::size_t>(n)));
     }
+  }
+  // Whether a host holds the device exclusively (TIOCEXCL, as behaved claims it): for the
+  // echo, which shows behaved's reopening of the port this way.
+  bool host_claimed() const {
+    int exclusive = 0;
+    return plugged() && ::ioctl(pty_.slave_fd(), TIOCGEXCL, &exclusive) == 0 && exclusive != 0;
   }
 
   void queue(const oi::Bytes& bytes) {
@@ -125,6 +132,15 @@ std::size_t echo_events(const Simulation& sim, std::size_t from) {
   return events.size();
 }
 
+// "event t=SECONDS host_claimed|host_released wall=SECONDS": a host took the device
+// exclusively, or let it go.
+void echo_host(const Simulation& sim, bool claimed) {
+  const double wall = std::chrono::duration<double>(WallClock::now().time_since_epoch()).count();
+  std::printf("event t=%.3f %s wall=%.6f\n", std::chrono::duration<double>(sim.now()).count(),
+              claimed ? "host_claimed" : "host_released", wall);
+  std::fflush(stdout);
+}
+
 }  // namespace
 
 int serve(Simulation& sim, const ServeOptions& options, const std::atomic<bool>& stop) {
@@ -133,6 +149,7 @@ int serve(Simulation& sim, const ServeOptions& options, const std::atomic<bool>&
   std::cout << "device: " << options.link_path << std::endl;
   if (options.echo) echo_commands(sim);
   std::size_t events_echoed = 0;
+  bool host_claimed = false;
   const auto start = WallClock::now();
   const auto& faults = sim.faults();
   while (!stop.load()) {
@@ -145,6 +162,10 @@ int serve(Simulation& sim, const ServeOptions& options, const std::atomic<bool>&
     if (unplugged && cable.plugged()) cable.unplug();
     if (!unplugged && !cable.plugged() && !cable.plug()) return 1;
     cable.read_into(sim);
+    if (options.echo && cable.host_claimed() != host_claimed) {
+      host_claimed = !host_claimed;
+      echo_host(sim, host_claimed);
+    }
     if (sim_target > sim.now()) sim.step(sim_target - sim.now());
     cable.queue(sim.take_output());
     if (options.echo) events_echoed = echo_events(sim, events_echoed);

@@ -150,6 +150,86 @@ TEST(Daemon, OnPoweredDockContactsItStopsAndNeverSendsSafeOrFullWhileCharging) {
   EXPECT_THAT(rig.daemon().stderr_text(), HasSubstr("docked"));
 }
 
+// On the dock the robot sits in Passive, where it falls asleep unless BRC is pulsed: the
+// daemon pulses it through RTS every keep_awake_s while docked, and never before. A pty has
+// no modem lines, so the attempt shows as the warning that the pulse could not be made.
+TEST(Daemon, DockedItPulsesBrcToKeepTheRobotAwakeAndNotBefore) {
+  DaemonRig probe(shipped_world("seed-arena"));
+  const auto world = dock_ahead_world(probe);
+  DaemonRig rig(world);
+  rig.start_daemon(rig.write_config(scripted_behaviour("drive", 80, 80), "behaved.toml", "", "",
+                                    "keep_awake_s = 0.5\n"));
+  ASSERT_TRUE(rig.wait_for([](const Rx& rx) { return drives(rx, {0, 80, 0, 80}); }));
+  EXPECT_THAT(rig.daemon().stderr_text(), Not(HasSubstr("cannot pulse BRC")));
+  ASSERT_TRUE(rig.wait_for_event("charging", 20s));
+  EXPECT_TRUE(rig.daemon().wait_for_stderr("cannot pulse BRC through RTS", 10s))
+      << rig.daemon().stderr_text();
+}
+
+// Undock, on the wire: Full (Safe is impossible on a powered dock: the OI drops it back to
+// Passive), backing off at undock_speed_mm_s, Safe once off the contacts, then the
+// after_undock mode (idle: Start, so Passive), in that order and only after the request.
+TEST(Daemon, UndockSendsSafeBacksOffAndThenTakesTheAfterUndockMode) {
+  DaemonRig probe(shipped_world("seed-arena"));
+  const auto world = dock_ahead_world(probe);
+  DaemonRig rig(world);
+  rig.start_daemon(rig.write_config(scripted_behaviour("drive", 80, 80), "behaved.toml",
+                                    "undock_speed_mm_s = 100\nundock_time_s = 1.0\n"));
+  ASSERT_TRUE(rig.wait_for_event("charging", 20s));
+  ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
+  test::ApiClient c(rig.socket_path());
+  ASSERT_TRUE(c.receive_class("VERSION"));
+  std::string mode;
+  for (int i = 0; i < 100 && mode != "docked"; ++i) {
+    const auto status = c.request({{"class", "status"}});
+    ASSERT_TRUE(status);
+    mode = (*status)["mode"];
+    if (mode != "docked") c.receive(50ms);
+  }
+  ASSERT_EQ(mode, "docked");
+  const auto asked = DaemonRig::mark();
+  const auto reply = c.request({{"class", "mode"}, {"mode", "undock"}});
+  ASSERT_TRUE(reply);
+  ASSERT_EQ((*reply)["class"], "OK") << reply->dump();
+  const auto full = rig.wait_for_after(asked, [](const Rx& rx) { return rx.op == op_full; });
+  ASSERT_TRUE(full) << rig.daemon().stderr_text();
+  // -100 mm/s on both wheels, high byte first: 0xFF 0x9C.
+  const auto back = rig.wait_for([](const Rx& rx) { return drives(rx, {255, 156, 255, 156}); });
+  ASSERT_TRUE(back);
+  ASSERT_TRUE(rig.wait_for_event("dock_left", 5s));
+  ASSERT_TRUE(rig.wait_for_op(op_safe, 5s));
+  const auto passive = rig.wait_for([](const Rx& rx) { return rx.op == op_start; }, 10s);
+  ASSERT_TRUE(passive) << rig.daemon().stderr_text();
+  EXPECT_GE(passive->t - back->t, 0.9) << "it backed off for undock_time_s";
+  const auto status = c.request({{"class", "status"}});
+  ASSERT_TRUE(status);
+  EXPECT_EQ((*status)["mode"], "idle");
+}
+
+// A stalled stream: every stream_timeout_ms the daemon asks for it again, stream_retries
+// times, and then reopens the port (Start, then the stream).
+TEST(Daemon, AStalledStreamIsAskedForStreamRetriesTimesThenThePortIsReopened) {
+  DaemonRig rig(shipped_world("seed-arena"), {"--stall-at", "3", "--stall-for", "3"});
+  rig.start_daemon(rig.write_config(scripted_behaviour("drive", 100, 100), "behaved.toml", "", "",
+                                    "stream_timeout_ms = 100\nstream_retries = 2\n"));
+  ASSERT_TRUE(rig.wait_for([](const Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
+  // The simulator echoes behaved releasing and claiming the device: the reopen, on the wire.
+  int requests = 0;
+  const auto closed = rig.wait_for(
+      [&](const Rx& rx) {
+        if (rx.t < 3.0) return false;
+        requests += rx.op == op_stream;
+        return rx.event == "host_released";
+      },
+      10s);
+  ASSERT_TRUE(closed) << rig.daemon().stderr_text();
+  EXPECT_EQ(requests, 2);
+  ASSERT_TRUE(rig.wait_for_event("host_claimed", 5s));
+  EXPECT_TRUE(rig.wait_for_op(op_start));
+  EXPECT_TRUE(rig.wait_for_op(op_stream));
+  EXPECT_THAT(rig.daemon().stderr_text(), HasSubstr("did not resume after 2 requests"));
+}
+
 // A noisy cable (1% of bytes lost, 5 bursts of garbage a second): an idle daemon never
 // commands motion or a drive mode, whatever frames the noise forges.
 TEST(Daemon, IdleOnANoisyLinkNeverMovesTheRobotOrChangesMode) {

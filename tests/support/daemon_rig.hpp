@@ -65,12 +65,14 @@ class DaemonRig {
   }
 
   // A config with the robot on this rig's pty, the test plugins, `control` lines in the
-  // [control] table, `socket` lines in [socket] and `extra` TOML after.
+  // [control] table, `socket` lines in [socket], `robot` lines in [robot] and `extra` TOML
+  // after.
   std::string write_config(const std::string& extra, const std::string& name = "behaved.toml",
-                           const std::string& control = "", const std::string& socket = "") {
+                           const std::string& control = "", const std::string& socket = "",
+                           const std::string& robot = "") {
     const auto path = dir_ + "/" + name;
-    std::ofstream(path) << "[robot]\ndevice = \"" << link_
-                        << "\"\n\n[control]\nrealtime_priority = 0\n"
+    std::ofstream(path) << "[robot]\ndevice = \"" << link_ << "\"\n"
+                        << robot << "\n[control]\nrealtime_priority = 0\n"
                         << "lock_memory = false\nseed = 7\n"
                         << (control.find("start_mode") == std::string::npos
                                 ? "start_mode = \"auto\"\n"

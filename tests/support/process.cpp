@@ -143,6 +143,19 @@ std::string Process::stderr_text() {
   return stderr_buffer_;
 }
 
+bool Process::wait_for_stderr(const std::string& text, std::chrono::milliseconds timeout) {
+  const auto deadline = SteadyClock::now() + timeout;
+  while (stderr_text().find(text) == std::string::npos) {
+    const int left = remaining_ms(deadline);
+    if (left <= 0) return false;
+    pollfd p{stderr_fd_, POLLIN, 0};
+    if (::poll(&p, 1, left) <= 0) return stderr_text().find(text) != std::string::npos;
+    if (p.revents & (POLLHUP | POLLERR) && !(p.revents & POLLIN))
+      return stderr_text().find(text) != std::string::npos;
+  }
+  return true;
+}
+
 SerialClient::SerialClient(const std::string& path) {
   fd_ = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd_ < 0) return;

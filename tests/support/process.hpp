@@ -28,6 +28,8 @@ class Process {
   std::optional<int> wait_exit(std::chrono::milliseconds timeout = 10s);
   // Everything the child wrote to stderr so far (read without blocking).
   std::string stderr_text();
+  // Waits until stderr holds `text` (from the start of the child's life); whether it came.
+  bool wait_for_stderr(const std::string& text, std::chrono::milliseconds timeout = 10s);
   int pid() const { return pid_; }
   // The read end of the child's stderr pipe (to shrink it, say: a slow reader).
   int stderr_fd() const { return stderr_fd_; }

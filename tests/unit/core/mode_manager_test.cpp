@@ -139,15 +139,23 @@ TEST(ModeManager, LosingContactUnaskedResumesDocking) {
   EXPECT_EQ(d.oi_command, OiCommand::safe);
 }
 
-TEST(ModeManager, UndockEntersSafeBacksOffThenGoesIdle) {
+// On powered contacts the OI drops Safe back to Passive at once, so the back-off starts in
+// Full and returns to Safe once the contacts are gone.
+TEST(ModeManager, UndockBacksOffInFullWhileOnTheContactsThenInSafeThenGoesIdle) {
   Rig rig;
   rig.update(on_dock(at(0ms)), at(0ms));
   auto d = rig.update(on_dock(at(15ms)), at(15ms), ModeRequest::undock);
   EXPECT_EQ(d.mode, DaemonMode::undocking);
-  EXPECT_EQ(d.oi_command, OiCommand::safe);
+  EXPECT_EQ(d.oi_command, OiCommand::full);
+  EXPECT_FALSE(d.may_drive);  // not yet in Full
   EXPECT_TRUE(d.undock_drive);
   EXPECT_LT(d.undock.forward_mm_s(), 0);
-  d = rig.update(frame_at(at(500ms)), at(500ms));  // in Safe, off the contacts
+  d = rig.update(on_dock(at(30ms), OiMode::full), at(30ms));
+  EXPECT_TRUE(d.may_drive);  // in Full on the contacts: backing off
+  d = rig.update(frame_at(at(500ms), OiMode::full), at(500ms));  // off the contacts
+  EXPECT_EQ(d.oi_command, OiCommand::safe);
+  EXPECT_FALSE(d.may_drive);
+  d = rig.update(frame_at(at(600ms)), at(600ms));  // in Safe
   EXPECT_TRUE(d.may_drive);
   EXPECT_TRUE(d.undock_drive);
   d = rig.update(frame_at(at(1600ms)), at(1600ms));

@@ -87,17 +87,22 @@ ModeDecision ModeManager::update(const SensorFrame& frame, bool fresh, TimePoint
   return d;
 }
 
-// Safe, backing off the dock; nullopt once done (the contacts gone for N frames).
+// Backing off the dock; nullopt once done (the contacts gone for N frames). On powered
+// contacts Safe cannot be had: the OI drops Safe back to Passive while the charger is powered
+// (create2-oi.md, "Safe mode falls back"). So the robot backs off in Full, whose charger
+// safety is off, and goes back to the drive mode once the contacts are gone; behaved's
+// safety filter vetoes cliffs and drops throughout, in either mode.
 std::optional<ModeDecision> ModeManager::undock(TimePoint now, EventList& events) {
   if (now - undock_started_ >= policy_.undock_time && !contacts_.agreed()) {
     events.push({EventKind::undocked});
     change(policy_.after_undock, events);
     return std::nullopt;
   }
+  const OiMode wanted = contacts_.agreed() ? OiMode::full : policy_.drive_mode;
   ModeDecision d;
   d.mode = mode_;
-  d.oi_command = steer(oi_mode_.agreed(), policy_.drive_mode, now);
-  d.may_drive = oi_mode_.agreed() == policy_.drive_mode;
+  d.oi_command = steer(oi_mode_.agreed(), wanted, now);
+  d.may_drive = oi_mode_.agreed() == wanted;
   d.undock_drive = true;
   d.undock = DriveCommand::straight(-policy_.undock_speed_mm_s);
   return d;

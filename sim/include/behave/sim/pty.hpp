@@ -21,6 +21,7 @@ class Pty {
   void close();  // the cable is pulled: the link goes, the slave's readers see EOF/EIO
 
   int master_fd() const { return master_; }
+  int slave_fd() const { return slave_; }  // held open, so the line settings persist
   bool is_open() const { return master_ >= 0; }
   const std::string& slave_path() const { return slave_path_; }
 
