@@ -51,6 +51,16 @@ TEST(Config, TextInMemoryReadsAsAFileWouldUnderTheNameGiven) {
   EXPECT_THAT(c.error(), HasSubstr("mem.toml:1:"));
 }
 
+// Found by the config fuzzer: an empty name was accepted, and no API request can name it.
+TEST(Config, ABehavioursNameIsAWordThatTheApiCanName) {
+  for (const std::string bad : {"\"\"", "\"two words\"", "\"tab\\there\"", "\"é\""}) {
+    const auto c = parse_config("[[behaviour]]\nname = " + bad + "\n", "b.toml");
+    ASSERT_FALSE(c) << bad;
+    EXPECT_THAT(c.error(), HasSubstr("b.toml:2:8: behaviour[0].name: must be 1 to 64")) << bad;
+  }
+  EXPECT_TRUE(parse_config("[[behaviour]]\nname = \"wall_following-2.b\"\n", "b.toml"));
+}
+
 TEST(Config, ParamsKeepTheirTypesAndPositions) {
   const auto path = write_config(
       "[[behaviour]]\nname = \"w\"\n[behaviour.params]\nside = \"left\"\nkp = 0.5\nn = 3\non = "

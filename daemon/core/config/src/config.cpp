@@ -143,6 +143,12 @@ void read_behaviour(TomlFields& f, BehaviourConfig& b) {
     f.reject("step_memory_budget_kib", "must be 0..1048576");
   if (b.memory_budget_mib < 0 || b.memory_budget_mib > 4096)
     f.reject("memory_budget_mib", "must be 0..4096");
+  // The API and behavectl name behaviours by this: a word, not empty, not a sentence.
+  const bool word = !b.name.empty() && b.name.size() <= 64 &&
+                    b.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                             "0123456789_.-") == std::string::npos;
+  if (f.node().get("name") && !word)
+    f.reject("name", "must be 1 to 64 letters, digits, '_', '.' or '-'");
   if (b.plugin.empty()) b.plugin = b.name;
   if (const auto* params = f.table("params"))
     read_params(*params, f.key_path("params"), f.errors(), b.params);
