@@ -60,7 +60,13 @@ expect_grep "^systemd-sysusers behaved.conf$" "$work/calls"
 expect_grep "^udevadm control --reload-rules$" "$work/calls"
 expect_grep "^udevadm trigger " "$work/calls"
 expect_grep "^deb-systemd-helper enable behaved.service$" "$work/calls"
-if [ -d /run/systemd/system ]; then expect_grep "^systemctl daemon-reload$" "$work/calls"; fi
+if [ -d /run/systemd/system ]; then
+  expect_grep "^systemctl daemon-reload$" "$work/calls"
+else
+  echo "package_test: NOT CHECKED: daemon-reload (no /run/systemd/system here, and the postinst"
+  echo "  reloads only under a running systemd)"
+  grep -q "^systemctl daemon-reload$" "$work/calls" && fail "daemon-reload without systemd"
+fi
 grep -q "systemctl .*start" "$work/calls" && fail "a fresh install must not start the robot"
 # Without systemd-sysusers the user comes from adduser, in dialout.
 rm "$stubs/systemd-sysusers" "$work/calls"

@@ -207,6 +207,7 @@ TEST(DockingLineup, RefusesImpossibleSettingsAndTheOtherStrategysParams) {
       PluginRig("docking", {{"strategy", std::string("seed")}, {"side_yaw_deg", 35.0}}).status();
   ASSERT_FALSE(other);
   EXPECT_NE(other.error().find("side_yaw_deg"), std::string::npos) << other.error();
+  // (The other way round cannot happen: every seed param is a lineup param too.)
 }
 
 // The shipped config switches strategy by its one `strategy` line.

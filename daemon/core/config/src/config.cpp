@@ -145,8 +145,9 @@ void read_behaviour(TomlFields& f, BehaviourConfig& b) {
     f.reject("memory_budget_mib", "must be 0..4096");
   // The API and behavectl name behaviours by this: a word, not empty, not a sentence.
   const bool word = !b.name.empty() && b.name.size() <= 64 &&
-                    b.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                             "0123456789_.-") == std::string::npos;
+                    b.name.find_first_not_of(
+                        "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                        "0123456789_.-") == std::string::npos;
   if (f.node().get("name") && !word)
     f.reject("name", "must be 1 to 64 letters, digits, '_', '.' or '-'");
   if (b.plugin.empty()) b.plugin = b.name;
