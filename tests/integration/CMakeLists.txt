@@ -1,6 +1,9 @@
 find_package(nlohmann_json 3.11 REQUIRED)
-behave_integration_test(integration_sim sim_serve_test.cpp)
-target_link_libraries(integration_sim PRIVATE behave::oi)
+behave_integration_test(integration_sim sim_serve_test.cpp sim_run_test.cpp)
+target_link_libraries(integration_sim PRIVATE behave::oi nlohmann_json::nlohmann_json)
+target_compile_definitions(integration_sim PRIVATE
+  BEHAVE_SHIPPED_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins")
+add_dependencies(integration_sim docking obstacle_avoidance wall_following)
 
 behave_integration_test(integration_daemon daemon_test.cpp supervisor_test.cpp reload_test.cpp)
 target_link_libraries(integration_daemon PRIVATE behave::oi nlohmann_json::nlohmann_json)

@@ -1,0 +1,79 @@
+// behave-sim run, the command behind every recorded behaviour figure: the real binary, the
+// shipped config and plugins, its JSON and its text.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "support/process.hpp"
+
+namespace behave {
+namespace {
+
+using nlohmann::json;
+using test::Process;
+using ::testing::HasSubstr;
+using namespace std::chrono_literals;
+
+std::vector<std::string> run_args(const std::string& world, std::vector<std::string> more) {
+  std::vector<std::string> argv{
+      BEHAVE_SIM_BIN, "run",
+      "--world",      std::string(BEHAVE_SOURCE_DIR) + "/config/worlds/" + world + ".toml",
+      "--config",     std::string(BEHAVE_SOURCE_DIR) + "/config/behaved.toml",
+      "--plugin-dir", BEHAVE_SHIPPED_PLUGIN_DIR};
+  argv.insert(argv.end(), more.begin(), more.end());
+  return argv;
+}
+
+TEST(SimRun, JsonGivesOneLinePerTrialThenASummaryThatAddsThemUp) {
+  Process run(run_args("dock-approach", {"--trials", "4", "--seed", "20", "--json"}));
+  std::vector<json> trials;
+  std::optional<json> summary;
+  while (auto line = run.read_line(60s)) {
+    const auto j = json::parse(*line);
+    if (j["class"] == "TRIAL") trials.push_back(j);
+    if (j["class"] == "SUMMARY") summary = j;
+  }
+  EXPECT_EQ(run.wait_exit(10s), 0) << run.stderr_text();
+  ASSERT_EQ(trials.size(), 4U);
+  ASSERT_TRUE(summary);
+  int successes = 0;
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    const auto& t = trials[i];
+    EXPECT_EQ(t["seed"], 20 + i);  // trial i uses seed + i
+    const bool success = t["docked"] && !t["left_dock_after_contact"] && t["charging_at_end"];
+    EXPECT_EQ(t["success"], success);
+    successes += success;
+    if (t["docked"]) {
+      // The hold after the first charge is part of the trial.
+      EXPECT_GE(t["simulated_s"].get<double>(), t["time_to_dock_s"].get<double>() + 10.0 - 0.02);
+    }
+  }
+  EXPECT_EQ((*summary)["trials"], 4);
+  EXPECT_EQ((*summary)["successes"], successes);
+  EXPECT_GT(successes, 0);
+}
+
+TEST(SimRun, TheSameSeedGivesTheSameTrial) {
+  Process a(run_args("seed-arena", {"--trials", "1", "--seed", "5", "--json"}));
+  Process b(run_args("seed-arena", {"--trials", "1", "--seed", "5", "--json"}));
+  const auto first = a.read_line(60s), second = b.read_line(60s);
+  ASSERT_TRUE(first && second);
+  EXPECT_EQ(*first, *second);
+}
+
+TEST(SimRun, TextSaysWhatWasMeasuredAndABadSetIsRefused) {
+  Process text(run_args("dock-approach", {"--trials", "2"}));
+  const auto line = text.read_line(60s);
+  ASSERT_TRUE(line);
+  EXPECT_THAT(*line, HasSubstr("2 trials of dock-approach: docked"));
+  EXPECT_THAT(*line, HasSubstr("left the dock in the 10 s after contact"));
+  EXPECT_EQ(text.wait_exit(10s), 0);
+  Process bad(run_args("dock-approach", {"--trials", "1", "--set", "dock.buoy_lobe_deg=nan"}));
+  EXPECT_EQ(bad.wait_exit(30s), 1);
+  EXPECT_THAT(bad.stderr_text(), HasSubstr("dock.buoy_lobe_deg"));
+}
+
+}  // namespace
+}  // namespace behave
