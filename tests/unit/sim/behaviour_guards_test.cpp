@@ -2,6 +2,7 @@
 // the lockstep runner. The claims are measured by bench/behaviours.sh (500 trials a row) and
 // recorded in bench/RESULTS.md; each guard's threshold is derived from its claim and its own
 // trial count, so that it passes while the claim holds and fails once it no longer does.
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -24,7 +25,18 @@ RunSetup shipped_setup(const std::string& world) {
   return {std::move(*w), std::move(*c), BEHAVE_PLUGIN_DIR};
 }
 
-Summary run(const RunSetup& setup, int trials, double limit_s = 300.0, int start = -1) {
+// A sanitizer build runs the runner some 75 times slower: it runs a fifteenth of the trials,
+// to find memory errors, and the thresholds (derived from the count) widen to match. The
+// statistical strength is the release build's, in scripts/test.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr int trial_divisor = 15;
+#else
+constexpr int trial_divisor = 1;
+#endif
+
+Summary run(const RunSetup& setup, int full_trials, double limit_s = 300.0, int start = -1,
+            int min_trials = 1) {
+  const int trials = std::max(min_trials, full_trials / trial_divisor);
   std::vector<TrialResult> results;
   for (int i = 0; i < trials; ++i) {
     TrialOptions t;
@@ -74,8 +86,10 @@ void expect_holds(const Summary& s, const DockingClaim& claim) {
   EXPECT_LE(s.trials - s.successes, allowed)
       << s.successes << " of " << s.trials << " docked; the claim's lower bound "
       << claim.success_ci_low << " allows " << allowed << " failures";
-  // The median of some hundred trials moves by a few per cent between seed sets.
-  EXPECT_LT(s.median_time_to_dock_s, 1.2 * claim.median_time_to_dock_s);
+  // A median of n trials strays by about 0.6 / sqrt(n) of itself (times to dock spread by
+  // about half their median): three of those, 11% over 300 trials, 45% over 20.
+  const double stray = 2.0 / std::sqrt(static_cast<double>(s.trials));
+  EXPECT_LT(s.median_time_to_dock_s, (1 + stray) * claim.median_time_to_dock_s);
   EXPECT_EQ(s.left_dock_after_contact, 0) << "rolled or drove off within the hold";
   EXPECT_EQ(s.quarantines, 0U) << "the memory budgets are metered in the runner too";
 }
@@ -116,8 +130,8 @@ TEST(Guards, BesideAStairwellNothingFallsOrFreezesAtTheEdgeInSafeOrFullMode) {
     for (const auto* mode : {"safe", "full"}) {
       auto setup = shipped_setup(world);
       setup.config.oi_mode = mode;
-      // 12 trials a case keeps the sanitizer build inside its time (bench/stairs.sh runs 2 000).
-      const auto s = run(setup, 12);
+      // 12 trials a case (bench/stairs.sh runs 2 000); the same in a sanitizer build.
+      const auto s = run(setup, 12 * trial_divisor);
       EXPECT_EQ(s.falls, 0) << world << " " << mode;
       EXPECT_LT(s.max_at_edge_s, 10.0) << world << " " << mode;
       EXPECT_GE(s.successes, 10) << world << " " << mode;
@@ -137,8 +151,8 @@ TEST(Guards, WallFollowingOnEitherSideHoldsTheWallAndLeavesTheAcuteCorner) {
     auto setup = shipped_setup("corners");
     setup.config.behaviours.erase(setup.config.behaviours.begin());  // no dock here
     setup.config.behaviours[1].params.set("side", std::string(claim.side));
-    const auto s = run(setup, 30, 120.0, claim.side == std::string("right") ? 0 : 1);
-    ASSERT_GT(s.wall_samples, 1000U) << claim.side << ": it never held a wall";
+    const auto s = run(setup, 30, 120.0, claim.side == std::string("right") ? 0 : 1, 10);
+    ASSERT_GT(s.wall_samples, 100U) << claim.side << ": it never held a wall";
     EXPECT_LT(s.wall_error_rms_mm, 1.2 * claim.rms_mm) << claim.side;
     EXPECT_LT(s.wall_away_fraction, 1.2 * claim.away_fraction) << claim.side;
     EXPECT_LE(s.max_dwell_s, 10.0) << claim.side;
