@@ -120,8 +120,12 @@ TEST(Summary, SuccessRateHasAWilsonInterval) {
   std::vector<TrialResult> results(100);
   for (int i = 0; i < 90; ++i) {
     results[static_cast<std::size_t>(i)].docked = true;
+    results[static_cast<std::size_t>(i)].charging_at_end = true;
     results[static_cast<std::size_t>(i)].time_to_dock_s = i;
   }
+  // Docked, but off the charger when the hold ended: not a success (its time still counts).
+  results[90].docked = true;
+  results[90].time_to_dock_s = 90;
   const auto s = summarise(results, true);
   EXPECT_EQ(s.successes, 90);
   EXPECT_DOUBLE_EQ(s.success_rate, 0.9);
