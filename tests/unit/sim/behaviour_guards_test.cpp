@@ -101,9 +101,9 @@ TEST(Guards, AllowedFailuresIsTheBinomialQuantile) {
   EXPECT_EQ(allowed_count(0.01, 100), 4);  // Poisson(1): P(X <= 3) = 0.981, P(X <= 4) = 0.996
 }
 
-// bench/RESULTS.md: 100% (500/500), CI 99.2-100%, median 31.5 s.
+// bench/RESULTS.md (the hold section): 100% (500/500), CI 99.2-100%, median 31.9 s.
 TEST(Guards, TheShippedBehavioursDockFromTheOriginalsApproachAndStayDocked) {
-  expect_holds(run(shipped_setup("dock-approach"), 300), {0.992, 31.5});
+  expect_holds(run(shipped_setup("dock-approach"), 300), {0.992, 31.9});
 }
 
 // In Full mode the firmware does not drop to Passive on the charger: only behaved's mode
@@ -112,17 +112,17 @@ TEST(Guards, TheShippedBehavioursDockFromTheOriginalsApproachAndStayDocked) {
 TEST(Guards, InFullModeTooTheRobotStaysOnTheDockAfterCharging) {
   auto setup = shipped_setup("dock-approach");
   setup.config.oi_mode = "full";
-  expect_holds(run(setup, 300), {0.992, 31.5});
+  expect_holds(run(setup, 300), {0.992, 31.9});
 }
 
-// bench/RESULTS.md: 100% (500/500), CI 99.2-100%, median 47.8 s.
+// bench/RESULTS.md (the hold section): 100% (500/500), CI 99.2-100%, median 48.0 s.
 TEST(Guards, TheShippedBehavioursFindAndReachTheDockInTheSeedArena) {
-  expect_holds(run(shipped_setup("seed-arena"), 300), {0.992, 47.8});
+  expect_holds(run(shipped_setup("seed-arena"), 300), {0.992, 48.0});
 }
 
-// bench/RESULTS.md: 99.6% (498/500), CI 98.6-99.9%, median 86.4 s.
+// bench/RESULTS.md (the hold section): 99.6% (498/500), CI 98.6-99.9%, median 84.5 s.
 TEST(Guards, TheShippedBehavioursFindAndReachTheDockInAFurnishedRoom) {
-  expect_holds(run(shipped_setup("room"), 300), {0.986, 86.4});
+  expect_holds(run(shipped_setup("room"), 300), {0.986, 84.5});
 }
 
 TEST(Guards, BesideAStairwellNothingFallsOrFreezesAtTheEdgeInSafeOrFullMode) {
@@ -139,15 +139,16 @@ TEST(Guards, BesideAStairwellNothingFallsOrFreezesAtTheEdgeInSafeOrFullMode) {
   }
 }
 
-// bench/RESULTS.md, 500 trials a side: RMS error 12.8 / 13.7 mm, 0.010 / 0.022 bumps per
-// metre, no trial with a dwell over 10 s, away from the wall WALL_AWAY of the time.
+// bench/RESULTS.md (the hold section), 500 trials a side: RMS error 13.4 / 15.3 mm, away
+// from any wall 6.7% / 11.6% of the following time, 0.011 / 0.021 bumps per metre, no trial
+// with a dwell over 10 s.
 TEST(Guards, WallFollowingOnEitherSideHoldsTheWallAndLeavesTheAcuteCorner) {
   struct Claim {
     const char* side;
     double rms_mm, bumps_per_m, away_fraction;
   };
   for (const auto& claim :
-       {Claim{"right", 12.8, 0.010, 0.063}, Claim{"left", 13.7, 0.022, 0.115}}) {
+       {Claim{"right", 13.4, 0.011, 0.067}, Claim{"left", 15.3, 0.021, 0.116}}) {
     auto setup = shipped_setup("corners");
     setup.config.behaviours.erase(setup.config.behaviours.begin());  // no dock here
     setup.config.behaviours[1].params.set("side", std::string(claim.side));
