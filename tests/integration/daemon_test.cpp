@@ -7,6 +7,7 @@
 
 #include <signal.h>
 #include <fstream>
+#include <sstream>
 
 #include "behave/oi/packets.hpp"
 #include "support/api_client.hpp"
@@ -236,6 +237,43 @@ TEST(Daemon, AStalledStreamIsAskedForStreamRetriesTimesThenThePortIsReopened) {
   EXPECT_TRUE(rig.wait_for_op(op_start));
   EXPECT_TRUE(rig.wait_for_op(op_stream));
   EXPECT_THAT(rig.daemon().stderr_text(), HasSubstr("did not resume after 2 requests"));
+}
+
+// A device that is there but cannot be opened (here a directory: EISDIR) is retried with a
+// backoff that doubles up to reconnect_max_s. Two daemons side by side, one capped at 0.2 s
+// and one at the default 5 s: by the time the first has made 10 attempts (about 2 s), the
+// second, doubling towards 5 s, has made at most 6. Counts, not times.
+TEST(Daemon, APresentButFailingDeviceIsRetriedWithABackoffCappedAtReconnectMax) {
+  DaemonRig rig(shipped_world("seed-arena"));
+  const auto device = rig.dir() + "/not-a-tty";
+  std::filesystem::create_directory(device);
+  const auto fast = rig.write_config(scripted_behaviour("drive", 100, 100), "fast.toml", "", "",
+                                     "reconnect_max_s = 0.2\n");
+  const auto slow = rig.write_config(scripted_behaviour("drive", 100, 100), "slow.toml");
+  test::Process fast_daemon({BEHAVE_DAEMON_BIN, "--config", fast, "--device", device, "--socket",
+                             rig.dir() + "/fast.sock"});
+  test::Process slow_daemon({BEHAVE_DAEMON_BIN, "--config", slow, "--device", device, "--socket",
+                             rig.dir() + "/slow.sock"});
+  ASSERT_TRUE(test::wait_for_path(rig.dir() + "/fast.sock", true, 10s))
+      << fast_daemon.stderr_text();
+  ASSERT_TRUE(test::wait_for_path(rig.dir() + "/slow.sock", true, 10s))
+      << slow_daemon.stderr_text();
+  test::ApiClient fast_client(rig.dir() + "/fast.sock"), slow_client(rig.dir() + "/slow.sock");
+  ASSERT_TRUE(fast_client.receive_class("VERSION") && slow_client.receive_class("VERSION"));
+  const auto reconnects = [](test::ApiClient& c) {
+    const auto stats = c.request({{"class", "stats"}});
+    return stats ? (*stats)["link"]["reconnects"].get<int>() : -1;
+  };
+  int fast_count = 0;
+  for (int i = 0; i < 400 && fast_count < 10; ++i) {
+    fast_count = reconnects(fast_client);
+    fast_client.receive(25ms);  // a bounded wait on the socket between polls
+  }
+  const int slow_count = reconnects(slow_client);
+  EXPECT_GE(fast_count, 10) << fast_daemon.stderr_text();
+  EXPECT_GE(slow_count, 1);
+  EXPECT_LE(slow_count, 6) << "the 5 s cap did not slow the retries";
+  EXPECT_THAT(fast_daemon.stderr_text(), HasSubstr("not-a-tty"));
 }
 
 // A noisy cable (1% of bytes lost, 5 bursts of garbage a second): an idle daemon never
