@@ -2,6 +2,7 @@
 
 #include <poll.h>
 #include <sys/ioctl.h>
+#include <termios.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -24,6 +25,22 @@ using WallClock = std::chrono::steady_clock;
 constexpr std::size_t max_pending_bytes = 64 * 1024;
 
 // The robot's side of the cable: bytes waiting for the wire, and the pty while plugged in.
+// The line speed the host set (a pty keeps it, though it sends at any speed); 0 if unknown.
+unsigned host_baud(int slave_fd) {
+  termios t{};
+  if (::tcgetattr(slave_fd, &t) != 0) return 0;
+  switch (::cfgetospeed(&t)) {
+    case B19200:
+      return 19200;
+    case B57600:
+      return 57600;
+    case B115200:
+      return 115200;
+    default:
+      return 0;
+  }
+}
+
 class Cable {
  public:
   Cable(const ServeOptions& options) : options_(options) {}
@@ -54,6 +71,7 @@ class Cable {
   }
   // Whether a host holds the device exclusively (TIOCEXCL, as behaved claims it): for the
   // echo, which shows behaved's reopening of the port this way.
+  unsigned baud() const { return plugged() ? host_baud(pty_.slave_fd()) : 0; }
   bool host_claimed() const {
     int exclusive = 0;
     return plugged() && ::ioctl(pty_.slave_fd(), TIOCGEXCL, &exclusive) == 0 && exclusive != 0;
@@ -132,12 +150,13 @@ std::size_t echo_events(const Simulation& sim, std::size_t from) {
   return events.size();
 }
 
-// "event t=SECONDS host_claimed|host_released wall=SECONDS": a host took the device
-// exclusively, or let it go.
-void echo_host(const Simulation& sim, bool claimed) {
+// "event t=SECONDS host_claimed|host_released baud=N wall=SECONDS": a host took the device
+// exclusively (at the speed it set), or let it go.
+void echo_host(const Simulation& sim, bool claimed, unsigned baud) {
   const double wall = std::chrono::duration<double>(WallClock::now().time_since_epoch()).count();
-  std::printf("event t=%.3f %s wall=%.6f\n", std::chrono::duration<double>(sim.now()).count(),
-              claimed ? "host_claimed" : "host_released", wall);
+  std::printf("event t=%.3f %s baud=%u wall=%.6f\n",
+              std::chrono::duration<double>(sim.now()).count(),
+              claimed ? "host_claimed" : "host_released", baud, wall);
   std::fflush(stdout);
 }
 
@@ -164,7 +183,7 @@ int serve(Simulation& sim, const ServeOptions& options, const std::atomic<bool>&
     cable.read_into(sim);
     if (options.echo && cable.host_claimed() != host_claimed) {
       host_claimed = !host_claimed;
-      echo_host(sim, host_claimed);
+      echo_host(sim, host_claimed, cable.baud());
     }
     if (sim_target > sim.now()) sim.step(sim_target - sim.now());
     cable.queue(sim.take_output());

@@ -276,6 +276,19 @@ TEST(Daemon, APresentButFailingDeviceIsRetriedWithABackoffCappedAtReconnectMax) 
   EXPECT_THAT(fast_daemon.stderr_text(), HasSubstr("not-a-tty"));
 }
 
+// The configured baud reaches the line: the simulator echoes the speed behaved set when it
+// claimed the device (115200 by default; the Create 2 can be switched to 19200).
+TEST(Daemon, TheConfiguredBaudIsTheLinesSpeed) {
+  for (const int baud : {19200, 115200}) {
+    DaemonRig rig(shipped_world("seed-arena"));
+    rig.start_daemon(rig.write_config(scripted_behaviour("drive", 100, 100), "behaved.toml", "", "",
+                                      "baud = " + std::to_string(baud) + "\n"));
+    const auto claimed = rig.wait_for_event("host_claimed", 10s);
+    ASSERT_TRUE(claimed) << rig.daemon().stderr_text();
+    EXPECT_EQ(claimed->baud, baud);
+  }
+}
+
 // A noisy cable (1% of bytes lost, 5 bursts of garbage a second): an idle daemon never
 // commands motion or a drive mode, whatever frames the noise forges.
 TEST(Daemon, IdleOnANoisyLinkNeverMovesTheRobotOrChangesMode) {

@@ -19,6 +19,7 @@ struct Rx {
   std::string mode;
   std::string event;  // set for "event" lines instead
   double wall = 0;    // CLOCK_MONOTONIC seconds when the simulator took the command
+  int baud = 0;       // host_claimed: the line speed the host set
 };
 
 inline std::optional<Rx> parse_echo(const std::string& line) {
@@ -38,6 +39,7 @@ inline std::optional<Rx> parse_echo(const std::string& line) {
     if (key == "wall") rx.wall = std::stod(value);
     if (key == "op") rx.op = std::stoi(value);
     if (key == "mode") rx.mode = value;
+    if (key == "baud") rx.baud = std::stoi(value);
     if (key == "data") {
       std::istringstream bytes(value);
       std::string b;
