@@ -26,6 +26,7 @@ add_library(behave_io STATIC
   io/src/event_log.cpp
   io/src/fatal_signals.cpp
   io/src/housekeeping.cpp
+  io/src/latency_timer.cpp
   io/src/supervisor.cpp
   io/src/memory_lock.cpp
   io/src/thread.cpp

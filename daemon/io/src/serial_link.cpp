@@ -2,10 +2,8 @@
 
 #include <sys/ioctl.h>
 
-#include <filesystem>
-#include <fstream>
-
 #include "behave/io/device_claim.hpp"
+#include "behave/io/latency_timer.hpp"
 #include "behave/io/log.hpp"
 
 namespace behave::io {
@@ -244,27 +242,16 @@ bool SerialLink::pulse_brc() {
   return true;
 }
 
-// USB serial adapters buffer up to 16 ms by default; the Create 2 cable's FTDI chip can be
-// told 1 ms through sysfs.
 void SerialLink::set_latency_timer() {
-  std::error_code ec;
-  const auto real = std::filesystem::canonical(settings_.device, ec);
-  if (ec) return;
-  const auto file =
-      std::filesystem::path("/sys/bus/usb-serial/devices") / real.filename() / "latency_timer";
-  if (!std::filesystem::exists(file, ec)) {
-    spdlog::debug("{} has no FTDI latency timer ({}); leaving it", settings_.device, file.string());
-    return;
-  }
-  int current_ms = 0;
-  if (std::ifstream(file) >> current_ms && current_ms == 1) return;  // the udev rule did it
-  std::ofstream out(file);
-  out << "1\n";
-  if (!out)
+  const auto timer = set_latency_timer_1ms(settings_.device);
+  if (timer.outcome == LatencyTimer::absent)
+    spdlog::debug("{} has no FTDI latency timer ({}); leaving it", settings_.device,
+                  timer.file.string());
+  if (timer.outcome == LatencyTimer::not_writable)
     spdlog::warn(
         "cannot set {} to 1 ms (it is {} ms; the udev rule in systemd/ sets it): the "
         "stream may arrive in bursts",
-        file.string(), current_ms);
+        timer.file.string(), timer.was_ms);
 }
 
 }  // namespace behave::io
