@@ -5,13 +5,13 @@
 #include <cstdlib>
 #include <string_view>
 
+#include "require.hpp"
+
 #include "behave/core/config.hpp"
 
 namespace {
 
-void require(bool ok) {
-  if (!ok) std::abort();
-}
+using behave::fuzz::require;
 
 void check_accepted(const behave::core::Config& c) {
   for (const double v :

@@ -5,13 +5,13 @@
 #include <cstdlib>
 #include <string_view>
 
+#include "require.hpp"
+
 #include "behave/sim/world_loader.hpp"
 
 namespace {
 
-void require(bool ok) {
-  if (!ok) std::abort();
-}
+using behave::fuzz::require;
 
 void require_coordinate(double mm) {
   require(std::isfinite(mm) && std::abs(mm) <= 1e6);

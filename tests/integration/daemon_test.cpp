@@ -159,6 +159,19 @@ TEST(Daemon, OnPoweredDockContactsItStopsAndNeverSendsSafeOrFullWhileCharging) {
   EXPECT_THAT(rig.daemon().stderr_text(), HasSubstr("docked"));
 }
 
+// The daemon's mode, polled until it is `wanted` (it needs three frames to agree) or 5 s
+// pass; the last one seen ("" if no status came).
+std::string mode_once(test::ApiClient& c, const std::string& wanted) {
+  std::string mode;
+  for (int i = 0; i < 100 && mode != wanted; ++i) {
+    const auto status = c.request({{"class", "status"}});
+    if (!status) return "";
+    mode = (*status)["mode"];
+    if (mode != wanted) c.receive(50ms);  // a bounded wait on the socket between polls
+  }
+  return mode;
+}
+
 // On the dock the robot sits in Passive, where it falls asleep unless BRC is pulsed: the
 // daemon pulses it through RTS every keep_awake_s while docked, and never before. A pty has
 // no modem lines, so the attempt shows as the warning that the pulse could not be made.
@@ -188,14 +201,7 @@ TEST(Daemon, UndockSendsSafeBacksOffAndThenTakesTheAfterUndockMode) {
   ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
   test::ApiClient c(rig.socket_path());
   ASSERT_TRUE(c.receive_class("VERSION"));
-  std::string mode;
-  for (int i = 0; i < 100 && mode != "docked"; ++i) {
-    const auto status = c.request({{"class", "status"}});
-    ASSERT_TRUE(status);
-    mode = (*status)["mode"];
-    if (mode != "docked") c.receive(50ms);
-  }
-  ASSERT_EQ(mode, "docked");
+  ASSERT_EQ(mode_once(c, "docked"), "docked");
   const auto asked = DaemonRig::mark();
   const auto reply = c.request({{"class", "mode"}, {"mode", "undock"}});
   ASSERT_TRUE(reply);
@@ -531,14 +537,7 @@ TEST(Daemon, TheShippedConfigAndPluginsDockAndChargeWhenAsked) {
   // A new client: the first one was silent for longer than the shipped idle timeout.
   test::ApiClient after(rig.socket_path());
   ASSERT_TRUE(after.receive_class("VERSION"));
-  std::string mode;
-  for (int i = 0; i < 100 && mode != "docked"; ++i) {  // the daemon needs 3 frames to agree
-    const auto status = after.request({{"class", "status"}});
-    ASSERT_TRUE(status);
-    mode = (*status)["mode"];
-    if (mode != "docked") after.receive(50ms);  // a bounded wait on the socket between polls
-  }
-  EXPECT_EQ(mode, "docked");
+  EXPECT_EQ(mode_once(after, "docked"), "docked");
   const auto stats = after.request({{"class", "stats"}});
   ASSERT_TRUE(stats);
   for (const auto& b : (*stats)["behaviours"])

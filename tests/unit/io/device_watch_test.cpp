@@ -1,12 +1,12 @@
 // The wait for an absent serial device: real inotify on a scratch directory.
 #include "behave/io/device_watch.hpp"
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
+
+#include "support/process.hpp"
 
 namespace behave::io {
 namespace {
@@ -16,13 +16,7 @@ namespace fs = std::filesystem;
 
 class DeviceWatchTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("device-watch-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = test::scratch_dir(); }
   void TearDown() override { fs::remove_all(dir_); }
 
   // Runs the I/O context until the watch fires or `wait` passes; whether it fired. inotify

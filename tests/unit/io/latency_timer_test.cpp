@@ -1,11 +1,11 @@
 // The FTDI latency timer, against a scratch directory laid out as sysfs is.
 #include "behave/io/latency_timer.hpp"
 
-#include <unistd.h>
-
 #include <fstream>
 
 #include <gtest/gtest.h>
+
+#include "support/process.hpp"
 
 namespace behave::io {
 namespace {
@@ -15,10 +15,7 @@ namespace fs = std::filesystem;
 class LatencyTimerTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("latency-timer-" + std::to_string(::getpid()) + "-" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
+    root_ = test::scratch_dir();
     fs::create_directories(root_ / "dev");
     fs::create_directories(root_ / "sys" / "ttyUSB0");
     std::ofstream(root_ / "dev" / "ttyUSB0") << "";
