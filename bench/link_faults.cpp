@@ -4,7 +4,9 @@
 // decoder, plausibility). Every frame it accepts is checked against the set of frames that
 // were sent: a frame accepted that was never sent is a failure. Also: the cost of the
 // checks per frame, against the parser and decoder alone.
-//   build/bench/bench_link_faults [FRAMES]
+// COPIES (default 2) is robot.stream_copies: each packet sent once, or twice with both copies
+// required to agree.
+//   build/bench/bench_link_faults [FRAMES] [COPIES]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -16,6 +18,7 @@
 #include "behave/oi/packets.hpp"
 #include "behave/oi/sensor_encode.hpp"
 #include "behave/oi/sensor_stream.hpp"
+#include "behave/oi/stream_copies.hpp"
 
 using namespace behave;
 
@@ -73,7 +76,7 @@ std::vector<std::uint8_t> with_fault(const std::vector<std::vector<std::uint8_t>
   std::bernoulli_distribution hit(0.01);
   std::uniform_int_distribution<int> any_byte(0, 255);
   std::vector<std::uint8_t> out;
-  out.reserve(frames.size() * 70);
+  out.reserve(frames.size() * (frames.front().size() + 2));
   for (const auto& frame : frames) {
     if (fault == Fault::checksum) {
       auto copy = frame;
@@ -100,7 +103,9 @@ std::vector<std::uint8_t> with_fault(const std::vector<std::vector<std::uint8_t>
 int main(int argc, char** argv) {
   const std::size_t n = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 1000000;
   std::mt19937_64 rng(2026);
-  const auto ids = std::span<const std::uint8_t>(oi::default_stream_packets);
+  const int copies = argc > 2 ? std::atoi(argv[2]) : 2;
+  const auto request = oi::stream_request(oi::default_stream_packets, copies);
+  const auto ids = std::span<const std::uint8_t>(request);
   const auto frames = robot_frames(n, rng);
   std::vector<std::vector<std::uint8_t>> wire;
   std::unordered_set<std::string> sent;
@@ -109,7 +114,9 @@ int main(int argc, char** argv) {
     wire.push_back(oi::encode_stream_frame(ids, f));
     sent.emplace(wire.back().begin(), wire.back().end());
   }
-  std::printf("%zu frames of %zu bytes (%zu packets each)\n\n", n, wire[0].size(), ids.size());
+  const std::size_t frame_bytes = wire[0].size();
+  std::printf("%zu frames of %zu bytes (%zu packets each, %d cop%s)\n\n", n, frame_bytes,
+              ids.size(), copies, copies == 1 ? "y" : "ies");
   std::printf(
       "| fault | frames accepted | never sent, accepted | rejected (checks) | checksum errors |\n");
   std::printf("|---|---|---|---|---|\n");
@@ -123,7 +130,7 @@ int main(int argc, char** argv) {
     std::size_t t = 0;
     for (std::size_t at = 0; at < bytes.size(); at += 64) {  // about a read's worth at a time
       const auto chunk = std::span(bytes).subspan(at, std::min<std::size_t>(64, bytes.size() - at));
-      stream.feed(chunk, TimePoint(frame_ms * (t++ * 64 / 69)), [&](const SensorFrame& f) {
+      stream.feed(chunk, TimePoint(frame_ms * (t++ * 64 / frame_bytes)), [&](const SensorFrame& f) {
         ++accepted;
         const auto again = oi::encode_stream_frame(ids, f);
         if (sent.contains(std::string(again.begin(), again.end()))) {
@@ -215,12 +222,12 @@ int main(int argc, char** argv) {
     for (std::size_t at = 0; at < clean.size(); at += 4096) {
       const auto chunk =
           std::span(clean).subspan(at, std::min<std::size_t>(4096, clean.size() - at));
-      stream.feed(chunk, TimePoint(std::chrono::milliseconds(15) * (t++ * 4096 / 69)),
+      stream.feed(chunk, TimePoint(std::chrono::milliseconds(15) * (t++ * 4096 / frame_bytes)),
                   [&](const SensorFrame&) { ++sink; });
     }
   });
   std::printf(
-      "\nper frame: parser + decoder %.0f ns, with range and plausibility checks %.0f ns "
+      "\nper frame: parser + decoder %.0f ns, with the copy, range and plausibility checks %.0f ns "
       "(+%.0f ns); %zu\n",
       bare, checked, checked - bare, sink % 2);
   return failures == 0 ? 0 : 1;

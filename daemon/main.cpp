@@ -61,7 +61,7 @@ static int run_main(int argc, char** argv) {
   const auto layout = behave::core::this_install_layout();
   std::string config_path = layout.config_file.string(), device, socket, plugin_dir,
               safe_stop_device;
-  std::string check_path;
+  std::string check_path, trace_frames;
   bool version = false, debug = false;
   app.add_option("--config", config_path, "configuration file")->capture_default_str();
   app.add_option("--device", device, "serial device (overrides robot.device)");
@@ -79,6 +79,10 @@ static int run_main(int argc, char** argv) {
                      "robot.device, at robot.baud) and exit")
           ->expected(0, 1)
           ->type_name("[DEVICE]");
+  app.add_option("--trace-frames", trace_frames,
+                 "write a digest of every frame taken from the robot to FILE (diagnostics: "
+                 "compare with behave-sim serve --trace-frames)")
+      ->type_name("FILE");
   app.add_flag("--version", version, "print the version and exit");
   app.add_flag("--debug", debug, "log debug messages");
   try {
@@ -114,8 +118,8 @@ static int run_main(int argc, char** argv) {
   if (!device.empty()) config->device = device;
   if (!socket.empty()) config->socket_path = socket;
   if (!plugin_dir.empty()) config->plugin_dir = plugin_dir;
-  behave::io::Daemon daemon(std::move(*config),
-                            {config_path, layout.plugin_dir.string(), plugin_dir, check_only});
+  behave::io::Daemon daemon(std::move(*config), {config_path, layout.plugin_dir.string(),
+                                                 plugin_dir, check_only, trace_frames});
   if (const auto status = daemon.init(); !status) {
     spdlog::error("{}", status.error());
     return 1;

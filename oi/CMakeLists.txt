@@ -5,6 +5,7 @@ add_library(behave_oi STATIC
   src/decode.cpp
   src/frame_check.cpp
   src/sensor_encode.cpp
+  src/stream_copies.cpp
   src/stream_parser.cpp)
 add_library(behave::oi ALIAS behave_oi)
 target_include_directories(behave_oi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

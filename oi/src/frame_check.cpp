@@ -116,6 +116,9 @@ void RejectionCounts::add(const Rejection& r) {
     case RejectKind::slow_value_jump:
       ++slow_value_jumps;
       break;
+    case RejectKind::copy_mismatch:
+      ++copy_mismatches;
+      break;
     case RejectKind::none:
       break;
   }

@@ -34,6 +34,12 @@ void add_fault_options(CLI::App& cmd, behave::sim::Faults& f) {
   cmd.add_option("--drop-byte-probability", f.drop_byte_probability, "each byte sent may be lost");
   cmd.add_option("--corrupt-checksum-probability", f.corrupt_checksum_probability,
                  "each frame's checksum may be wrong");
+  cmd.add_option("--insert-byte-probability", f.insert_byte_probability,
+                 "a random byte may follow each byte sent");
+  cmd.add_option("--substitute-byte-probability", f.substitute_byte_probability,
+                 "each byte sent may become a random one");
+  cmd.add_flag("--resample-copies", f.resample_copies,
+               "sample a packet's second copy in a frame again (firmware that does)");
   cmd.add_option("--stall-at", f.stall_at_s, "stream stops at this simulated second");
   cmd.add_option("--stall-for", f.stall_for_s, "for this many seconds");
   cmd.add_option("--unplug-at", f.unplug_at_s, "the pty disappears at this simulated second");
@@ -82,6 +88,8 @@ int main(int argc, char** argv) {
   serve->add_flag("--no-pacing", no_pacing, "send bytes at once, not at the 115200 wire rate");
   serve->add_flag("--echo", serve_options.echo,
                   "print each command received and each event on stdout");
+  serve->add_option("--trace-frames", serve_options.trace_frames_path,
+                    "write a digest of every frame sent here, one per line");
   add_fault_options(*serve, sim_options.faults);
 
   behave::sim::RunOptions run_options;

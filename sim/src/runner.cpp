@@ -99,9 +99,10 @@ Result<TrialResult> run_trial(const RunSetup& setup, const TrialOptions& options
   // machine, unlike step times).
   controller.meter_held_bytes(alloc::thread_held_bytes);
   Simulation sim(setup.world, {options.seed, options.start_index, {}});
-  oi::SensorStream stream(setup.config.stream_packets);
+  const auto request = oi::stream_request(setup.config.stream_packets, setup.config.stream_copies);
+  oi::SensorStream stream(request);
   sim.receive(oi::encode_start());  // what the serial link sends on open
-  sim.receive(oi::encode_stream(setup.config.stream_packets));
+  sim.receive(oi::encode_stream(request));
 
   TrialResult r;
   r.seed = options.seed;

@@ -12,7 +12,9 @@
 #include <deque>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
+#include "behave/oi/frame_digest.hpp"
 #include "behave/sim/pty.hpp"
 #include "behave/sim/svg.hpp"
 
@@ -165,6 +167,17 @@ void echo_host(const Simulation& sim, bool claimed, unsigned baud) {
 int serve(Simulation& sim, const ServeOptions& options, const std::atomic<bool>& stop) {
   Cable cable(options);
   if (!cable.plug()) return 1;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> frame_trace(nullptr, std::fclose);
+  if (!options.trace_frames_path.empty()) {
+    frame_trace.reset(std::fopen(options.trace_frames_path.c_str(), "w"));
+    if (!frame_trace) {
+      std::cerr << "behave-sim: cannot write " << options.trace_frames_path << '\n';
+      return 1;
+    }
+    sim.on_frame_sent([file = frame_trace.get()](std::span<const std::uint8_t> frame) {
+      std::fprintf(file, "%016llx\n", static_cast<unsigned long long>(oi::frame_digest(frame)));
+    });
+  }
   std::cout << "device: " << options.link_path << std::endl;
   if (options.echo) echo_commands(sim);
   std::size_t events_echoed = 0;

@@ -192,12 +192,20 @@ oi::Bytes Simulation::take_output() {
 }
 
 void Simulation::send(std::span<const std::uint8_t> bytes) {
-  const double drop = options_.faults.drop_byte_probability;
+  const auto& f = options_.faults;
+  const double drop = f.drop_byte_probability, insert = f.insert_byte_probability,
+               substitute = f.substitute_byte_probability;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_int_distribution<int> any_byte(0, 255);
   for (auto b : bytes) {
     if (drop > 0 && unit(rng_) < drop) continue;
+    if (substitute > 0 && unit(rng_) < substitute) b = static_cast<std::uint8_t>(any_byte(rng_));
     output_.push_back(b);
     ++counters_.bytes_sent;
+    if (insert > 0 && unit(rng_) < insert) {
+      output_.push_back(static_cast<std::uint8_t>(any_byte(rng_)));
+      ++counters_.bytes_sent;
+    }
   }
 }
 
@@ -230,6 +238,8 @@ void Simulation::emit_frame() {
   const double t = seconds(now_);
   if (f.stall_at_s >= 0 && t >= f.stall_at_s && t < f.stall_at_s + f.stall_for_s) return;
   auto frame = oi::encode_stream_frame(oi_.stream_ids(), sense());
+  if (f.resample_copies) resample_second_copies(frame);
+  if (frame_sink_) frame_sink_(frame);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   // Past the 15 ms slot the real stream corrupts; here it shows as a bad checksum.
   const bool overloaded = frame.size() > oi::stream_slot_bytes;
@@ -240,6 +250,27 @@ void Simulation::emit_frame() {
   send(frame);
   ++counters_.frames_sent;
   take_odometry_if_reported(oi_.stream_ids());
+}
+
+// The second copy of each packet from a later sample: the light bumps read again (with
+// their noise) and, while the wheels turn, the encoders a count on.
+void Simulation::resample_second_copies(oi::Bytes& frame) {
+  const auto ids = oi_.stream_ids();
+  sample_sensors();
+  SensorFrame later = sense();
+  if (oi_.wheels().left_mm_s != 0) ++later.left_encoder_counts;
+  if (oi_.wheels().right_mm_s != 0) ++later.right_encoder_counts;
+  const auto again = oi::encode_stream_frame(ids, later);
+  std::size_t offset = 2;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const std::size_t size = 1 + oi::data_size(ids[i]).value_or(0);
+    if (std::find(ids.begin(), ids.begin() + static_cast<long>(i), ids[i]) !=
+        ids.begin() + static_cast<long>(i))
+      std::copy_n(again.begin() + static_cast<long>(offset), size,
+                  frame.begin() + static_cast<long>(offset));
+    offset += size;
+  }
+  frame.back() = oi::stream_checksum(std::span(frame).first(frame.size() - 1));
 }
 
 // Distance and angle count from their last report; what the report rounded off is kept.

@@ -44,10 +44,11 @@ TEST(Daemon, StartsTheRobotWithStartStreamThenSafeBeforeAnyDrive) {
   EXPECT_EQ(first->op, op_start);
   const auto stream = rig.wait_for_op(op_stream);
   ASSERT_TRUE(stream);
-  // The default list, each packet by its own id: N, then the ids.
-  std::vector<int> expected{static_cast<int>(oi::default_stream_packets.size())};
-  expected.insert(expected.end(), oi::default_stream_packets.begin(),
-                  oi::default_stream_packets.end());
+  // The default list twice, each packet by its own id: N, then the ids.
+  std::vector<int> expected{static_cast<int>(2 * oi::default_stream_packets.size())};
+  for (int copy = 0; copy < 2; ++copy)
+    expected.insert(expected.end(), oi::default_stream_packets.begin(),
+                    oi::default_stream_packets.end());
   EXPECT_EQ(stream->data, expected);
   // Zero drives may come first (a stop is repeated while not driving); nothing moves
   // before Safe.

@@ -128,10 +128,12 @@ void Daemon::start_link() {
   link.device = config_.device;
   link.baud = static_cast<unsigned>(config_.baud);
   link.stream_packets = config_.stream_packets;
+  link.stream_copies = config_.stream_copies;
   link.set_latency_timer = config_.set_latency_timer;
   link.stream_timeout = ms_from(config_.stream_timeout_ms);
   link.stream_retries = config_.stream_retries;
   link.reconnect_max = ms_from(config_.reconnect_max_s * 1000);
+  link.trace_frames_path = options_.trace_frames_path;
   link_ = std::make_unique<SerialLink>(
       io_, link, [this](const SensorFrame& f) { on_frame(f); },
       [this](LinkState s, const std::string& why) { on_link(s, why); });

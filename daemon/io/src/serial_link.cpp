@@ -2,6 +2,12 @@
 
 #include <sys/ioctl.h>
 
+#include <cerrno>
+#include <cstring>
+
+#include "behave/oi/frame_digest.hpp"
+#include "behave/oi/sensor_encode.hpp"
+
 #include "behave/io/device_claim.hpp"
 #include "behave/io/latency_timer.hpp"
 #include "behave/io/log.hpp"
@@ -18,8 +24,24 @@ SerialLink::SerialLink(asio::io_context& io, LinkSettings settings, FrameHandler
       reopen_timer_(io),
       watchdog_(io),
       brc_timer_(io),
-      device_watch_(io) {
-  stream_.expect(settings_.stream_packets);
+      device_watch_(io),
+      request_(oi::stream_request(settings_.stream_packets, settings_.stream_copies)) {
+  counters_.stream_copies = settings_.stream_copies;
+  stream_.expect(request_);
+  if (!settings_.trace_frames_path.empty()) {
+    frame_trace_.reset(std::fopen(settings_.trace_frames_path.c_str(), "w"));
+    if (!frame_trace_)
+      spdlog::error("--trace-frames: cannot write {}: {}", settings_.trace_frames_path,
+                    std::strerror(errno));
+  }
+}
+
+// The frame as the robot would have encoded it (decoding loses nothing), so that its digest
+// can be looked up among the simulator's.
+void SerialLink::trace(const SensorFrame& frame) {
+  const auto bytes = oi::encode_stream_frame(request_, frame);
+  std::fprintf(frame_trace_.get(), "%016llx\n",
+               static_cast<unsigned long long>(oi::frame_digest(bytes)));
 }
 
 void SerialLink::set_state(LinkState state, const std::string& why) {
@@ -67,7 +89,7 @@ SerialLink::Opened SerialLink::open() {
   if (settings_.set_latency_timer) set_latency_timer();
   backoff_ = std::chrono::milliseconds(100);
   retries_ = 0;
-  stream_.expect(settings_.stream_packets);
+  stream_.expect(request_);
   last_frame_ = Clock::now();
   request_stream();
   read();
@@ -80,7 +102,21 @@ SerialLink::Opened SerialLink::open() {
 void SerialLink::request_stream() {
   ++counters_.stream_requests;
   send(oi::encode_start());
-  send(oi::encode_stream(settings_.stream_packets));
+  send(oi::encode_stream(request_));
+}
+
+// Firmware that samples a packet again for its second copy makes the copies differ in most
+// frames, which no cable does with valid checksums: this robot is streamed one copy, and
+// its frames are proven by the checksum, the ranges and plausibility alone.
+void SerialLink::send_one_copy() {
+  spdlog::warn(
+      "robot.stream_copies: the robot's two copies of its packets differ in most "
+      "frames; streaming one copy (frames are checked less strongly)");
+  settings_.stream_copies = 1;
+  counters_.stream_copies = 1;
+  request_ = oi::stream_request(settings_.stream_packets, 1);
+  stream_.expect(request_);
+  send(oi::encode_stream(request_));
 }
 
 void SerialLink::schedule_reopen(const std::string& why) {
@@ -154,8 +190,11 @@ void SerialLink::read() {
         }
         counters_.bytes_read += n;
         const auto arrived = Clock::now();
-        const auto fed = stream_.feed(std::span(buffer_.data(), n), arrived,
-                                      [this](const SensorFrame& f) { on_frame_(f); });
+        const auto fed =
+            stream_.feed(std::span(buffer_.data(), n), arrived, [this](const SensorFrame& f) {
+              if (frame_trace_) trace(f);
+              on_frame_(f);
+            });
         // An unproven frame may not move the robot, but one that claims a hazard stops it
         // at once: stopping never waits for proof.
         if (fed.hazard_claims > 0) {
@@ -163,6 +202,7 @@ void SerialLink::read() {
           send(oi::encode_drive_direct(DriveCommand::stop()));
         }
         counters_.rejected = stream_.rejected();
+        if (fed.copies_resampled) send_one_copy();
         if (fed.frames > 0) {
           last_frame_ = arrived;
           retries_ = 0;

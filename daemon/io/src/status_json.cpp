@@ -142,6 +142,7 @@ json rejections_json(const oi::RejectionCounts& r) {
   if (r.encoder_jumps) out["encoder_jump"] = r.encoder_jumps;
   if (r.charge_jumps) out["charge_jump"] = r.charge_jumps;
   if (r.slow_value_jumps) out["slow_value_jump"] = r.slow_value_jumps;
+  if (r.copy_mismatches) out["copy_mismatch"] = r.copy_mismatches;
   return out;
 }
 
@@ -195,6 +196,7 @@ json stats_json(const StatusSnapshot& s, const std::vector<std::string>& names,
             {"frames_rejected", link.rejected.frames_rejected},
             {"rejections", rejections_json(link.rejected)},
             {"hazard_stops", link.hazard_stops},
+            {"stream_copies", link.stream_copies},
             {"layout_errors", link.parser.layout_errors},
             {"bytes_skipped", link.parser.bytes_skipped},
             {"bytes_read", link.bytes_read},

@@ -175,6 +175,27 @@ TEST(Config, AStreamThatDoesNotFitTheSlotIsRefused) {
               HasSubstr(":2:18: robot.stream_packets: the stream frame must be 1..172 bytes"));
 }
 
+// Each packet streams twice by default (both copies must agree); a list that fits once but
+// not twice names the size and the copies, and fits with stream_copies = 1.
+TEST(Config, AStreamThatFitsOnceButNotTwiceIsRefusedUnlessOneCopyIsAsked) {
+  const std::string list = "[robot]\nstream_packets = [101, 4, 5, 3, 1, 106]\n";
+  auto twice = load_config(write_config(list));
+  ASSERT_FALSE(twice);
+  EXPECT_THAT(twice.error(), HasSubstr(":2:18: robot.stream_packets: the stream frame must be "
+                                       "1..172 bytes to fit the 15 ms slot (it is 187 bytes "
+                                       "with 2 copies)"));
+  auto once = load_config(write_config(list + "stream_copies = 1\n"));
+  ASSERT_TRUE(once) << once.error();
+  EXPECT_EQ(once->stream_copies, 1);
+  EXPECT_EQ(load_config(write_config(""))->stream_copies, 2);
+}
+
+TEST(Config, StreamCopiesAreOneOrTwo) {
+  auto c = load_config(write_config("[robot]\nstream_copies = 3\n"));
+  ASSERT_FALSE(c);
+  EXPECT_THAT(c.error(), HasSubstr(":2:17: robot.stream_copies: must be 1 or 2"));
+}
+
 TEST(Config, UnknownPacketIdsAreRefused) {
   auto c = load_config(write_config("[robot]\nstream_packets = [7, 99]\n"));
   ASSERT_FALSE(c);

@@ -7,6 +7,7 @@
 
 #include "behave/core/modes.hpp"
 #include "behave/oi/packets.hpp"
+#include "behave/oi/stream_copies.hpp"
 #include "behave/toml/toml_fields.hpp"
 
 namespace behave::core {
@@ -26,7 +27,12 @@ void read_robot(TomlFields& f, Config& c) {
       .read("stream_retries", retries)
       .read_in("reconnect_max_s", c.reconnect_max_s, 0.1, 600)
       .read_in("keep_awake_s", c.keep_awake_s, 0, 3600);
-  if (const auto* packets = f.array("stream_packets")) {
+  std::int64_t copies = c.stream_copies;
+  f.read("stream_copies", copies);
+  if (copies != 1 && copies != 2) f.reject("stream_copies", "must be 1 or 2");
+  c.stream_copies = copies == 1 ? 1 : 2;
+  const auto* packets = f.array("stream_packets");
+  if (packets) {
     c.stream_packets.clear();
     for (const auto& node : *packets) {
       auto id = node.value<std::int64_t>();
@@ -36,12 +42,19 @@ void read_robot(TomlFields& f, Config& c) {
       }
       c.stream_packets.push_back(static_cast<std::uint8_t>(*id));
     }
-    const auto size = oi::stream_frame_size(c.stream_packets);
-    if (c.stream_packets.empty() || !size || *size > oi::stream_slot_bytes) {
-      f.errors().add(packets->source(), f.key_path("stream_packets"),
-                     "the stream frame must be 1.." + std::to_string(oi::stream_slot_bytes) +
-                         " bytes to fit the 15 ms slot");
-    }
+  }
+  const auto size = oi::stream_frame_size(oi::stream_request(c.stream_packets, c.stream_copies));
+  if (c.stream_packets.empty() || !size || *size > oi::stream_slot_bytes) {
+    const std::string limit = "the stream frame must be 1.." +
+                              std::to_string(oi::stream_slot_bytes) +
+                              " bytes to fit the 15 ms slot";
+    const std::string sent = size ? " (it is " + std::to_string(*size) + " bytes with " +
+                                        std::to_string(c.stream_copies) + " copies)"
+                                  : "";
+    if (packets)
+      f.errors().add(packets->source(), f.key_path("stream_packets"), limit + sent);
+    else
+      f.reject("stream_copies", limit + sent);
   }
   const std::set<std::int64_t> bauds{19200, 57600, 115200};
   if (!bauds.contains(baud)) f.reject("baud", "must be 19200, 57600 or 115200");

@@ -19,6 +19,7 @@ enum class RejectKind : std::uint8_t {
   encoder_jump,
   charge_jump,
   slow_value_jump,  // temperature, capacity, voltage or charging state moved too fast
+  copy_mismatch,    // the two copies of a packet in one frame differ
 };
 
 struct Rejection {
@@ -76,6 +77,7 @@ struct RejectionCounts {
   std::uint64_t encoder_jumps = 0;
   std::uint64_t charge_jumps = 0;
   std::uint64_t slow_value_jumps = 0;
+  std::uint64_t copy_mismatches = 0;
   void add(const Rejection& r);
 };
 

@@ -1,14 +1,15 @@
 #pragma once
 // Bytes from the robot into proven SensorFrames: the stream parser (whole frames, checksum,
-// the packet ids of the requested list), the range check of every value, the decoder, and
-// plausibility against the last accepted frame. This is the one path behaved's serial link
-// and the simulator's lockstep runner both take, so what the runner measures is what the
-// daemon runs.
+// the packet ids of the requested list), the agreement of each packet's two copies, the range check
+// of every value, the decoder, and plausibility against the last accepted frame. This is the one
+// path behaved's serial link and the simulator's lockstep runner both take, so what the runner
+// measures is what the daemon runs.
 #include <cstdint>
 #include <span>
 
 #include "behave/oi/decode.hpp"
 #include "behave/oi/frame_check.hpp"
+#include "behave/oi/stream_copies.hpp"
 #include "behave/oi/stream_parser.hpp"
 #include "behave/sensor_frame.hpp"
 
@@ -17,6 +18,7 @@ namespace behave::oi {
 struct FeedResult {
   std::size_t frames = 0;         // proven frames handed on
   std::size_t hazard_claims = 0;  // rejected frames that claim a bump, cliff or wheel drop
+  bool copies_resampled = false;  // the robot's own copies differ: ask for one copy instead
 };
 
 class SensorStream {
@@ -24,8 +26,11 @@ class SensorStream {
   SensorStream() = default;
   explicit SensorStream(std::span<const std::uint8_t> packet_ids) { expect(packet_ids); }
 
+  // The stream request's list, second copies included (see stream_request).
   bool expect(std::span<const std::uint8_t> packet_ids) {
     plausibility_.reset();
+    agreement_.reset();
+    copies_.expect(packet_ids);
     return parser_.expect(packet_ids);
   }
 
@@ -38,7 +43,10 @@ class SensorStream {
     for (const auto& frame : parser_.feed(bytes)) {
       SensorFrame decoded;
       decoded.stamp = stamp;
-      Rejection rejection = check_ranges(frame.payload());
+      Rejection rejection = copies_.check(frame.payload());
+      if (copies_.copies_anything() && agreement_.add(static_cast<bool>(rejection)))
+        result.copies_resampled = true;
+      if (!rejection) rejection = check_ranges(frame.payload());
       if (!rejection && !decode_stream_payload(frame.payload(), decoded))
         rejection = {RejectKind::out_of_range, 0};
       if (!rejection) rejection = plausibility_.check(decoded);
@@ -61,6 +69,8 @@ class SensorStream {
   static bool claims_hazard(std::span<const std::uint8_t> payload);
 
   StreamParser parser_;
+  CopyCheck copies_;
+  CopyAgreement agreement_;
   Plausibility plausibility_;
   RejectionCounts rejected_;
 };

@@ -9,11 +9,12 @@ namespace behave::sim {
 
 struct ServeOptions {
   std::string link_path = "/tmp/behave-sim.tty";
-  double speed = 1.0;       // simulated seconds per wall-clock second
-  bool pace_bytes = true;   // release bytes at the 115200 8N1 wire rate (× speed)
-  std::string svg_path;     // written at exit when set
-  double duration_s = 0.0;  // stop after this much simulated time; 0 = until a signal
-  bool echo = false;        // print every command received and every event on stdout
+  double speed = 1.0;             // simulated seconds per wall-clock second
+  bool pace_bytes = true;         // release bytes at the 115200 8N1 wire rate (× speed)
+  std::string svg_path;           // written at exit when set
+  double duration_s = 0.0;        // stop after this much simulated time; 0 = until a signal
+  bool echo = false;              // print every command received and every event on stdout
+  std::string trace_frames_path;  // one digest line per frame sent (oi::frame_digest), if set
 };
 
 // Wire rate of 115200 8N1: ten bits per byte.

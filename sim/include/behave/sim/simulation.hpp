@@ -97,6 +97,10 @@ class Simulation {
   const std::vector<std::string>& labels() const { return labels_; }
   const SimCounters& counters() const { return counters_; }
   const Faults& faults() const { return options_.faults; }
+  // Called with every stream frame as encoded, before any fault touches it.
+  void on_frame_sent(std::function<void(std::span<const std::uint8_t>)> sink) {
+    frame_sink_ = std::move(sink);
+  }
 
  private:
   void physics_tick();
@@ -104,6 +108,7 @@ class Simulation {
   void update_charging(double dt_s);
   void emit_frame();
   void emit_faults();
+  void resample_second_copies(oi::Bytes& frame);
   void send(std::span<const std::uint8_t> bytes);
   void record(EventKind kind);
   void reset_robot();
@@ -142,6 +147,7 @@ class Simulation {
   int label_ = -1;
   SimCounters counters_;
   CommandObserver observer_;
+  std::function<void(std::span<const std::uint8_t>)> frame_sink_;
 };
 
 std::string_view name(EventKind kind);

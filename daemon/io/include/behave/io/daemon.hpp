@@ -28,6 +28,7 @@ struct DaemonOptions {
   std::string plugin_dir;           // the built-in default, when the config names none
   std::string plugin_dir_override;  // --plugin-dir: outranks the config's, on reload too
   bool check_only = false;          // --check-config: init() changes nothing on disk
+  std::string trace_frames_path;    // --trace-frames: a digest of every frame taken
 };
 
 class Daemon {

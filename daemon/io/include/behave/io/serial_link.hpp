@@ -4,8 +4,10 @@
 // device appears, with backoff while a present one fails. Lives on the
 // I/O thread; everything it writes is one whole command.
 #include <chrono>
+#include <cstdio>
 #include <deque>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,10 +24,12 @@ struct LinkSettings {
   std::string device;
   unsigned baud = 115200;
   std::vector<std::uint8_t> stream_packets;
+  int stream_copies = 2;  // each packet twice; one if the robot's copies differ
   bool set_latency_timer = true;
   std::chrono::milliseconds stream_timeout{100};
   int stream_retries = 3;
   std::chrono::milliseconds reconnect_max{5000};
+  std::string trace_frames_path;  // if set: one oi::frame_digest line per frame taken
 };
 
 enum class LinkState { closed, opening, streaming, stalled };
@@ -38,6 +42,7 @@ struct LinkCounters {
   oi::StreamStats parser;
   oi::RejectionCounts rejected;    // checksum-valid frames the robot cannot have sent
   std::uint64_t hazard_stops = 0;  // stops written for a rejected frame claiming a hazard
+  int stream_copies = 0;           // copies of each packet the stream now carries
 };
 
 class SerialLink {
@@ -72,6 +77,8 @@ class SerialLink {
   void reopen();
   void lost(const std::string& why);
   void request_stream();
+  void send_one_copy();
+  void trace(const SensorFrame& frame);
   void read();
   void write_next();
   void arm_watchdog();
@@ -90,7 +97,9 @@ class SerialLink {
   std::array<std::uint8_t, 1024> buffer_{};
   std::deque<oi::Bytes> writes_;
   bool writing_ = false;
+  std::vector<std::uint8_t> request_;  // the stream's list, second copies included
   oi::SensorStream stream_;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> frame_trace_{nullptr, std::fclose};
   LinkState state_ = LinkState::closed;
   Clock::time_point last_frame_{};
   int retries_ = 0;

@@ -33,6 +33,7 @@ struct Config {
   std::vector<std::uint8_t> stream_packets{
       // robot.stream_packets: must fit 172 bytes
       oi::default_stream_packets.begin(), oi::default_stream_packets.end()};
+  int stream_copies = 2;             // robot.stream_copies: each packet twice, both must agree
   bool set_latency_timer = true;     // robot.latency_timer: FTDI timer to 1 ms
   double stream_timeout_ms = 100.0;  // robot.stream_timeout_ms: re-request after
   int stream_retries = 3;            // robot.stream_retries: then reopen the port
