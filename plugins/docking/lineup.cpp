@@ -42,6 +42,7 @@ std::optional<Proposal> Lineup::step(const Context& ctx) {
     if (!seen) return std::nullopt;
     sweeps_ = 0;
     closed_in_ = false;
+    recentred_ = false;
     start_sweep();
   } else if (driving() && ctx.now - last_seen_ > seconds(s_.lost_after_s)) {
     if (phase_ != Phase::cross || closed_in_) {
@@ -193,6 +194,12 @@ std::optional<Proposal> Lineup::sample() {
     phase_ = Phase::approach;
     return approach();
   }
+  if ((colour_.red_buoy || colour_.green_buoy) && recentred_) {
+    // Crossed once already: what is left is the error in the omni receiver's lead, tens of
+    // millimetres. Crossing again would overshoot by the same error the other way; lean in.
+    phase_ = Phase::approach;
+    return approach();
+  }
   if (colour_.red_buoy || colour_.green_buoy) {
     // Facing the dock, only red means the robot is right of the line: cross to the left.
     crossing_.dir = colour_.red_buoy ? 1.0 : -1.0;
@@ -276,6 +283,7 @@ std::optional<Proposal> Lineup::cross() {
 std::optional<Proposal> Lineup::recentre() {
   const double to_go_mm = crossing_.recentre_to_mm - travelled();
   if (std::abs(to_go_mm) < lineup_tuning::recentre_done_mm) {
+    recentred_ = true;
     return sweep_again("centre_on_line");
   }
   const double v =

@@ -131,6 +131,7 @@ class Lineup {
   int samples_ = 0;             // omni characters fused so far
   int sweeps_ = 0;              // since the attempt began or the robot was last on the line
   bool closed_in_ = false;      // closing in along the beam is tried once per attempt
+  bool recentred_ = false;      // crossed onto the line once in this attempt
   // sweep: where it began, and the sums of the unit headings at which each receiver saw
   // the dock (an arc's middle is their mean direction)
   struct SweepArcs {

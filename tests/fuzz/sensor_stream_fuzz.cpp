@@ -1,5 +1,5 @@
-// Any bytes, in any split and at any pace, through the whole proof path: parser, range
-// checks, decoder and plausibility. No crash; every frame handed on has every value in its
+// Any bytes, in any split and at any pace, through the whole proof path: parser, copy check,
+// range checks, decoder and plausibility. No crash; every frame handed on has every value in its
 // range and its encoders within what the wheels can do since the last one.
 #include <cstdint>
 #include <cstdlib>
@@ -9,16 +9,19 @@
 #include "behave/oi/packets.hpp"
 #include "behave/oi/sensor_encode.hpp"
 #include "behave/oi/sensor_stream.hpp"
+#include "behave/oi/stream_copies.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace behave;
   if (size < 3) return 0;
-  // The first byte picks the packet list, the second the chunk size, the third the pace.
-  const bool group = data[0] % 2 == 1;
+  // The first byte picks the packet list (group 100, the default list once or twice), the
+  // second the chunk size, the third the pace.
   static const std::uint8_t group_100[] = {100};
+  static const auto twice = oi::stream_request(oi::default_stream_packets, 2);
   const std::span<const std::uint8_t> ids =
-      group ? std::span<const std::uint8_t>(group_100)
-            : std::span<const std::uint8_t>(oi::default_stream_packets);
+      data[0] % 3 == 1   ? std::span<const std::uint8_t>(group_100)
+      : data[0] % 3 == 2 ? std::span<const std::uint8_t>(twice)
+                         : std::span<const std::uint8_t>(oi::default_stream_packets);
   const std::size_t chunk = 1 + data[1] % 97;
   const auto pace = std::chrono::milliseconds(1 + data[2] % 40);
   oi::SensorStream stream(ids);

@@ -6,7 +6,11 @@
 #include <termios.h>
 
 #include <signal.h>
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <set>
 #include <sstream>
 
 #include "behave/oi/packets.hpp"
@@ -22,6 +26,7 @@ using test::scripted_behaviour;
 using test::shipped_world;
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
+using ::testing::IsEmpty;
 using ::testing::Not;
 using namespace std::chrono_literals;
 
@@ -323,6 +328,58 @@ TEST(Daemon, IdleOnANoisyLinkNeverMovesTheRobotOrChangesMode) {
   ASSERT_TRUE(status);
   EXPECT_EQ((*status)["mode"], "idle");
   EXPECT_THAT(rig.daemon().stderr_text(), Not(HasSubstr("mode: ")));
+}
+
+std::set<std::string> lines_of(const std::string& path) {
+  std::ifstream in(path);
+  std::set<std::string> out;
+  for (std::string line; std::getline(in, line);)
+    out.insert(line);
+  return out;
+}
+
+// Both sides write a digest of each frame: the sim of every frame it sent (before the fault),
+// behaved of every frame it took and handed on. Every frame taken must be one that was sent.
+TEST(Daemon, OnACableThatCorruptsBytesItTakesOnlyFramesTheRobotSent) {
+  const auto traces = test::scratch_dir();
+  const auto sent_path = traces + "/sent", taken_path = traces + "/taken";
+  DaemonRig rig(shipped_world("seed-arena"),
+                {"--substitute-byte-probability", "0.01", "--speed", "20", "--duration", "150",
+                 "--trace-frames", sent_path});
+  rig.start_daemon(rig.write_config(scripted_behaviour("drive", 100, 100)),
+                   {"--trace-frames", taken_path});
+  ASSERT_TRUE(rig.sim().wait_exit(120s));  // 10 000 frames, 7.5 s at 20 times the pace
+  rig.daemon().signal(SIGTERM);
+  ASSERT_TRUE(rig.daemon().wait_exit(20s));
+  const auto sent = lines_of(sent_path), taken = lines_of(taken_path);
+  EXPECT_GT(taken.size(), 100U);  // distinct frames: the robot drove, so they vary
+  std::vector<std::string> never_sent;
+  std::set_difference(taken.begin(), taken.end(), sent.begin(), sent.end(),
+                      std::back_inserter(never_sent));
+  EXPECT_THAT(never_sent, IsEmpty());
+  EXPECT_THAT(rig.daemon().stderr_text(), Not(HasSubstr(" 0 checksum errors")));
+  std::filesystem::remove_all(traces);
+}
+
+// Firmware that samples a packet again for its second copy (behave-sim --resample-copies):
+// while the robot moves its frames are rejected, so it stops; the daemon finds the cause
+// and streams one copy, and the robot drives again.
+TEST(Daemon, ARobotWhoseOwnCopiesDifferIsStreamedOneCopyAndDrives) {
+  DaemonRig rig(shipped_world("seed-arena"), {"--resample-copies"});
+  rig.start_daemon(rig.write_config(scripted_behaviour("drive", 100, 100)));
+  ASSERT_TRUE(rig.daemon().wait_for_stderr("streaming one copy", 30s));
+  const auto one_copy = rig.wait_for([](const Rx& rx) {
+    return rx.op == op_stream && !rx.data.empty() &&
+           rx.data[0] == static_cast<int>(oi::default_stream_packets.size());
+  });
+  ASSERT_TRUE(one_copy);
+  EXPECT_TRUE(rig.wait_for([](const Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
+  test::ApiClient c(rig.socket_path());
+  ASSERT_TRUE(c.receive_class("VERSION"));
+  const auto stats = c.request({{"class", "stats"}});
+  ASSERT_TRUE(stats);
+  EXPECT_EQ((*stats)["link"]["stream_copies"], 1);
+  EXPECT_GT((*stats)["link"]["rejections"]["copy_mismatch"].get<int>(), 0);
 }
 
 TEST(Daemon, SighupSwapsInTheNewBehavioursAndABadConfigLeavesThemRunning) {

@@ -33,6 +33,8 @@ struct FakeDock {
   double left_mm = 0.0, right_mm = 0.0;  // wheel travel, for the encoders
   bool sides_see = true;                 // false: the side receivers are out of range
   bool charging = false;
+  double omni_lead_mm = omni_forward_mm;  // where the omni receiver really is
+  double strip_half_deg = 5.0;            // half the centre strip (red and green overlap)
 
   // What a receiver at (px, py) looking along `facing` (± fov/2) receives.
   DockBeams beams_at(double px, double py, double facing, double fov_rad) const {
@@ -43,8 +45,8 @@ struct FakeDock {
     const double bearing = std::atan2(dy, dx);  // from the dock's axis, + to its left
     DockBeams b;
     if (distance <= 2000.0) {
-      b.red_buoy = bearing >= -5.0 * pi / 180 && bearing <= 23.0 * pi / 180;
-      b.green_buoy = bearing <= 5.0 * pi / 180 && bearing >= -23.0 * pi / 180;
+      b.red_buoy = bearing >= -strip_half_deg * pi / 180 && bearing <= 23.0 * pi / 180;
+      b.green_buoy = bearing <= strip_half_deg * pi / 180 && bearing >= -23.0 * pi / 180;
     }
     b.force_field = distance <= 550.0 && std::abs(bearing) < pi / 2;
     return b;
@@ -52,8 +54,8 @@ struct FakeDock {
 
   SensorFrame frame() const {
     auto f = test::frame_at(TimePoint{});
-    const double omni_x = x_mm + omni_forward_mm * std::cos(heading_rad);
-    const double omni_y = y_mm + omni_forward_mm * std::sin(heading_rad);
+    const double omni_x = x_mm + omni_lead_mm * std::cos(heading_rad);
+    const double omni_y = y_mm + omni_lead_mm * std::sin(heading_rad);
     f.ir_omni = home_base_character(beams_at(omni_x, omni_y, heading_rad, 2 * pi + 1));
     if (sides_see) {
       for (const double side : {1.0, -1.0}) {
@@ -140,6 +142,27 @@ TEST(DockingLineup, ReachesTheContactsOnTheLineFromOffCentre) {
     ASSERT_TRUE(run_until(rig, robot, is("charging"))) << "from y = " << y_mm;
     EXPECT_LE(std::abs(robot.y_mm), 35.0);
     EXPECT_TRUE(rig.step(robot.frame()).value().drive.is_stop());
+  }
+}
+
+// The omni receiver 35 mm nearer the centre than omni_forward_mm says, and a narrow strip:
+// recentring after a crossing leaves the robot that far past the line, just outside the
+// strip. Crossing again would overshoot as far the other way, for ever; it leans in instead.
+TEST(DockingLineup, AnOmniReceiverNearerTheCentreThanAssumedDocksAfterOneCrossing) {
+  for (const double y_mm : {-250.0, 250.0}) {
+    PluginRig rig("docking");
+    FakeDock robot{1200, y_mm, pi / 2};
+    robot.omni_lead_mm = 110.0;
+    robot.strip_half_deg = 1.5;
+    int crossings = 0;
+    bool crossing = false;
+    ASSERT_TRUE(run_until(rig, robot, [&](const auto& p) {
+      const bool now = action(p) == "cross_to_line";
+      crossings += now && !crossing;
+      crossing = now;
+      return action(p) == "charging";
+    })) << "from y = " << y_mm;
+    EXPECT_EQ(crossings, 1) << "from y = " << y_mm;
   }
 }
 
