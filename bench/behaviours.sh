@@ -40,6 +40,10 @@ echo "|---|---|---|---|---|---|---|"
 for world in dock-approach seed-arena room; do
   docking_row "shipped defaults" "$world"
 done
+# Homes written after the behaviours were tuned (the detour was tuned on dining).
+for world in two-rooms hallway l-flat dining; do
+  docking_row "shipped defaults, other homes" "$world"
+done
 
 noise=(--set noise.ir_dropout=0.1 --set noise.light_bump_sd=30 --set noise.cliff_signal_sd=30
   --set noise.wheel_slip_sd=0.05)

@@ -43,6 +43,7 @@ std::optional<Proposal> Lineup::step(const Context& ctx) {
     sweeps_ = 0;
     closed_in_ = false;
     recentred_ = false;
+    bumps_on_the_way_ = 0;
     start_sweep();
   } else if (driving() && ctx.now - last_seen_ > seconds(s_.lost_after_s)) {
     if (phase_ != Phase::cross || closed_in_) {
@@ -58,7 +59,7 @@ std::optional<Proposal> Lineup::step(const Context& ctx) {
   if (phase_ == Phase::sweep && sweeps_ > s_.max_sweeps) return rest(ctx);
   // A cliff is met like a bump (docking is the highest priority: nothing else would back
   // it off a stair edge): back off, then plan again from a sweep.
-  if ((f.any_bump() || f.any_cliff()) && phase_ != Phase::back_off) on_bump();
+  if ((f.any_bump() || f.any_cliff()) && phase_ != Phase::back_off) on_bump(f);
   return act(ctx);
 }
 
@@ -80,8 +81,23 @@ void Lineup::start_sweep() {
   arcs_.from_rad = heading();
 }
 
-void Lineup::on_bump() {
+void Lineup::on_bump(const SensorFrame& f) {
   if (phase_ == Phase::orbit) orbit_dir_ = -orbit_dir_;  // the wall: go round the other way
+  // Met on the way in, outside the force field, an obstacle is not the dock: go round it.
+  // Inside the field it most likely is the dock, and near a cliff forward is no way out.
+  const bool on_the_way = phase_ == Phase::approach || phase_ == Phase::close_in ||
+                          phase_ == Phase::cross || phase_ == Phase::detour;
+  const bool near_dock = omni_.force_field || left_.force_field || right_.force_field;
+  detour_after_back_off_ = on_the_way && !near_dock && f.any_bump() && !f.any_cliff();
+  if (detour_after_back_off_) {
+    ++bumps_on_the_way_;
+    if (f.bump_left != f.bump_right) {
+      detour_dir_ = f.bump_left ? -1.0 : 1.0;  // bumped on the left: turn right (clockwise)
+    } else {
+      detour_dir_ = -detour_dir_;
+    }
+    detour_heading_ = heading() + detour_dir_ * radians(s_.detour_deg);
+  }
   phase_ = Phase::back_off;
   phase_from_mm_ = travelled();
 }
@@ -113,6 +129,10 @@ std::optional<Proposal> Lineup::act(const Context& ctx) {
       return orbit();
     case Phase::back_off:
       return back_off();
+    case Phase::detour_turn:
+      return turn_then(detour_heading_, Phase::detour, "detour");
+    case Phase::detour:
+      return detour();
     case Phase::idle:
     case Phase::rest:
       break;
@@ -318,10 +338,21 @@ std::optional<Proposal> Lineup::orbit() {
 }
 
 std::optional<Proposal> Lineup::back_off() {
-  if (phase_from_mm_ - travelled() >= s_.back_off_mm) {
-    return sweep_again("drive_back");
+  // Bumped again on the way in: the robot may be under a chair or in a pocket it drove
+  // into along this bearing. Each bump backs it further out the way it came.
+  const double back_mm =
+      s_.back_off_mm * (detour_after_back_off_ ? std::clamp(bumps_on_the_way_, 1, 4) : 1);
+  if (phase_from_mm_ - travelled() >= back_mm) {
+    if (!detour_after_back_off_) return sweep_again("drive_back");
+    phase_ = Phase::detour_turn;
+    return turn_then(detour_heading_, Phase::detour, "detour");
   }
   return Proposal{DriveCommand::straight(-s_.back_mm_s), "drive_back"};
+}
+
+std::optional<Proposal> Lineup::detour() {
+  if (travelled() - phase_from_mm_ >= s_.detour_mm) return sweep_again("detour");
+  return hold_heading(detour_heading_, s_.forward_mm_s, "detour");
 }
 
 Proposal Lineup::hold_heading(double target, double v, Label action) const {

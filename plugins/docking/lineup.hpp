@@ -18,7 +18,12 @@
 //   orbit     beside the dock, inside the force field but outside the beams: turn 90° off
 //             the emitter's bearing and circle it along the field's edge until a colour
 //             appears; a bump (the wall) reverses the direction
-//   back off  after a bump: reverse, then sweep again
+//   back off  after a bump or a cliff: reverse, then sweep again
+//   detour    after a bump on the way in, outside the dock's force field (a chair leg, a
+//             table): back off (further with each such bump in the attempt, out of a
+//             pocket or from under a chair the way it came), turn detour_deg away from the
+//             bumped side and drive detour_mm, then sweep again, so that the next approach
+//             starts to one side of the obstacle instead of meeting it on the same bearing
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -38,6 +43,8 @@ struct LineupSettings {
   double close_forward_mm_s = 60.0;  // close_forward_mm_s: inside the force field
   double back_mm_s = 100.0;          // back_mm_s
   double back_off_mm = 150.0;        // back_off_mm: after a bump
+  double detour_mm = 350.0;          // detour_mm: round an obstacle met on the way
+  double detour_deg = 60.0;          // detour_deg: turned away from the bumped side first
   double orbit_mm = 1200.0;          // orbit_mm: at most this far round the dock per sweep
   double orbit_radius_mm = 550.0;    // orbit_radius_mm: about the force field's radius
   double max_cross_mm = 1500.0;      // max_cross_mm: no centre strip by then: start again
@@ -76,7 +83,9 @@ class Lineup {
     recentre,
     approach,
     orbit,
-    back_off
+    back_off,
+    detour_turn,
+    detour
   };
 
   double heading() const { return odometry_.heading_rad(); }
@@ -89,7 +98,7 @@ class Lineup {
   // Stops for this tick and starts a new sweep from here.
   Proposal sweep_again(Label action);
   void start_sweep();
-  void on_bump();
+  void on_bump(const SensorFrame& f);
 
   std::optional<Proposal> act(const Context& ctx);
 
@@ -118,6 +127,7 @@ class Lineup {
   std::optional<Proposal> orbit();
 
   std::optional<Proposal> back_off();
+  std::optional<Proposal> detour();
 
   // Drives at `v` (negative: backwards) steering to `target` heading.
   Proposal hold_heading(double target, double v, Label action) const;
@@ -154,6 +164,12 @@ class Lineup {
   // orbit: the direction round the dock, and where it ends once a colour is seen (-1: none)
   double orbit_dir_ = 1.0;
   double orbit_until_mm_ = -1.0;
+  // detour: whether the back-off is followed by one, its heading, and which way the last
+  // went (a bump on both sides alternates)
+  bool detour_after_back_off_ = false;
+  int bumps_on_the_way_ = 0;  // in this attempt: each backs off further, out of a trap
+  double detour_heading_ = 0.0;
+  double detour_dir_ = 1.0;
 };
 
 }  // namespace behave::plugins

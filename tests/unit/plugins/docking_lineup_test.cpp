@@ -76,12 +76,14 @@ struct FakeDock {
   }
 
   void drive(const DriveCommand& d, double dt_s) {
+    const double mid = heading_rad + d.turn_rate_rad_s() * dt_s / 2.0;
+    const double to_x = x_mm + d.forward_mm_s() * dt_s * std::cos(mid);
+    const double to_y = y_mm + d.forward_mm_s() * dt_s * std::sin(mid);
+    heading_rad = wrap(heading_rad + d.turn_rate_rad_s() * dt_s);
     left_mm += d.left_mm_s * dt_s;
     right_mm += d.right_mm_s * dt_s;
-    const double mid = heading_rad + d.turn_rate_rad_s() * dt_s / 2.0;
-    x_mm += d.forward_mm_s() * dt_s * std::cos(mid);
-    y_mm += d.forward_mm_s() * dt_s * std::sin(mid);
-    heading_rad = wrap(heading_rad + d.turn_rate_rad_s() * dt_s);
+    x_mm = to_x;
+    y_mm = to_y;
     // On the contacts: within 35 mm of the axis and 20° of facing the dock.
     charging = x_mm <= emitter_x_mm + radius_mm + 15.0 && std::abs(y_mm) <= 35.0 &&
                std::abs(wrap(heading_rad - pi)) <= 20.0 * pi / 180;
@@ -156,12 +158,14 @@ TEST(DockingLineup, AnOmniReceiverNearerTheCentreThanAssumedDocksAfterOneCrossin
     robot.strip_half_deg = 1.5;
     int crossings = 0;
     bool crossing = false;
-    ASSERT_TRUE(run_until(rig, robot, [&](const auto& p) {
-      const bool now = action(p) == "cross_to_line";
-      crossings += now && !crossing;
-      crossing = now;
-      return action(p) == "charging";
-    })) << "from y = " << y_mm;
+    ASSERT_TRUE(run_until(rig, robot,
+                          [&](const auto& p) {
+                            const bool now = action(p) == "cross_to_line";
+                            crossings += now && !crossing;
+                            crossing = now;
+                            return action(p) == "charging";
+                          }))
+        << "from y = " << y_mm;
     EXPECT_EQ(crossings, 1) << "from y = " << y_mm;
   }
 }
@@ -174,9 +178,10 @@ TEST(DockingLineup, BesideTheDockInTheForceFieldOnlyItOrbitsIntoABeamAndDocks) {
   EXPECT_TRUE(run_until(rig, robot, is("charging"), 180.0));
 }
 
-TEST(DockingLineup, ABumpBacksOffItsDistanceThenSweepsAgain) {
+// Inside the force field what the robot meets is most likely the dock: back off, sweep.
+TEST(DockingLineup, ABumpNearTheDockBacksOffItsDistanceThenSweepsAgain) {
   PluginRig rig("docking");
-  FakeDock robot{900, 0, pi};
+  FakeDock robot{480, 0, pi};
   ASSERT_TRUE(run_until(rig, robot, is("approach_on_line")));
   auto bumped = robot.frame();
   bumped.bump_left = true;
@@ -185,6 +190,46 @@ TEST(DockingLineup, ABumpBacksOffItsDistanceThenSweepsAgain) {
   const double from_x = robot.x_mm;
   ASSERT_TRUE(run_until(rig, robot, is("sweep_for_dock")));
   EXPECT_NEAR(robot.x_mm - from_x, 150.0, 10.0);  // backed away from the dock
+}
+
+// Outside it, an obstacle on the way: back off, turn detour_deg away from the bumped side,
+// drive detour_mm, then sweep again.
+TEST(DockingLineup, ABumpOnTheWayBacksOffThenDetoursAwayFromTheBumpedSide) {
+  PluginRig rig("docking");
+  FakeDock robot{900, 0, pi};
+  ASSERT_TRUE(run_until(rig, robot, is("approach_on_line")));
+  auto bumped = robot.frame();
+  bumped.bump_left = true;
+  EXPECT_EQ(action(rig.step(bumped)), "drive_back");
+  const double from_x = robot.x_mm, from_heading = robot.heading_rad;
+  ASSERT_TRUE(run_until(rig, robot, is("detour")));
+  EXPECT_NEAR(robot.x_mm - from_x, 150.0, 10.0);
+  ASSERT_TRUE(run_until(rig, robot, [&](const auto& p) {
+    return action(p) == "detour" && p.value().drive.forward_mm_s() > 0;
+  }));
+  EXPECT_NEAR(deg(wrap(robot.heading_rad - from_heading)), -60.0, 3.0);  // right: clockwise
+  const double turned_x = robot.x_mm, turned_y = robot.y_mm;
+  ASSERT_TRUE(run_until(rig, robot, is("sweep_for_dock")));
+  EXPECT_NEAR(std::hypot(robot.x_mm - turned_x, robot.y_mm - turned_y), 350.0, 15.0);
+}
+
+// Met again on the way (a pocket, the far legs of a chair it drove under): each bump of
+// the attempt backs it further out the way it came, up to four back-offs' worth.
+TEST(DockingLineup, EachFurtherBumpOnTheWayBacksOffFurther) {
+  PluginRig rig("docking");
+  FakeDock robot{1500, 0, pi};
+  ASSERT_TRUE(run_until(rig, robot, is("approach_on_line")));
+  for (const double expected_mm : {150.0, 300.0, 450.0, 600.0, 600.0}) {
+    auto bumped = robot.frame();
+    bumped.bump_right = true;
+    EXPECT_EQ(action(rig.step(bumped)), "drive_back");
+    const double from_x = robot.x_mm, from_y = robot.y_mm;
+    ASSERT_TRUE(run_until(rig, robot, is("detour")));
+    EXPECT_NEAR(std::hypot(robot.x_mm - from_x, robot.y_mm - from_y), expected_mm, 10.0);
+    ASSERT_TRUE(run_until(rig, robot, [](const auto& p) {
+      return action(p) == "detour" && p.value().drive.forward_mm_s() > 0;
+    }));
+  }
 }
 
 TEST(DockingLineup, WhenOnlyTheOmniSeesTheDockItRestsAndLeavesTheRobotToOthers) {
