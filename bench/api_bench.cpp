@@ -2,12 +2,16 @@
 //   1. status requests per second and their latency, one client, back to back;
 //   2. the control loop's wake lateness with no clients, then with 64 watchers at the
 //      tick rate (all read by this program), from the daemon's own histogram (STATS).
-//   bench_api SOCKET [SECONDS]
+// With DAEMON_PID, also the daemon's CPU (user + system, of one core) in each window.
+//   bench_api SOCKET [SECONDS] [DAEMON_PID]
 #include <poll.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <memory>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -22,6 +26,23 @@ using namespace std::chrono_literals;
 using SteadyClock = std::chrono::steady_clock;
 
 using behave::core::Histogram;
+
+// A process's user + system CPU time so far, in seconds (/proc/PID/stat, clock ticks).
+double cpu_s(long pid) {
+  if (pid <= 0) return 0.0;
+  std::FILE* f = std::fopen(("/proc/" + std::to_string(pid) + "/stat").c_str(), "r");
+  if (!f) return 0.0;
+  char text[1024] = {};
+  const auto n = std::fread(text, 1, sizeof text - 1, f);
+  std::fclose(f);
+  const char* after_name = std::strrchr(text, ')');  // the name may hold spaces
+  if (n == 0 || !after_name) return 0.0;
+  unsigned long long utime = 0, stime = 0;
+  // Fields 3..13 skipped; 14 and 15 are utime and stime.
+  std::sscanf(after_name + 2, "%*c %*d %*d %*d %*d %*d %*u %*u %*u %*u %*u %llu %llu", &utime,
+              &stime);
+  return static_cast<double>(utime + stime) / static_cast<double>(::sysconf(_SC_CLK_TCK));
+}
 
 // The daemon's wake-lateness counts, by bucket of behave::core::Histogram (each STATS entry
 // gives its bucket's upper bound).
@@ -77,6 +98,7 @@ int main(int argc, char** argv) {
   }
   const std::string socket = argv[1];
   const auto seconds = std::chrono::seconds(argc > 2 ? std::atoi(argv[2]) : 20);
+  const long daemon_pid = argc > 3 ? std::atol(argv[3]) : 0;
 
   ApiClient c(socket);
   if (!c.receive_class("VERSION")) {
@@ -100,7 +122,9 @@ int main(int argc, char** argv) {
       latency_us.back());
 
   const auto quiet_start = buckets(c);
+  const double quiet_cpu = cpu_s(daemon_pid);
   std::this_thread::sleep_for(seconds);  // the measurement window itself
+  const double quiet_cpu_s = cpu_s(daemon_pid) - quiet_cpu;
   const auto quiet_end = buckets(c);
   report("wake lateness, no clients", quiet_start, quiet_end);
 
@@ -128,7 +152,9 @@ int main(int argc, char** argv) {
   });
   std::this_thread::sleep_for(1s);  // let the watchers settle
   const auto busy_start = buckets(c);
+  const double busy_cpu = cpu_s(daemon_pid);
   std::this_thread::sleep_for(seconds);
+  const double busy_cpu_s = cpu_s(daemon_pid) - busy_cpu;
   const auto busy_end = buckets(c);
   reading = false;
   reader.join();
@@ -136,6 +162,11 @@ int main(int argc, char** argv) {
   std::printf("watch messages received: %llu (%.0f /s)\n",
               static_cast<unsigned long long>(received.load()),
               static_cast<double>(received.load()) / static_cast<double>(seconds.count() + 1));
+  if (daemon_pid > 0) {
+    const double window_s = static_cast<double>(seconds.count());
+    std::printf("daemon CPU, of one core: %.1f%% with no clients, %.1f%% with 64 watchers\n",
+                100.0 * quiet_cpu_s / window_s, 100.0 * busy_cpu_s / window_s);
+  }
   const auto stats = c.request({{"class", "stats"}});
   std::printf("api counters: %s\n", (*stats)["api"].dump().c_str());
 }

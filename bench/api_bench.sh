@@ -12,4 +12,4 @@ write_config "$build" "max_clients = 128" > "$dir/behaved.toml"
 "$build/daemon/behaved" --config "$dir/behaved.toml" 2> "$dir/behaved.err" &
 daemon_pid=$!
 until [ -S "$dir/behaved.sock" ]; do sleep 0.1; done
-"$build/bench/bench_api" "$dir/behaved.sock" "$seconds"
+"$build/bench/bench_api" "$dir/behaved.sock" "$seconds" "$daemon_pid"

@@ -101,7 +101,9 @@ Result<TrialResult> run_trial(const RunSetup& setup, const TrialOptions& options
   Simulation sim(setup.world, {options.seed, options.start_index, {}});
   const auto request = oi::stream_request(setup.config.stream_packets, setup.config.stream_copies);
   oi::SensorStream stream(request);
-  sim.receive(oi::encode_start());  // what the serial link sends on open
+  // What the serial link sends on open for a daemon that drives (the runner runs in auto).
+  sim.receive(oi::encode_start());
+  sim.receive(setup.config.oi_mode == "full" ? oi::encode_full() : oi::encode_safe());
   sim.receive(oi::encode_stream(request));
 
   TrialResult r;

@@ -40,29 +40,46 @@ bool is_zero_drive(const Rx& rx) {
   return drives(rx, {0, 0, 0, 0});
 }
 
-TEST(Daemon, StartsTheRobotWithStartStreamThenSafeBeforeAnyDrive) {
+// Start, the drive mode and the stream request go out together, so the robot is in Safe by
+// its first frame and the first drive can follow it.
+TEST(Daemon, StartsTheRobotWithStartSafeAndTheStreamBeforeAnyDrive) {
   DaemonRig rig(shipped_world("seed-arena"));
   ASSERT_TRUE(rig.ready());
   rig.start_daemon(rig.write_config(scripted_behaviour("drive", 100, 120)));
   const auto first = rig.wait_for([](const Rx& rx) { return rx.op >= 0; });
   ASSERT_TRUE(first);
   EXPECT_EQ(first->op, op_start);
-  const auto stream = rig.wait_for_op(op_stream);
+  const auto second = rig.wait_for([](const Rx& rx) { return rx.op >= 0; });
+  ASSERT_TRUE(second);
+  EXPECT_EQ(second->op, op_safe);
+  const auto stream = rig.wait_for([](const Rx& rx) { return rx.op >= 0; });
   ASSERT_TRUE(stream);
+  EXPECT_EQ(stream->op, op_stream);
   // The default list twice, each packet by its own id: N, then the ids.
   std::vector<int> expected{static_cast<int>(2 * oi::default_stream_packets.size())};
   for (int copy = 0; copy < 2; ++copy)
     expected.insert(expected.end(), oi::default_stream_packets.begin(),
                     oi::default_stream_packets.end());
   EXPECT_EQ(stream->data, expected);
-  // Zero drives may come first (a stop is repeated while not driving); nothing moves
-  // before Safe.
+  // Zero drives may come first (a stop is repeated while not driving); the first moving
+  // one comes with the robot in Safe, and no Start after it knocked it back to Passive.
   const auto next = rig.wait_for([](const Rx& rx) {
-    return rx.op == op_safe || (rx.op == op_drive_direct && !is_zero_drive(rx));
+    return rx.op == op_start || (rx.op == op_drive_direct && !is_zero_drive(rx));
   });
   ASSERT_TRUE(next);
-  EXPECT_EQ(next->op, op_safe);
+  EXPECT_EQ(next->op, op_drive_direct);
   EXPECT_EQ(next->mode, "safe");
+}
+
+// In idle nothing asks for a drive mode: Start and the stream only.
+TEST(Daemon, InIdleItSendsStartAndTheStreamButNoDriveMode) {
+  DaemonRig rig(shipped_world("seed-arena"));
+  rig.start_daemon(rig.write_config(scripted_behaviour("drive", 100, 120), "behaved.toml",
+                                    "start_mode = \"idle\"\n"));
+  ASSERT_TRUE(rig.wait_for_op(op_start));
+  const auto next = rig.wait_for([](const Rx& rx) { return rx.op >= 0; });
+  ASSERT_TRUE(next);
+  EXPECT_EQ(next->op, op_stream);
 }
 
 TEST(Daemon, DrivesWhatTheWinningBehaviourProposesRightWheelFirst) {
@@ -102,8 +119,8 @@ TEST(Daemon, UnplugAndReplugReconnectsAndReinitialises) {
   const auto start =
       rig.wait_for([](const Rx& rx) { return rx.t >= 3.0 && rx.op == op_start; }, 20s);
   ASSERT_TRUE(start);
+  ASSERT_TRUE(rig.wait_for_op(op_safe));  // sent with Start, before the stream request
   ASSERT_TRUE(rig.wait_for_op(op_stream));
-  ASSERT_TRUE(rig.wait_for_op(op_safe));
   EXPECT_TRUE(rig.wait_for([](const Rx& rx) { return drives(rx, {0, 100, 0, 100}); }));
   EXPECT_THAT(rig.daemon().stderr_text(), HasSubstr("link down"));
 }
@@ -176,6 +193,27 @@ std::string mode_once(test::ApiClient& c, const std::string& wanted) {
     if (mode != wanted) c.receive(50ms);  // a bounded wait on the socket between polls
   }
   return mode;
+}
+
+// Started in auto while already on the contacts: Safe goes out with Start before any frame
+// is seen; the OI drops it back to Passive on the powered charger, and the daemon, seeing
+// the contacts, goes docked without a single moving drive.
+TEST(Daemon, StartedInAutoOnTheDockItGoesDockedWithoutMoving) {
+  DaemonRig probe(shipped_world("seed-arena"));  // only for its scratch directory
+  const auto path = probe.dir() + "/on-dock.toml";
+  std::ofstream(path) << "name = \"on-dock\"\n[[wall]]\npoints = [[0, 0], [3000, 0], [3000, "
+                         "3000], [0, 3000], [0, 0]]\n"
+                         "[dock]\nx_mm = 1500\ny_mm = 0\nheading_deg = 90\n"
+                         "[[start]]\nx_mm = 1500\ny_mm = 270\nheading_deg = -90\n";
+  DaemonRig rig(path);
+  rig.start_daemon(rig.write_config(scripted_behaviour("drive", 80, 80)));
+  ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
+  test::ApiClient c(rig.socket_path());
+  ASSERT_TRUE(c.receive_class("VERSION"));
+  EXPECT_EQ(mode_once(c, "docked"), "docked");
+  const auto moved =
+      rig.wait_for([](const Rx& rx) { return rx.op == op_drive_direct && !is_zero_drive(rx); }, 3s);
+  EXPECT_FALSE(moved) << "moving drive at t=" << moved->t;
 }
 
 // On the dock the robot sits in Passive, where it falls asleep unless BRC is pulsed: the

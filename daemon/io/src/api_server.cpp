@@ -15,6 +15,11 @@
 #include "behave/io/log.hpp"
 
 namespace behave::io {
+
+std::string json_line(const nlohmann::json& message) {
+  // Replace invalid UTF-8 rather than throw: a reply must always be sent.
+  return message.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
 namespace {
 
 // The pid of a process that answers on the socket at `path`, or -1 (no file, or a stale one
@@ -152,7 +157,7 @@ void ApiServer::admit(Local::socket socket) {
 }
 
 void ApiServer::turn_away(Local::socket& socket, const std::string& why) {
-  const auto busy = line_of(error_reply(why));
+  const auto busy = json_line(error_reply(why));
   boost::system::error_code ignored;
   socket.non_blocking(true, ignored);
   asio::write(socket, asio::buffer(busy), ignored);  // best effort; never waits

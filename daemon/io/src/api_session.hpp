@@ -40,9 +40,15 @@ inline Peer peer_of(Local::socket& socket) {
   return peer;
 }
 
-inline std::string line_of(const json& j) {
-  // Replace invalid UTF-8 rather than throw: a reply must always be sent.
-  return j.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
+// A shared STATUS line with this request's id added: the line's closing brace reopened.
+inline std::shared_ptr<const std::string> line_with_id(std::shared_ptr<const std::string> line,
+                                                       const std::string& id) {
+  if (id.empty() || line->size() < 2) return line;
+  std::string text(*line, 0, line->size() - 2);  // without "}\n"
+  text += ",\"id\":";
+  text += json(id).dump(-1, ' ', false, json::error_handler_t::replace);
+  text += "}\n";
+  return std::make_shared<const std::string>(std::move(text));
 }
 
 }  // namespace
@@ -70,10 +76,12 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
   unsigned uid() const { return uid_; }
   bool privileged() const { return privileged_; }
 
-  void send(const json& message) {
+  void send(const json& message) { send(std::make_shared<const std::string>(json_line(message))); }
+
+  // A line shared with other sessions (STATUS): queued without a copy.
+  void send(std::shared_ptr<const std::string> text) {
     if (closed_) return;
-    auto text = line_of(message);
-    queued_bytes_ += text.size();
+    queued_bytes_ += text->size();
     if (queued_bytes_ > server_.settings_.max_queued_bytes) {
       ++server_.counters_.dropped_slow;
       spdlog::warn("api: dropping client uid {}: it is not reading ({} bytes queued)", uid_,
@@ -172,7 +180,11 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
       change(*request);
       return false;
     }
-    send(answer(*request));
+    if (request->kind == core::ApiRequest::Kind::status) {
+      send(line_with_id(server_.backend_.status_line(), request->id));
+    } else {
+      send(answer(*request));
+    }
     return true;
   }
 
@@ -180,7 +192,7 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
     using Kind = core::ApiRequest::Kind;
     auto& backend = server_.backend_;
     if (r.kind == Kind::watch) return watch(r);
-    return with_id(r.kind == Kind::stats ? backend.stats() : backend.status(), r.id);
+    return with_id(backend.stats(), r.id);
   }
 
   void change(const core::ApiRequest& r) {
@@ -224,14 +236,14 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
     watch_timer_.expires_after(period_);
     watch_timer_.async_wait([self = shared_from_this()](const boost::system::error_code& ec) {
       if (ec || self->closed_ || !self->watching_) return;
-      self->send(self->server_.backend_.status());
+      self->send(self->server_.backend_.status_line());
       self->tick_watch();
     });
   }
 
   void write_next() {
     asio::async_write(
-        socket_, asio::buffer(writes_.front()),
+        socket_, asio::buffer(*writes_.front()),
         [self = shared_from_this()](const boost::system::error_code& ec, std::size_t n) {
           if (self->closed_) return;
           if (ec) {
@@ -253,7 +265,7 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
   asio::streambuf input_;
   asio::steady_timer watch_timer_;
   asio::steady_timer idle_timer_;
-  std::deque<std::string> writes_;
+  std::deque<std::shared_ptr<const std::string>> writes_;
   std::size_t queued_bytes_ = 0;
   std::chrono::nanoseconds period_{0};
   unsigned uid_ = 65534, gid_ = 65534;

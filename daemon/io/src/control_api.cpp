@@ -21,6 +21,21 @@ json ControlApi::status() {
   return j;
 }
 
+std::shared_ptr<const std::string> ControlApi::status_line() {
+  json overlay = json::object();
+  if (sources_.annotate) sources_.annotate(overlay);
+  const auto& snapshot = sources_.status;
+  const bool same = cached_.line && cached_.ticks == snapshot.stats.ticks &&
+                    cached_.at == snapshot.at && cached_.link == sources_.link &&
+                    cached_.overlay == overlay;
+  if (same) return cached_.line;
+  auto j = status_json(snapshot, sources_.names, sources_.link);
+  j.update(overlay);
+  cached_ = {snapshot.stats.ticks, snapshot.at, sources_.link, std::move(overlay),
+             std::make_shared<const std::string>(json_line(j))};
+  return cached_.line;
+}
+
 json ControlApi::stats() {
   return sources_.stats();
 }

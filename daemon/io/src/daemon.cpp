@@ -8,6 +8,7 @@
 
 #include "behave/alloc/held_bytes.hpp"
 #include "behave/core/behaviour_set.hpp"
+#include "behave/core/modes.hpp"
 #include "behave/io/device_claim.hpp"
 #include "behave/io/fatal_signals.hpp"
 #include "behave/io/log.hpp"
@@ -134,6 +135,16 @@ void Daemon::start_link() {
   link.stream_retries = config_.stream_retries;
   link.reconnect_max = ms_from(config_.reconnect_max_s * 1000);
   link.trace_frames_path = options_.trace_frames_path;
+  link.mode_at_start = [this]() -> std::optional<oi::Bytes> {
+    // Before the first tick the config's start mode, then the mode the last tick ran in.
+    const auto mode =
+        status_.stats.ticks > 0
+            ? status_.output.mode
+            : core::parse_start_mode(config_.start_mode).value_or(core::DaemonMode::idle);
+    if (mode != core::DaemonMode::automatic && mode != core::DaemonMode::manual)
+      return std::nullopt;
+    return config_.oi_mode == "full" ? oi::encode_full() : oi::encode_safe();
+  };
   link_ = std::make_unique<SerialLink>(
       io_, link, [this](const SensorFrame& f) { on_frame(f); },
       [this](LinkState s, const std::string& why) { on_link(s, why); });

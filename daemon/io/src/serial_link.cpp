@@ -97,11 +97,15 @@ SerialLink::Opened SerialLink::open() {
   return Opened::yes;
 }
 
-// Start puts the OI in Passive from any mode, Off included; the stream follows. The mode
-// manager then asks for Safe or Full once frames show the robot's mode.
+// Start puts the OI in Passive from any mode, Off included; then the drive mode, if the
+// daemon means to drive, and the stream, so that the first frame can be driven on. The
+// mode manager corrects the mode from there once frames agree on it.
 void SerialLink::request_stream() {
   ++counters_.stream_requests;
   send(oi::encode_start());
+  if (settings_.mode_at_start) {
+    if (auto mode = settings_.mode_at_start()) send(std::move(*mode));
+  }
   send(oi::encode_stream(request_));
 }
 

@@ -107,5 +107,30 @@ TEST(Arbiter, IneligibleBehavioursAreSteppedButCannotWin) {
   EXPECT_EQ(rig.behaviours[0].stats().steps, 1U);
 }
 
+// Each clock read advances 1 µs, so a step's time shows which readings it was given.
+int cpu_reads = 0, wall_reads = 0;
+std::chrono::nanoseconds counting_cpu() {
+  return std::chrono::microseconds(++cpu_reads);
+}
+std::chrono::nanoseconds counting_wall() {
+  return std::chrono::microseconds(++wall_reads);
+}
+
+// The CPU clock is a syscall: a tick reads each clock once between steps, N + 1 times for
+// N behaviours, and each step is timed from the reading that ended the one before.
+TEST(Arbiter, ATickOfThreeBehavioursReadsEachClockFourTimes) {
+  Rig rig;
+  for (const char* name : {"a", "b", "c"})
+    rig.behaviours.push_back(scripted(name));
+  cpu_reads = wall_reads = 0;
+  arbitrate(
+      std::span(rig.behaviours), rig.frame, TimePoint{}, 15ms, rig.rng, counting_cpu,
+      [](std::size_t) { return true; }, rig.stepping, counting_wall);
+  EXPECT_EQ(cpu_reads, 4);
+  EXPECT_EQ(wall_reads, 4);
+  for (const auto& b : rig.behaviours)
+    EXPECT_EQ(b.stats().last, std::chrono::microseconds(1)) << b.name();
+}
+
 }  // namespace
 }  // namespace behave::core

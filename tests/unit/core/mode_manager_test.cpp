@@ -249,11 +249,30 @@ TEST(ModeManagerEvidence, AnOiModeCommandNeedsThreeFramesShowingTheMode) {
   d = rig.update(frame_at(at(75ms)), at(75ms));
   EXPECT_TRUE(d.may_drive);
   // Three frames of Passive in a row: now Safe is asked for.
-  // (past the 250 ms retry period of the Start the off robot got at the beginning)
   rig.update(frame_at(at(300ms), OiMode::passive), at(300ms));
   rig.update(frame_at(at(315ms), OiMode::passive), at(315ms));
   d = rig.update(frame_at(at(330ms), OiMode::passive), at(330ms));
   EXPECT_EQ(d.oi_command, OiCommand::safe);
+}
+
+// At start the link has sent Start and Safe with the stream request: the first frame that
+// shows Safe is driven on, and nothing is commanded before three frames agree on a mode
+// (a guess of Off would send Start, out of Safe).
+TEST(ModeManagerEvidence, AtStartTheFirstFrameShowingSafeIsDrivenOn) {
+  Rig rig(ModePolicy{});
+  auto d = rig.update(frame_at(at(0ms), OiMode::passive), at(0ms));
+  EXPECT_EQ(d.oi_command, OiCommand::none);
+  EXPECT_FALSE(d.may_drive);
+  d = rig.update(frame_at(at(15ms), OiMode::safe), at(15ms));
+  EXPECT_TRUE(d.may_drive);
+  EXPECT_EQ(d.oi_command, OiCommand::none);
+}
+
+TEST(ModeManagerEvidence, AtStartNothingIsCommandedUntilThreeFramesAgreeOnTheMode) {
+  Rig rig(ModePolicy{});
+  EXPECT_EQ(rig.update(frame_at(at(0ms), OiMode::passive), at(0ms)).oi_command, OiCommand::none);
+  EXPECT_EQ(rig.update(frame_at(at(15ms), OiMode::passive), at(15ms)).oi_command, OiCommand::none);
+  EXPECT_EQ(rig.update(frame_at(at(30ms), OiMode::passive), at(30ms)).oi_command, OiCommand::safe);
 }
 
 TEST(ModeManagerEvidence, AWheelDropHoldsAtOnceAndReleasesAfterThreeFramesDown) {

@@ -70,11 +70,15 @@ bool GuardedBehaviour::valid(const Proposal& p) const {
 
 std::optional<Proposal> GuardedBehaviour::step(const Context& context, NowFn now, NowFn wall,
                                                HeldBytesFn held) {
+  auto clocks = TickClocks::start(now, wall);
+  return step(context, clocks, held);
+}
+
+std::optional<Proposal> GuardedBehaviour::step(const Context& context, TickClocks& clocks,
+                                               HeldBytesFn held) {
   last_proposal_.reset();
   if (!enabled_ || quarantined_) return std::nullopt;
   const std::int64_t held_before = held ? held() : 0;
-  const auto wall_started = wall ? wall() : std::chrono::nanoseconds(0);
-  const auto started = now();
   std::optional<Proposal> proposal;
   bool threw = false;
   try {
@@ -82,8 +86,12 @@ std::optional<Proposal> GuardedBehaviour::step(const Context& context, NowFn now
   } catch (...) {
     threw = true;
   }
-  const auto took = now() - started;
-  const auto wall_took = wall ? wall() - wall_started : std::chrono::nanoseconds(0);
+  const auto cpu_now = clocks.cpu();
+  const auto wall_now = clocks.wall ? clocks.wall() : std::chrono::nanoseconds(0);
+  const auto took = cpu_now - clocks.cpu_mark;
+  const auto wall_took = wall_now - clocks.wall_mark;
+  clocks.cpu_mark = cpu_now;
+  clocks.wall_mark = wall_now;
   const std::int64_t kept_bytes = held ? held() - held_before : 0;
   ++stats_.steps;
   stats_.last = took;

@@ -54,7 +54,7 @@ Refusal ModeManager::request(ModeRequest request, bool contacts, TimePoint now, 
 }
 
 OiCommand ModeManager::steer(OiMode reported, OiMode wanted, TimePoint now) {
-  if (reported == wanted) return OiCommand::none;
+  if (reported == wanted || !oi_mode_known_) return OiCommand::none;
   if (sent_once_ && now - last_oi_command_ < policy_.oi_retry) return OiCommand::none;
   sent_once_ = true;
   last_oi_command_ = now;
@@ -71,6 +71,11 @@ ModeDecision ModeManager::update(const SensorFrame& frame, bool fresh, TimePoint
   contacts_.observe(on_dock_contacts(frame));
   wheel_dropped_.observe(frame.any_wheel_drop());
   oi_mode_.observe(frame.oi_mode);
+  if (!oi_mode_known_) {
+    oi_mode_run_ = frame.oi_mode == oi_mode_last_ ? oi_mode_run_ + 1 : 1;
+    oi_mode_last_ = frame.oi_mode;
+    oi_mode_known_ = oi_mode_run_ >= policy_.evidence_frames;
+  }
   if (mode_ == DaemonMode::undocking) {
     if (auto undocking = undock(now, events)) return *undocking;
   }
@@ -132,8 +137,11 @@ ModeDecision ModeManager::drive_modes(const SensorFrame& frame, TimePoint now, E
   }
   d.behaviours_run = true;
   // Driving needs this frame to show the drive mode too (a frame that says otherwise stops
-  // the robot for its tick: stopping never waits).
-  if (reported == policy_.drive_mode && frame.oi_mode == policy_.drive_mode) {
+  // the robot for its tick: stopping never waits). At start, before the mode is known, the
+  // first frame that shows it will do: the link asked for it, and a frame that wrongly
+  // says so moves nothing, since the OI ignores Drive Direct in Passive.
+  const bool shows_drive_mode = frame.oi_mode == policy_.drive_mode;
+  if (shows_drive_mode && (reported == policy_.drive_mode || !oi_mode_known_)) {
     holding_ = false;
     d.may_drive = true;
     return d;

@@ -57,11 +57,19 @@ struct ChangeResult {
 };
 using ChangeDone = std::function<void(ChangeResult)>;
 
+// One reply or event as sent: compact JSON and a newline, invalid UTF-8 replaced.
+std::string json_line(const nlohmann::json& message);
+
 // What the server asks of the daemon.
 class ApiBackend {
  public:
   virtual ~ApiBackend() = default;
   virtual nlohmann::json status() = 0;
+  // STATUS as sent. A backend may build it once per snapshot and share it among every
+  // reply and watcher; this one builds it each time.
+  virtual std::shared_ptr<const std::string> status_line() {
+    return std::make_shared<const std::string>(json_line(status()));
+  }
   virtual nlohmann::json stats() = 0;
   // mode, enable, disable, drive, reload: `done` is called once, on the I/O thread, after
   // the change took effect or was refused; a status asked for after it shows the change.

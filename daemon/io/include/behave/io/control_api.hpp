@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,8 @@ class ControlApi : public ApiBackend {
              std::chrono::milliseconds answer_within = std::chrono::milliseconds(1000));
 
   nlohmann::json status() override;
+  // Built once per snapshot (and link state, and the supervisor's word), then shared.
+  std::shared_ptr<const std::string> status_line() override;
   nlohmann::json stats() override;
   void change(const core::ApiRequest& request, ChangeDone done) override;
 
@@ -59,6 +62,13 @@ class ControlApi : public ApiBackend {
   bool expiry_armed_ = false;
   std::map<std::uint32_t, Pending> pending_;
   std::uint32_t next_ticket_ = 1;
+  struct CachedStatus {
+    std::uint64_t ticks = 0;
+    TimePoint at{};
+    LinkState link = LinkState::closed;
+    nlohmann::json overlay;  // what annotate adds
+    std::shared_ptr<const std::string> line;
+  } cached_;
 };
 
 }  // namespace behave::io

@@ -8,6 +8,7 @@
 #include <deque>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,9 @@ struct LinkSettings {
   int stream_retries = 3;
   std::chrono::milliseconds reconnect_max{5000};
   std::string trace_frames_path;  // if set: one oi::frame_digest line per frame taken
+  // Sent between Start and the stream request when the daemon means to drive (Safe or Full),
+  // so the robot is in its drive mode by the first frame; none when it does not.
+  std::function<std::optional<oi::Bytes>()> mode_at_start;
 };
 
 enum class LinkState { closed, opening, streaming, stalled };

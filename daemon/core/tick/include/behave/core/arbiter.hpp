@@ -24,12 +24,13 @@ Arbitration arbitrate(std::span<GuardedBehaviour> behaviours, const SensorFrame&
                       NowFn clock, Eligible eligible, std::atomic<int>& stepping,
                       NowFn wall_clock = nullptr, HeldBytesFn held = nullptr) {
   Arbitration result;
+  auto clocks = GuardedBehaviour::TickClocks::start(clock, wall_clock);
   for (std::size_t i = 0; i < behaviours.size(); ++i) {
     auto& b = behaviours[i];
     stepping.store(static_cast<int>(i), std::memory_order_relaxed);
     const bool preempted = b.last_proposal().has_value() && !b.won_last_tick();
     const Context context{frame, now, period, b.won_last_tick(), rng, preempted};
-    auto proposal = b.step(context, clock, wall_clock, held);
+    auto proposal = b.step(context, clocks, held);
     if (proposal && result.winner < 0 && eligible(i)) {
       result.winner = static_cast<int>(i);
       result.proposal = *proposal;

@@ -57,6 +57,20 @@ class GuardedBehaviour {
   std::optional<Proposal> step(const Context& context, NowFn cpu, NowFn wall = nullptr,
                                HeldBytesFn held = nullptr);
 
+  // The clocks of a tick, read once at each boundary between steps: a step's end is the
+  // next one's start, so a tick of N behaviours reads each clock N + 1 times, not 2N (the
+  // CPU clock is a real syscall here, about 235 ns). The marks advance with every step.
+  struct TickClocks {
+    NowFn cpu = nullptr;
+    NowFn wall = nullptr;
+    std::chrono::nanoseconds cpu_mark{0}, wall_mark{0};
+    static TickClocks start(NowFn cpu, NowFn wall) {
+      return {cpu, wall, cpu(), wall ? wall() : std::chrono::nanoseconds(0)};
+    }
+  };
+  std::optional<Proposal> step(const Context& context, TickClocks& clocks,
+                               HeldBytesFn held = nullptr);
+
   // Joins or leaves the running set; the plugin's hooks are guarded too. Enabling clears a
   // quarantine: the user has asked for it to run again.
   void set_enabled(bool enabled);

@@ -65,6 +65,12 @@ class ModeManager {
   Evidence<bool> contacts_;
   Evidence<bool> wheel_dropped_;
   Evidence<OiMode> oi_mode_{OiMode::off};
+  // Until N frames in a row show one OI mode it is not known, and nothing is commanded: the
+  // serial link sent Start and the drive mode itself, and a guess of Off would send Start
+  // again, out of Safe.
+  bool oi_mode_known_ = false;
+  int oi_mode_run_ = 0;
+  OiMode oi_mode_last_ = OiMode::off;
 };
 
 }  // namespace behave::core
