@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <bit>
 
-static_assert(behave::oi::CopyAgreement::window_frames == 64, "the window is one 64-bit word");
-
 #include "behave/oi/packets.hpp"
+
+static_assert(behave::oi::CopyAgreement::window_frames == 64, "the window is one 64-bit word");
 
 namespace behave::oi {
 namespace {

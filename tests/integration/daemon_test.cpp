@@ -216,6 +216,38 @@ TEST(Daemon, StartedInAutoOnTheDockItGoesDockedWithoutMoving) {
   EXPECT_FALSE(moved) << "moving drive at t=" << moved->t;
 }
 
+// A behaviour that drives on at a stair edge: the safety filter after arbitration forbids
+// moving towards the cliff, and says so in STATUS (`vetoed_by`) and in STATS.
+TEST(Daemon, ACliffAheadIsVetoedAndTheVetoShowsInStatusAndStats) {
+  DaemonRig probe(shipped_world("seed-arena"));  // only for its scratch directory
+  const auto path = probe.dir() + "/cliff-ahead.toml";
+  std::ofstream(path) << "name = \"cliff-ahead\"\n[[wall]]\npoints = [[0, 0], [3000, 0], "
+                         "[3000, 3000], [0, 3000], [0, 0]]\n"
+                         "[[cliff]]\npoints = [[0, 1800], [3000, 1800], [3000, 3000], [0, 3000]]\n"
+                         "[dock]\nx_mm = 2900\ny_mm = 200\nheading_deg = 180\n"
+                         "[[start]]\nx_mm = 1500\ny_mm = 1200\nheading_deg = 90\n";
+  DaemonRig rig(path);
+  rig.start_daemon(rig.write_config(scripted_behaviour("drive", 100, 100)));
+  ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
+  test::ApiClient c(rig.socket_path());
+  ASSERT_TRUE(c.receive_class("VERSION"));
+  ASSERT_TRUE(c.send({{"class", "watch"}, {"rate_hz", 66}}));
+  std::optional<nlohmann::json> vetoed;
+  const auto deadline = std::chrono::steady_clock::now() + 30s;
+  while (!vetoed && std::chrono::steady_clock::now() < deadline) {
+    auto m = c.receive_class("STATUS", 1s);
+    if (m && (*m)["vetoed_by"] == "cliff") vetoed = m;
+  }
+  ASSERT_TRUE(vetoed) << rig.daemon().stderr_text();
+  EXPECT_LE((*vetoed)["drive"]["left_mm_s"].get<double>(), 0.0);  // nothing towards the edge
+  test::ApiClient s(rig.socket_path());
+  ASSERT_TRUE(s.receive_class("VERSION"));
+  const auto stats = s.request({{"class", "stats"}});
+  ASSERT_TRUE(stats);
+  EXPECT_GT((*stats)["loop"]["vetoes"]["cliff"].get<int>(), 0);
+  EXPECT_FALSE(rig.wait_for_event("fell", 2s));
+}
+
 // On the dock the robot sits in Passive, where it falls asleep unless BRC is pulsed: the
 // daemon pulses it through RTS every keep_awake_s while docked, and never before. A pty has
 // no modem lines, so the attempt shows as the warning that the pulse could not be made.

@@ -5,19 +5,18 @@
 #include <cerrno>
 #include <cstring>
 
-#include "behave/oi/frame_digest.hpp"
-#include "behave/oi/sensor_encode.hpp"
-
 #include "behave/io/device_claim.hpp"
 #include "behave/io/latency_timer.hpp"
 #include "behave/io/log.hpp"
+#include "behave/oi/frame_digest.hpp"
+#include "behave/oi/opcodes.hpp"
+#include "behave/oi/sensor_encode.hpp"
 
 namespace behave::io {
 
 SerialLink::SerialLink(asio::io_context& io, LinkSettings settings, FrameHandler on_frame,
                        StateHandler on_state)
-    : io_(io),
-      settings_(std::move(settings)),
+    : settings_(std::move(settings)),
       on_frame_(std::move(on_frame)),
       on_state_(std::move(on_state)),
       port_(io),
@@ -36,10 +35,12 @@ SerialLink::SerialLink(asio::io_context& io, LinkSettings settings, FrameHandler
   }
 }
 
-// The frame as the robot would have encoded it (decoding loses nothing), so that its digest
-// can be looked up among the simulator's.
-void SerialLink::trace(const SensorFrame& frame) {
-  const auto bytes = oi::encode_stream_frame(request_, frame);
+// The whole frame as it came (header, N, payload, checksum), so that its digest can be
+// looked up among the simulator's.
+void SerialLink::trace(std::span<const std::uint8_t> payload) {
+  oi::Bytes bytes{oi::stream_header, static_cast<std::uint8_t>(payload.size())};
+  bytes.insert(bytes.end(), payload.begin(), payload.end());
+  bytes.push_back(oi::stream_checksum(bytes));
   std::fprintf(frame_trace_.get(), "%016llx\n",
                static_cast<unsigned long long>(oi::frame_digest(bytes)));
 }
@@ -196,7 +197,7 @@ void SerialLink::read() {
         const auto arrived = Clock::now();
         const auto fed =
             stream_.feed(std::span(buffer_.data(), n), arrived, [this](const SensorFrame& f) {
-              if (frame_trace_) trace(f);
+              if (frame_trace_) trace(stream_.handed_on());
               on_frame_(f);
             });
         // An unproven frame may not move the robot, but one that claims a hazard stops it

@@ -17,13 +17,13 @@ struct StatusRig {
   LinkState link = LinkState::streaming;
   bool stalled = false;
   int annotated = 0;
-  ControlApi api{io, channels,
-                 ApiSources{snapshot, names, link, [] { return nlohmann::json::object(); },
-                            [](ChangeDone) {},
-                            [this](nlohmann::json& j) {
-                              ++annotated;
-                              j["control"] = stalled ? "stalled" : "running";
-                            }}};
+  ControlApi api{
+      io, channels,
+      ApiSources{snapshot, names, link, [] { return nlohmann::json::object(); }, [](ChangeDone) {},
+                 [this](nlohmann::json& j) {
+                   ++annotated;
+                   j["control"] = stalled ? "stalled" : "running";
+                 }}};
 };
 
 TEST(StatusLine, OneSnapshotIsOneSharedLine) {

@@ -232,6 +232,25 @@ TEST(DockingLineup, EachFurtherBumpOnTheWayBacksOffFurther) {
   }
 }
 
+// Docking, the highest priority, reads the cliffs itself: a cliff on the way backs off and
+// plans again from a sweep, and is not driven round (forward is no way out at an edge).
+TEST(DockingLineup, ACliffOnTheWayBacksOffAndSweepsAgainWithoutADetour) {
+  PluginRig rig("docking");
+  FakeDock robot{900, 0, pi};
+  ASSERT_TRUE(run_until(rig, robot, is("approach_on_line")));
+  auto edge = robot.frame();
+  edge.cliff_front_left = true;
+  EXPECT_EQ(action(rig.step(edge)), "drive_back");
+  const double from_x = robot.x_mm;
+  bool detoured = false;
+  ASSERT_TRUE(run_until(rig, robot, [&](const auto& p) {
+    detoured = detoured || action(p) == "detour";
+    return action(p) == "sweep_for_dock";
+  }));
+  EXPECT_FALSE(detoured);
+  EXPECT_NEAR(robot.x_mm - from_x, 150.0, 10.0);
+}
+
 TEST(DockingLineup, WhenOnlyTheOmniSeesTheDockItRestsAndLeavesTheRobotToOthers) {
   PluginRig rig("docking");
   FakeDock robot{1500, 0, 0.0};

@@ -4,6 +4,8 @@
 // trial count, so that it passes while the claim holds and fails once it no longer does.
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -18,8 +20,8 @@ std::string source(const std::string& path) {
   return std::string(BEHAVE_SOURCE_DIR) + "/" + path;
 }
 
-RunSetup shipped_setup(const std::string& world) {
-  auto w = load_world(source("config/worlds/" + world + ".toml"));
+RunSetup shipped_setup(const std::string& world, const std::vector<std::string>& overrides = {}) {
+  auto w = load_world(source("config/worlds/" + world + ".toml"), overrides);
   auto c = core::load_config(source("config/behaved.toml"));
   EXPECT_TRUE(w && c);
   return {std::move(*w), std::move(*c), BEHAVE_PLUGIN_DIR};
@@ -101,9 +103,9 @@ TEST(Guards, AllowedFailuresIsTheBinomialQuantile) {
   EXPECT_EQ(allowed_count(0.01, 100), 4);  // Poisson(1): P(X <= 3) = 0.981, P(X <= 4) = 0.996
 }
 
-// bench/RESULTS.md (the hold section): 100% (500/500), CI 99.2-100%, median 31.9 s.
+// bench/RESULTS.md (session 6's re-measure): 100% (500/500), CI 99.2-100%, median 31.5 s.
 TEST(Guards, TheShippedBehavioursDockFromTheOriginalsApproachAndStayDocked) {
-  expect_holds(run(shipped_setup("dock-approach"), 300), {0.992, 31.9});
+  expect_holds(run(shipped_setup("dock-approach"), 300), {0.992, 31.5});
 }
 
 // In Full mode the firmware does not drop to Passive on the charger: only behaved's mode
@@ -112,17 +114,40 @@ TEST(Guards, TheShippedBehavioursDockFromTheOriginalsApproachAndStayDocked) {
 TEST(Guards, InFullModeTooTheRobotStaysOnTheDockAfterCharging) {
   auto setup = shipped_setup("dock-approach");
   setup.config.oi_mode = "full";
-  expect_holds(run(setup, 300), {0.992, 31.9});
+  expect_holds(run(setup, 300), {0.992, 31.5});
 }
 
-// bench/RESULTS.md (the hold section): 100% (500/500), CI 99.2-100%, median 48.0 s.
+// bench/RESULTS.md (session 6's re-measure): 100% (500/500), CI 99.2-100%, median 47.7 s.
 TEST(Guards, TheShippedBehavioursFindAndReachTheDockInTheSeedArena) {
-  expect_holds(run(shipped_setup("seed-arena"), 300), {0.992, 48.0});
+  expect_holds(run(shipped_setup("seed-arena"), 300), {0.992, 47.7});
 }
 
-// bench/RESULTS.md (the hold section): 99.6% (498/500), CI 98.6-99.9%, median 84.5 s.
+// bench/RESULTS.md (session 6's re-measure): 99.8% (499/500), CI 98.9-100%, median 87.0 s.
 TEST(Guards, TheShippedBehavioursFindAndReachTheDockInAFurnishedRoom) {
-  expect_holds(run(shipped_setup("room"), 300), {0.986, 84.5});
+  expect_holds(run(shipped_setup("room"), 300), {0.989, 87.0});
+}
+
+// Every uncertain beam and receiver value at its worst end at once, with sensor noise: the
+// omni receiver 35 mm nearer the centre than docking assumes and a narrow centre strip once
+// made the lineup cross back and forth for ever (37.6%). bench/RESULTS.md (session 6):
+// 100% (500/500), CI 99.2-100%, median 76.2 s.
+TEST(Guards, DockingHoldsWithEveryUncertainValueAtItsWorstEnd) {
+  const std::vector<std::string> worst{
+      "dock.buoy_lobe_deg=25",          "dock.buoy_overlap_deg=6",
+      "dock.buoy_range_mm=1500",        "dock.force_field_radius_mm=500",
+      "receivers.side_fov_deg=60",      "receivers.omni_fov_deg=220",
+      "receivers.side_range_scale=0.7", "receivers.side_yaw_deg=20",
+      "receivers.omni_forward_mm=110",  "noise.ir_dropout=0.1",
+      "noise.light_bump_sd=30",         "noise.cliff_signal_sd=30",
+      "noise.wheel_slip_sd=0.05"};
+  expect_holds(run(shipped_setup("seed-arena", worst), 300), {0.992, 76.2});
+}
+
+// A dining room whose chairs stand on 40 mm legs, one near the dock's line: docking goes
+// round a leg it meets instead of meeting it again on the same bearing. bench/RESULTS.md
+// (session 6): 96.8% (484/500), CI 94.9-98.0%, median 105.5 s.
+TEST(Guards, DockingGoesRoundChairLegsOnTheWayIn) {
+  expect_holds(run(shipped_setup("dining"), 300), {0.949, 105.5});
 }
 
 TEST(Guards, BesideAStairwellNothingFallsOrFreezesAtTheEdgeInSafeOrFullMode) {
@@ -139,7 +164,7 @@ TEST(Guards, BesideAStairwellNothingFallsOrFreezesAtTheEdgeInSafeOrFullMode) {
   }
 }
 
-// bench/RESULTS.md (the hold section), 500 trials a side: RMS error 13.4 / 15.3 mm, away
+// bench/RESULTS.md (session 6), 500 trials a side: RMS error 13.0 / 14.0 mm, away
 // from any wall 6.7% / 11.6% of the following time, 0.011 / 0.021 bumps per metre, no trial
 // with a dwell over 10 s.
 TEST(Guards, WallFollowingOnEitherSideHoldsTheWallAndLeavesTheAcuteCorner) {
@@ -148,7 +173,7 @@ TEST(Guards, WallFollowingOnEitherSideHoldsTheWallAndLeavesTheAcuteCorner) {
     double rms_mm, bumps_per_m, away_fraction;
   };
   for (const auto& claim :
-       {Claim{"right", 13.4, 0.011, 0.067}, Claim{"left", 15.3, 0.021, 0.116}}) {
+       {Claim{"right", 13.0, 0.011, 0.067}, Claim{"left", 14.0, 0.021, 0.116}}) {
     auto setup = shipped_setup("corners");
     setup.config.behaviours.erase(setup.config.behaviours.begin());  // no dock here
     setup.config.behaviours[1].params.set("side", std::string(claim.side));

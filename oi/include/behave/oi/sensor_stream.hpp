@@ -56,10 +56,14 @@ class SensorStream {
         continue;
       }
       ++result.frames;
+      handed_on_ = frame.payload();
       on_frame(static_cast<const SensorFrame&>(decoded));
     }
     return result;
   }
+
+  // Inside on_frame: the payload (ids and data) of the frame being handed on.
+  std::span<const std::uint8_t> handed_on() const { return handed_on_; }
 
   const StreamStats& stats() const { return parser_.stats(); }
   const RejectionCounts& rejected() const { return rejected_; }
@@ -73,6 +77,7 @@ class SensorStream {
   CopyAgreement agreement_;
   Plausibility plausibility_;
   RejectionCounts rejected_;
+  std::span<const std::uint8_t> handed_on_;
 };
 
 }  // namespace behave::oi

@@ -82,14 +82,13 @@ class SerialLink {
   void lost(const std::string& why);
   void request_stream();
   void send_one_copy();
-  void trace(const SensorFrame& frame);
+  void trace(std::span<const std::uint8_t> payload);
   void read();
   void write_next();
   void arm_watchdog();
   void set_latency_timer();
   void set_state(LinkState state, const std::string& why);
 
-  asio::io_context& io_;
   LinkSettings settings_;
   FrameHandler on_frame_;
   StateHandler on_state_;
