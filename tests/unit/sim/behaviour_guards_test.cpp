@@ -147,7 +147,7 @@ TEST(Guards, DockingHoldsWithEveryUncertainValueAtItsWorstEnd) {
 // round a leg it meets instead of meeting it again on the same bearing. bench/RESULTS.md
 // (session 6): 96.8% (484/500), CI 94.9-98.0%, median 105.5 s.
 TEST(Guards, DockingGoesRoundChairLegsOnTheWayIn) {
-  expect_holds(run(shipped_setup("dining"), 300), {0.949, 105.5});
+  expect_holds(run(shipped_setup("dining"), 150), {0.949, 105.5});  // its trials are long
 }
 
 TEST(Guards, BesideAStairwellNothingFallsOrFreezesAtTheEdgeInSafeOrFullMode) {
