@@ -4,7 +4,10 @@
 // stop sequence and ends the process.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
 #include <signal.h>
+#include <algorithm>
+#include <vector>
 
 #include <cstdlib>
 #include <filesystem>
@@ -151,10 +154,20 @@ void expect_stuck_exit(DaemonRig& rig) {
   ASSERT_TRUE(rig.wait_for(moving, 15s)) << "it drives before the fault";
   EXPECT_EQ(rig.daemon().wait_exit(15s), 75) << rig.daemon().stderr_text();
   ASSERT_TRUE(rig.wait_for([](const Rx& rx) { return rx.op == 173; }, 5s));
+  // After the last moving drive: a zero drive, then Start, then the Stop, and nothing else
+  // but zero drives (the supervisor's stop thread repeats its own while the tick is overdue,
+  // and one may land between Start and Stop: the OI ignores it in Passive).
   const auto& seen = rig.seen();
-  ASSERT_GE(seen.size(), 3U);
-  EXPECT_TRUE(zero_drive(seen[seen.size() - 3]));
-  EXPECT_EQ(seen[seen.size() - 2].op, 128);
+  const auto last_move = std::find_if(seen.rbegin(), seen.rend(), moving);
+  ASSERT_NE(last_move, seen.rend());
+  const std::vector<Rx> after(last_move.base(), seen.end());
+  std::vector<int> sequence;
+  for (const auto& rx : after) {
+    EXPECT_TRUE(zero_drive(rx) || rx.op == 128 || rx.op == 173) << "op " << rx.op;
+    if (rx.op == 128 || rx.op == 173 || (zero_drive(rx) && sequence.empty()))
+      sequence.push_back(rx.op);
+  }
+  EXPECT_EQ(sequence, (std::vector<int>{145, 128, 173}));
   EXPECT_THAT(rig.daemon().stderr_text(),
               ::testing::HasSubstr("stuck for over 500 ms in behaviour 'hostile'"));
 }

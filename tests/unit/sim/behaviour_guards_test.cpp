@@ -179,7 +179,10 @@ TEST(Guards, WallFollowingOnEitherSideHoldsTheWallAndLeavesTheAcuteCorner) {
     setup.config.behaviours[1].params.set("side", std::string(claim.side));
     const auto s = run(setup, 30, 120.0, claim.side == std::string("right") ? 0 : 1, 10);
     ASSERT_GT(s.wall_samples, 100U) << claim.side << ": it never held a wall";
-    EXPECT_LT(s.wall_error_rms_mm, 1.2 * claim.rms_mm) << claim.side;
+    // The RMS error pools all trials, and a few trials carry most of it: like a median it
+    // strays with the trial count (10 in a sanitizer build, 30 here).
+    const double stray = std::max(0.2, 2.0 / std::sqrt(static_cast<double>(s.trials)));
+    EXPECT_LT(s.wall_error_rms_mm, (1 + stray) * claim.rms_mm) << claim.side;
     EXPECT_LT(s.wall_away_fraction, 1.2 * claim.away_fraction) << claim.side;
     EXPECT_LE(s.max_dwell_s, 10.0) << claim.side;
     // Bumps are counted over the metres driven: the Poisson bound at the claimed rate.
