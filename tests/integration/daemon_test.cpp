@@ -16,6 +16,7 @@
 #include "behave/oi/packets.hpp"
 #include "support/api_client.hpp"
 #include "support/daemon_rig.hpp"
+#include "support/scratch_file.hpp"
 
 namespace behave {
 namespace {
@@ -154,19 +155,24 @@ TEST(Daemon, SigtermWritesZeroDriveStartStopAndExitsZero) {
   EXPECT_EQ(seen[n - 1].mode, "off");
 }
 
-// A box with the dock on its south wall and the robot 250 mm out, facing it squarely.
-std::string dock_ahead_world(DaemonRig& rig) {
-  const auto path = rig.dir() + "/dock-ahead.toml";
-  std::ofstream(path) << "name = \"dock-ahead\"\n[[wall]]\npoints = [[0, 0], [3000, 0], [3000, "
-                         "3000], [0, 3000], [0, 0]]\n"
-                         "[dock]\nx_mm = 1500\ny_mm = 0\nheading_deg = 90\n"
-                         "[[start]]\nx_mm = 1500\ny_mm = 520\nheading_deg = -90\n";
-  return path;
+// A 3 m box world in a scratch file: its name, then its dock, start and anything else, in
+// the world format.
+std::string box_world(const std::string& name, const std::string& rest) {
+  return test::scratch_file(name, "name = \"" + name +
+                                      "\"\n[[wall]]\npoints = [[0, 0], [3000, 0], [3000, 3000], "
+                                      "[0, 3000], [0, 0]]\n" +
+                                      rest);
+}
+
+// The dock on the south wall and the robot 250 mm out, facing it squarely.
+std::string dock_ahead_world() {
+  return box_world("dock-ahead",
+                   "[dock]\nx_mm = 1500\ny_mm = 0\nheading_deg = 90\n"
+                   "[[start]]\nx_mm = 1500\ny_mm = 520\nheading_deg = -90\n");
 }
 
 TEST(Daemon, OnPoweredDockContactsItStopsAndNeverSendsSafeOrFullWhileCharging) {
-  DaemonRig probe(shipped_world("seed-arena"));  // only for its scratch directory
-  const auto world = dock_ahead_world(probe);
+  const auto world = dock_ahead_world();
   DaemonRig rig(world);
   rig.start_daemon(rig.write_config(scripted_behaviour("drive", 80, 80)));
   ASSERT_TRUE(rig.wait_for_event("dock_contact", 20s));
@@ -199,13 +205,9 @@ std::string mode_once(test::ApiClient& c, const std::string& wanted) {
 // is seen; the OI drops it back to Passive on the powered charger, and the daemon, seeing
 // the contacts, goes docked without a single moving drive.
 TEST(Daemon, StartedInAutoOnTheDockItGoesDockedWithoutMoving) {
-  DaemonRig probe(shipped_world("seed-arena"));  // only for its scratch directory
-  const auto path = probe.dir() + "/on-dock.toml";
-  std::ofstream(path) << "name = \"on-dock\"\n[[wall]]\npoints = [[0, 0], [3000, 0], [3000, "
-                         "3000], [0, 3000], [0, 0]]\n"
-                         "[dock]\nx_mm = 1500\ny_mm = 0\nheading_deg = 90\n"
-                         "[[start]]\nx_mm = 1500\ny_mm = 270\nheading_deg = -90\n";
-  DaemonRig rig(path);
+  DaemonRig rig(box_world("on-dock",
+                          "[dock]\nx_mm = 1500\ny_mm = 0\nheading_deg = 90\n"
+                          "[[start]]\nx_mm = 1500\ny_mm = 270\nheading_deg = -90\n"));
   rig.start_daemon(rig.write_config(scripted_behaviour("drive", 80, 80)));
   ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
   test::ApiClient c(rig.socket_path());
@@ -219,14 +221,10 @@ TEST(Daemon, StartedInAutoOnTheDockItGoesDockedWithoutMoving) {
 // A behaviour that drives on at a stair edge: the safety filter after arbitration forbids
 // moving towards the cliff, and says so in STATUS (`vetoed_by`) and in STATS.
 TEST(Daemon, ACliffAheadIsVetoedAndTheVetoShowsInStatusAndStats) {
-  DaemonRig probe(shipped_world("seed-arena"));  // only for its scratch directory
-  const auto path = probe.dir() + "/cliff-ahead.toml";
-  std::ofstream(path) << "name = \"cliff-ahead\"\n[[wall]]\npoints = [[0, 0], [3000, 0], "
-                         "[3000, 3000], [0, 3000], [0, 0]]\n"
-                         "[[cliff]]\npoints = [[0, 1800], [3000, 1800], [3000, 3000], [0, 3000]]\n"
-                         "[dock]\nx_mm = 2900\ny_mm = 200\nheading_deg = 180\n"
-                         "[[start]]\nx_mm = 1500\ny_mm = 1200\nheading_deg = 90\n";
-  DaemonRig rig(path);
+  DaemonRig rig(box_world("cliff-ahead",
+                          "[[cliff]]\npoints = [[0, 1800], [3000, 1800], [3000, 3000], [0, 3000]]\n"
+                          "[dock]\nx_mm = 2900\ny_mm = 200\nheading_deg = 180\n"
+                          "[[start]]\nx_mm = 1500\ny_mm = 1200\nheading_deg = 90\n"));
   rig.start_daemon(rig.write_config(scripted_behaviour("drive", 100, 100)));
   ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
   test::ApiClient c(rig.socket_path());
@@ -252,8 +250,7 @@ TEST(Daemon, ACliffAheadIsVetoedAndTheVetoShowsInStatusAndStats) {
 // daemon pulses it through RTS every keep_awake_s while docked, and never before. A pty has
 // no modem lines, so the attempt shows as the warning that the pulse could not be made.
 TEST(Daemon, DockedItPulsesBrcToKeepTheRobotAwakeAndNotBefore) {
-  DaemonRig probe(shipped_world("seed-arena"));
-  const auto world = dock_ahead_world(probe);
+  const auto world = dock_ahead_world();
   DaemonRig rig(world);
   rig.start_daemon(rig.write_config(scripted_behaviour("drive", 80, 80), "behaved.toml", "", "",
                                     "keep_awake_s = 0.5\n"));
@@ -268,8 +265,7 @@ TEST(Daemon, DockedItPulsesBrcToKeepTheRobotAwakeAndNotBefore) {
 // Passive), backing off at undock_speed_mm_s, Safe once off the contacts, then the
 // after_undock mode (idle: Start, so Passive), in that order and only after the request.
 TEST(Daemon, UndockSendsSafeBacksOffAndThenTakesTheAfterUndockMode) {
-  DaemonRig probe(shipped_world("seed-arena"));
-  const auto world = dock_ahead_world(probe);
+  const auto world = dock_ahead_world();
   DaemonRig rig(world);
   rig.start_daemon(rig.write_config(scripted_behaviour("drive", 80, 80), "behaved.toml",
                                     "undock_speed_mm_s = 100\nundock_time_s = 1.0\n"));
@@ -646,8 +642,7 @@ TEST(Daemon, TheShippedConfigStartsAsAnyUserAndNeverDrivesUntilAsked) {
 // memory locking: asked to go auto in front of the dock, the real docking plugin docks, the
 // daemon says docked, and the robot charges. CI runs this as root and as an ordinary user.
 TEST(Daemon, TheShippedConfigAndPluginsDockAndChargeWhenAsked) {
-  DaemonRig probe(shipped_world("seed-arena"));  // only for its scratch directory
-  const auto world = dock_ahead_world(probe);
+  const auto world = dock_ahead_world();
   DaemonRig rig(world);
   rig.start_daemon(std::string(BEHAVE_SOURCE_DIR) + "/config/behaved.toml",
                    {"--device", rig.dir() + "/create2", "--socket", rig.socket_path(),

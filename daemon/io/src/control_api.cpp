@@ -16,22 +16,19 @@ ControlApi::ControlApi(asio::io_context& io, LoopChannels& channels, ApiSources 
       expiry_(io) {}
 
 json ControlApi::status() {
-  auto j = status_json(sources_.status, sources_.names, sources_.link);
-  if (sources_.annotate) sources_.annotate(j);
-  return j;
+  const ControlWord word = sources_.control ? sources_.control() : ControlWord{};
+  return status_json(sources_.status, sources_.names, sources_.link, word);
 }
 
 std::shared_ptr<const std::string> ControlApi::status_line() {
-  json overlay = json::object();
-  if (sources_.annotate) sources_.annotate(overlay);
+  ControlWord word = sources_.control ? sources_.control() : ControlWord{};
   const auto& snapshot = sources_.status;
   const bool same = cached_.line && cached_.ticks == snapshot.stats.ticks &&
                     cached_.at == snapshot.at && cached_.link == sources_.link &&
-                    cached_.overlay == overlay;
+                    cached_.control == word;
   if (same) return cached_.line;
-  auto j = status_json(snapshot, sources_.names, sources_.link);
-  j.update(overlay);
-  cached_ = {snapshot.stats.ticks, snapshot.at, sources_.link, std::move(overlay),
+  const auto j = status_json(snapshot, sources_.names, sources_.link, word);
+  cached_ = {snapshot.stats.ticks, snapshot.at, sources_.link, std::move(word),
              std::make_shared<const std::string>(json_line(j))};
   return cached_.line;
 }

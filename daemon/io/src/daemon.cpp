@@ -156,7 +156,7 @@ Status Daemon::open_api() {
                      link_state_,
                      [this] { return stats(); },
                      [this](ChangeDone done) { reload(std::move(done)); },
-                     [this](nlohmann::json& j) { annotate_status(j); }};
+                     [this] { return control_word(); }};
   control_api_ = std::make_unique<ControlApi>(io_, channels_, std::move(sources));
   ApiSettings api;
   api.path = config_.socket_path.empty() ? default_socket_path_to_create() : config_.socket_path;
@@ -279,17 +279,9 @@ void Daemon::give_up_on_stuck_tick(int behaviour) {
   std::_Exit(stuck_tick_exit_status);
 }
 
-// The snapshot is the control thread's last word; while it is stalled the supervisor's is
-// newer: the robot is stopped and the sensors are not being acted on.
-void Daemon::annotate_status(nlohmann::json& j) const {
-  const bool stalled = supervisor_ && supervisor_->stalled();
-  j["control"] = stalled ? "stalled" : "running";
-  if (!stalled) return;
-  j["stalled_in"] = supervisor_->stalled_in().empty() ? nlohmann::json(nullptr)
-                                                      : nlohmann::json(supervisor_->stalled_in());
-  j["fresh"] = false;
-  j["action"] = "stop";
-  j["drive"] = {{"left_mm_s", 0.0}, {"right_mm_s", 0.0}, {"sent", true}};
+ControlWord Daemon::control_word() const {
+  if (!supervisor_ || !supervisor_->stalled()) return {};
+  return {true, supervisor_->stalled_in()};
 }
 
 void Daemon::wait_for_signals() {

@@ -80,7 +80,21 @@ json sensors_json(const SensorFrame& f) {
   };
 }
 
-json status_json(const StatusSnapshot& s, const std::vector<std::string>& names, LinkState link) {
+namespace {
+
+void overlay_stall(json& j, const ControlWord& control) {
+  j["control"] = control.stalled ? "stalled" : "running";
+  if (!control.stalled) return;
+  j["stalled_in"] = control.stalled_in.empty() ? json(nullptr) : json(control.stalled_in);
+  j["fresh"] = false;
+  j["action"] = "stop";
+  j["drive"] = {{"left_mm_s", 0.0}, {"right_mm_s", 0.0}, {"sent", true}};
+}
+
+}  // namespace
+
+json status_json(const StatusSnapshot& s, const std::vector<std::string>& names, LinkState link,
+                 const ControlWord& control) {
   const auto& f = s.frame;
   const auto& out = s.output;
   json behaviours = json::array();
@@ -103,32 +117,34 @@ json status_json(const StatusSnapshot& s, const std::vector<std::string>& names,
                                     : "?"},
                   {"action", std::string(out.action.view())}};
   }
-  return {{"class", "STATUS"},
-          {"mode", std::string(core::name(out.mode))},
-          {"oi_mode", std::string(behave::name(f.oi_mode))},
-          {"link", std::string(name(link))},
-          {"fresh", out.fresh},
-          {"on_dock", f.charging_sources.any()},
-          {"charging", f.is_charging()},
-          {"charging_state", std::string(charging_state_name(f.charging_state))},
-          {"battery",
-           {{"voltage_mv", f.voltage_mv},
-            {"current_ma", f.current_ma},
-            {"charge_mah", f.battery_charge_mah},
-            {"capacity_mah", f.battery_capacity_mah},
-            {"temperature_c", f.temperature_c},
-            {"percent", percent}}},
-          {"in_control", in_control},
-          {"action", std::string(out.action.view())},
-          {"vetoed_by", out.vetoed_by == core::Veto::none
-                            ? json(nullptr)
-                            : json(std::string(core::name(out.vetoed_by)))},
-          {"drive",
-           {{"left_mm_s", out.drive.left_mm_s},
-            {"right_mm_s", out.drive.right_mm_s},
-            {"sent", out.send_drive}}},
-          {"behaviours", behaviours},
-          {"sensors", sensors_json(f)}};
+  json j = {{"class", "STATUS"},
+            {"mode", std::string(core::name(out.mode))},
+            {"oi_mode", std::string(behave::name(f.oi_mode))},
+            {"link", std::string(name(link))},
+            {"fresh", out.fresh},
+            {"on_dock", f.charging_sources.any()},
+            {"charging", f.is_charging()},
+            {"charging_state", std::string(charging_state_name(f.charging_state))},
+            {"battery",
+             {{"voltage_mv", f.voltage_mv},
+              {"current_ma", f.current_ma},
+              {"charge_mah", f.battery_charge_mah},
+              {"capacity_mah", f.battery_capacity_mah},
+              {"temperature_c", f.temperature_c},
+              {"percent", percent}}},
+            {"in_control", in_control},
+            {"action", std::string(out.action.view())},
+            {"vetoed_by", out.vetoed_by == core::Veto::none
+                              ? json(nullptr)
+                              : json(std::string(core::name(out.vetoed_by)))},
+            {"drive",
+             {{"left_mm_s", out.drive.left_mm_s},
+              {"right_mm_s", out.drive.right_mm_s},
+              {"sent", out.send_drive}}},
+            {"behaviours", behaviours},
+            {"sensors", sensors_json(f)}};
+  overlay_stall(j, control);
+  return j;
 }
 
 // Why frames were rejected: the packet whose value was impossible, or the jump.

@@ -16,13 +16,11 @@ struct StatusRig {
   std::vector<std::string> names{"docking", "wall_following"};
   LinkState link = LinkState::streaming;
   bool stalled = false;
-  int annotated = 0;
   ControlApi api{
       io, channels,
       ApiSources{snapshot, names, link, [] { return nlohmann::json::object(); }, [](ChangeDone) {},
-                 [this](nlohmann::json& j) {
-                   ++annotated;
-                   j["control"] = stalled ? "stalled" : "running";
+                 [this] {
+                   return ControlWord{stalled, stalled ? "docking" : ""};
                  }}};
 };
 
@@ -54,7 +52,10 @@ TEST(StatusLine, ANewSnapshotLinkStateOrSupervisorWordBuildsANewLine) {
   EXPECT_EQ(nlohmann::json::parse(*line)["link"], "stalled");
   rig.stalled = true;
   EXPECT_TRUE(changed());
-  EXPECT_EQ(nlohmann::json::parse(*line)["control"], "stalled");
+  const auto stalled = nlohmann::json::parse(*line);
+  EXPECT_EQ(stalled["control"], "stalled");
+  EXPECT_EQ(stalled["stalled_in"], "docking");
+  EXPECT_EQ(stalled["action"], "stop");
   EXPECT_FALSE(changed());
 }
 

@@ -111,6 +111,25 @@ auto is(const std::string& name) {
   return [name](const std::optional<Proposal>& p) { return action(p) == name; };
 }
 
+// One step on the robot's frame changed by `hazard` (a bump, a cliff); the action taken.
+template <class Hazard>
+std::string hit(PluginRig& rig, FakeDock& robot, Hazard hazard) {
+  auto f = robot.frame();
+  hazard(f);
+  return action(rig.step(f));
+}
+
+// Runs until it approaches on the line, then hits `hazard` there.
+template <class Hazard>
+std::string approach_then(PluginRig& rig, FakeDock& robot, Hazard hazard) {
+  if (!run_until(rig, robot, is("approach_on_line"))) return "never approached the line";
+  return hit(rig, robot, hazard);
+}
+
+void bump_left(SensorFrame& f) {
+  f.bump_left = true;
+}
+
 TEST(DockingLineup, SweepsAFullTurnThenFacesTheEmitter) {
   PluginRig rig("docking");
   FakeDock robot{1200, 250, pi / 2};  // in the red lobe only, facing along the wall
@@ -182,11 +201,7 @@ TEST(DockingLineup, BesideTheDockInTheForceFieldOnlyItOrbitsIntoABeamAndDocks) {
 TEST(DockingLineup, ABumpNearTheDockBacksOffItsDistanceThenSweepsAgain) {
   PluginRig rig("docking");
   FakeDock robot{480, 0, pi};
-  ASSERT_TRUE(run_until(rig, robot, is("approach_on_line")));
-  auto bumped = robot.frame();
-  bumped.bump_left = true;
-  const auto back = rig.step(bumped);
-  EXPECT_EQ(action(back), "drive_back");
+  ASSERT_EQ(approach_then(rig, robot, bump_left), "drive_back");
   const double from_x = robot.x_mm;
   ASSERT_TRUE(run_until(rig, robot, is("sweep_for_dock")));
   EXPECT_NEAR(robot.x_mm - from_x, 150.0, 10.0);  // backed away from the dock
@@ -197,10 +212,7 @@ TEST(DockingLineup, ABumpNearTheDockBacksOffItsDistanceThenSweepsAgain) {
 TEST(DockingLineup, ABumpOnTheWayBacksOffThenDetoursAwayFromTheBumpedSide) {
   PluginRig rig("docking");
   FakeDock robot{900, 0, pi};
-  ASSERT_TRUE(run_until(rig, robot, is("approach_on_line")));
-  auto bumped = robot.frame();
-  bumped.bump_left = true;
-  EXPECT_EQ(action(rig.step(bumped)), "drive_back");
+  ASSERT_EQ(approach_then(rig, robot, bump_left), "drive_back");
   const double from_x = robot.x_mm, from_heading = robot.heading_rad;
   ASSERT_TRUE(run_until(rig, robot, is("detour")));
   EXPECT_NEAR(robot.x_mm - from_x, 150.0, 10.0);
@@ -220,9 +232,7 @@ TEST(DockingLineup, EachFurtherBumpOnTheWayBacksOffFurther) {
   FakeDock robot{1500, 0, pi};
   ASSERT_TRUE(run_until(rig, robot, is("approach_on_line")));
   for (const double expected_mm : {150.0, 300.0, 450.0, 600.0, 600.0}) {
-    auto bumped = robot.frame();
-    bumped.bump_right = true;
-    EXPECT_EQ(action(rig.step(bumped)), "drive_back");
+    EXPECT_EQ(hit(rig, robot, [](SensorFrame& f) { f.bump_right = true; }), "drive_back");
     const double from_x = robot.x_mm, from_y = robot.y_mm;
     ASSERT_TRUE(run_until(rig, robot, is("detour")));
     EXPECT_NEAR(std::hypot(robot.x_mm - from_x, robot.y_mm - from_y), expected_mm, 10.0);
@@ -237,10 +247,8 @@ TEST(DockingLineup, EachFurtherBumpOnTheWayBacksOffFurther) {
 TEST(DockingLineup, ACliffOnTheWayBacksOffAndSweepsAgainWithoutADetour) {
   PluginRig rig("docking");
   FakeDock robot{900, 0, pi};
-  ASSERT_TRUE(run_until(rig, robot, is("approach_on_line")));
-  auto edge = robot.frame();
-  edge.cliff_front_left = true;
-  EXPECT_EQ(action(rig.step(edge)), "drive_back");
+  ASSERT_EQ(approach_then(rig, robot, [](SensorFrame& f) { f.cliff_front_left = true; }),
+            "drive_back");
   const double from_x = robot.x_mm;
   bool detoured = false;
   ASSERT_TRUE(run_until(rig, robot, [&](const auto& p) {

@@ -3,7 +3,7 @@
 namespace behave::core {
 namespace {
 
-bool drives(OiMode mode) {
+bool drives(std::optional<OiMode> mode) {
   return mode == OiMode::safe || mode == OiMode::full;
 }
 
@@ -18,7 +18,7 @@ ModeManager::ModeManager(ModePolicy policy, DaemonMode start_mode)
       mode_(start_mode),
       contacts_(false, policy.evidence_frames),
       wheel_dropped_(false, policy.evidence_frames),
-      oi_mode_(OiMode::off, policy.evidence_frames) {}
+      oi_mode_(std::nullopt, policy.evidence_frames) {}
 
 void ModeManager::change(DaemonMode mode, EventList& events) {
   if (mode == mode_) return;
@@ -53,8 +53,8 @@ Refusal ModeManager::request(ModeRequest request, bool contacts, TimePoint now, 
   return Refusal::none;
 }
 
-OiCommand ModeManager::steer(OiMode reported, OiMode wanted, TimePoint now) {
-  if (reported == wanted || !oi_mode_known_) return OiCommand::none;
+OiCommand ModeManager::steer(std::optional<OiMode> reported, OiMode wanted, TimePoint now) {
+  if (!reported || *reported == wanted) return OiCommand::none;
   if (sent_once_ && now - last_oi_command_ < policy_.oi_retry) return OiCommand::none;
   sent_once_ = true;
   last_oi_command_ = now;
@@ -71,11 +71,6 @@ ModeDecision ModeManager::update(const SensorFrame& frame, bool fresh, TimePoint
   contacts_.observe(on_dock_contacts(frame));
   wheel_dropped_.observe(frame.any_wheel_drop());
   oi_mode_.observe(frame.oi_mode);
-  if (!oi_mode_known_) {
-    oi_mode_run_ = frame.oi_mode == oi_mode_last_ ? oi_mode_run_ + 1 : 1;
-    oi_mode_last_ = frame.oi_mode;
-    oi_mode_known_ = oi_mode_run_ >= policy_.evidence_frames;
-  }
   if (mode_ == DaemonMode::undocking) {
     if (auto undocking = undock(now, events)) return *undocking;
   }
@@ -122,7 +117,7 @@ ModeDecision ModeManager::on_dock(TimePoint now, EventList& events) {
   change(DaemonMode::docked, events);
   ModeDecision d;
   d.mode = mode_;
-  const OiMode reported = oi_mode_.agreed();
+  const std::optional<OiMode> reported = oi_mode_.agreed();
   d.oi_command = drives(reported) ? steer(reported, OiMode::passive, now) : OiCommand::none;
   return d;
 }
@@ -130,7 +125,7 @@ ModeDecision ModeManager::on_dock(TimePoint now, EventList& events) {
 ModeDecision ModeManager::drive_modes(const SensorFrame& frame, TimePoint now, EventList& events) {
   ModeDecision d;
   d.mode = mode_;
-  const OiMode reported = oi_mode_.agreed();
+  const std::optional<OiMode> reported = oi_mode_.agreed();
   if (mode_ == DaemonMode::idle) {
     d.oi_command = drives(reported) ? steer(reported, OiMode::passive, now) : OiCommand::none;
     return d;
@@ -141,14 +136,14 @@ ModeDecision ModeManager::drive_modes(const SensorFrame& frame, TimePoint now, E
   // first frame that shows it will do: the link asked for it, and a frame that wrongly
   // says so moves nothing, since the OI ignores Drive Direct in Passive.
   const bool shows_drive_mode = frame.oi_mode == policy_.drive_mode;
-  if (shows_drive_mode && (reported == policy_.drive_mode || !oi_mode_known_)) {
+  if (shows_drive_mode && (reported == policy_.drive_mode || !reported)) {
     holding_ = false;
     d.may_drive = true;
     return d;
   }
   // Safe fell back to Passive: wait for dropped wheels to come down (N frames); after a
   // cliff, re-enter at once so obstacle avoidance can back away.
-  if ((frame.any_wheel_drop() || wheel_dropped_.agreed()) && reported != OiMode::off) {
+  if ((frame.any_wheel_drop() || wheel_dropped_.agreed()) && reported && reported != OiMode::off) {
     if (!holding_) events.push({EventKind::safety_hold});
     holding_ = true;
     return d;

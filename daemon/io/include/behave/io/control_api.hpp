@@ -14,6 +14,7 @@
 #include "behave/io/asio.hpp"
 #include "behave/io/control_loop.hpp"
 #include "behave/io/serial_link.hpp"
+#include "behave/io/status_json.hpp"
 
 namespace behave::io {
 
@@ -23,8 +24,8 @@ struct ApiSources {
   const std::vector<std::string>& names;  // behaviour names in priority order
   const LinkState& link;
   std::function<nlohmann::json()> stats;
-  std::function<void(ChangeDone)> reload;         // answers once the new set runs, or refuses
-  std::function<void(nlohmann::json&)> annotate;  // what the I/O side adds (the supervisor)
+  std::function<void(ChangeDone)> reload;  // answers once the new set runs, or refuses
+  std::function<ControlWord()> control;    // the supervisor's word
 };
 
 class ControlApi : public ApiBackend {
@@ -66,7 +67,7 @@ class ControlApi : public ApiBackend {
     std::uint64_t ticks = 0;
     TimePoint at{};
     LinkState link = LinkState::closed;
-    nlohmann::json overlay;  // what annotate adds
+    ControlWord control;
     std::shared_ptr<const std::string> line;
   } cached_;
 };

@@ -59,7 +59,7 @@ class Daemon {
   nlohmann::json stats() const;
   void shutdown();
   void log_statistics() const;
-  void annotate_status(nlohmann::json& status) const;
+  ControlWord control_word() const;
   void open_quarantine_store();
   void apply_persisted_quarantines(std::vector<core::GuardedBehaviour>& behaviours);
   void forget_enabled_quarantines(const core::ControlOutput& out);

@@ -11,9 +11,18 @@
 
 namespace behave::io {
 
+// The supervisor's word on the control thread; while it is stalled, newer than the snapshot.
+struct ControlWord {
+  bool stalled = false;
+  std::string stalled_in;  // the behaviour step it was stuck in; empty if between steps
+  bool operator==(const ControlWord&) const = default;
+};
+
 nlohmann::json sensors_json(const SensorFrame& frame);
+// While the control thread is stalled the supervisor's word is newer than the snapshot: the
+// robot is stopped and the sensors are not being acted on.
 nlohmann::json status_json(const StatusSnapshot& status, const std::vector<std::string>& names,
-                           LinkState link);
+                           LinkState link, const ControlWord& control);
 nlohmann::json stats_json(const StatusSnapshot& status, const std::vector<std::string>& names,
                           const LinkCounters& link, const ApiCounters& api,
                           const core::Histogram& sense_to_act);

@@ -50,7 +50,7 @@ class ModeManager {
  private:
   void change(DaemonMode mode, EventList& events);
   // The command that brings `reported` to `wanted`, at most once per oi_retry.
-  OiCommand steer(OiMode reported, OiMode wanted, TimePoint now);
+  OiCommand steer(std::optional<OiMode> reported, OiMode wanted, TimePoint now);
   ModeDecision drive_modes(const SensorFrame& frame, TimePoint now, EventList& events);
   std::optional<ModeDecision> undock(TimePoint now, EventList& events);
   ModeDecision on_dock(TimePoint now, EventList& events);
@@ -64,13 +64,10 @@ class ModeManager {
   DaemonMode before_docked_ = DaemonMode::idle;  // what contact lost returns to
   Evidence<bool> contacts_;
   Evidence<bool> wheel_dropped_;
-  Evidence<OiMode> oi_mode_{OiMode::off};
-  // Until N frames in a row show one OI mode it is not known, and nothing is commanded: the
-  // serial link sent Start and the drive mode itself, and a guess of Off would send Start
-  // again, out of Safe.
-  bool oi_mode_known_ = false;
-  int oi_mode_run_ = 0;
-  OiMode oi_mode_last_ = OiMode::off;
+  // Unknown until N frames in a row show one OI mode, and nothing is commanded while it is:
+  // the serial link sent Start and the drive mode itself, and a guess of Off would send
+  // Start again, out of Safe.
+  Evidence<std::optional<OiMode>> oi_mode_;
 };
 
 }  // namespace behave::core
