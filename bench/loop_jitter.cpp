@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
   core::Controller controller({}, bench::three_behaviours(), bench::steady_now);
   io::LoopChannels channels;
   channels.wake_io_fd = ::eventfd(0, EFD_NONBLOCK);
-  io::ControlLoop loop(controller, period, channels, 1ms);
+  io::ControlLoop loop(controller, period, channels);
   for (const auto& w : loop.start(50, true))
     std::printf("note: %s\n", w.c_str());
 
@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
       ::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &wake, nullptr);
       frame.stamp = Clock::now();
       channels.frames.publish(frame);
+      channels.frame_landed.notify();
       while (channels.outputs.pop(out)) {
       }
       [[maybe_unused]] auto n = ::read(channels.wake_io_fd, &wakes, sizeof wakes);
@@ -85,10 +86,12 @@ int main(int argc, char** argv) {
   std::printf("control period 15 ms, %lld s, both loops running at once\n",
               static_cast<long long>(seconds.count()));
   print("bare clock_nanosleep loop", bare);
-  print("behaved control loop", status.stats.wake_lateness);
+  print("behaved control loop (frame)", status.stats.wake_lateness);
   print("  Controller::step time", status.stats.tick_time);
   print("  sensor age at decision", status.stats.sensor_age);
-  std::printf("  missed cycles %llu of %llu ticks\n",
+  std::printf("  missed cycles %llu of %llu ticks; woken by a frame %llu, by the deadline %llu\n",
               static_cast<unsigned long long>(status.stats.missed_cycles),
-              static_cast<unsigned long long>(status.stats.ticks));
+              static_cast<unsigned long long>(status.stats.ticks),
+              static_cast<unsigned long long>(status.stats.frame_wakes),
+              static_cast<unsigned long long>(status.stats.deadline_wakes));
 }

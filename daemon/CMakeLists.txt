@@ -25,6 +25,7 @@ add_library(behave_io STATIC
   io/src/device_watch.cpp
   io/src/event_log.cpp
   io/src/fatal_signals.cpp
+  io/src/frame_signal.cpp
   io/src/housekeeping.cpp
   io/src/latency_timer.cpp
   io/src/supervisor.cpp

@@ -33,6 +33,13 @@ bool StreamParser::layout_matches(std::span<const std::uint8_t> payload) const {
   return true;
 }
 
+std::size_t StreamParser::bytes_to_complete() const {
+  const std::size_t whole = payload_size_ + 3;  // header, N, payload, checksum
+  if (payload_size_ == 0) return 1;
+  if (pending_.size() >= whole) return 1;  // not expected after feed: bytes are waiting
+  return whole - pending_.size();          // pending_ begins at a header, or is empty
+}
+
 // Whether a frame starts at `at`, given that pending_[at] is the header byte.
 StreamParser::Candidate StreamParser::check_candidate(std::size_t at) const {
   const std::size_t available = pending_.size() - at;

@@ -16,8 +16,9 @@ using behave::fuzz::require;
 void check_accepted(const behave::core::Config& c) {
   for (const double v :
        {c.stream_timeout_ms, c.reconnect_max_s, c.keep_awake_s, c.period_ms, c.align_after_ms,
-        c.stale_after_ms, c.max_wheel_speed_mm_s, c.manual_timeout_ms, c.stuck_limit_ms,
-        c.cliff_hold_ms, c.bump_creep_mm_s, c.undock_speed_mm_s, c.undock_time_s, c.idle_timeout_s})
+        c.frame_grace_ms, c.stale_after_ms, c.max_wheel_speed_mm_s, c.manual_timeout_ms,
+        c.stuck_limit_ms, c.cliff_hold_ms, c.bump_creep_mm_s, c.undock_speed_mm_s, c.undock_time_s,
+        c.idle_timeout_s})
     require(std::isfinite(v) && v >= 0);
   require(c.period_ms > 0 && c.max_wheel_speed_mm_s <= 500);
   require(c.stream_retries >= 0 && c.quarantine_after >= 1 && c.evidence_frames >= 1);

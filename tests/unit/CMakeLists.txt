@@ -37,7 +37,6 @@ behave_unit_test(unit_core
   core/safety_filter_test.cpp
   core/api_request_test.cpp
   core/histogram_test.cpp
-  core/phase_align_test.cpp
   core/install_layout_test.cpp)
 target_link_libraries(unit_core PRIVATE behave::core)
 target_compile_definitions(unit_core PRIVATE

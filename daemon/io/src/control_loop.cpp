@@ -1,6 +1,5 @@
 #include "behave/io/control_loop.hpp"
 
-#include "behave/core/phase_align.hpp"
 #include "behave/io/memory_lock.hpp"
 
 #include <pthread.h>
@@ -29,8 +28,8 @@ std::chrono::nanoseconds monotonic_now() {
 }  // namespace
 
 ControlLoop::ControlLoop(core::Controller& controller, std::chrono::nanoseconds period,
-                         LoopChannels& channels, std::chrono::nanoseconds align_after)
-    : controller_(controller), period_(period), channels_(channels), align_after_(align_after) {}
+                         LoopChannels& channels, std::chrono::nanoseconds frame_grace)
+    : controller_(controller), period_(period), channels_(channels), frame_grace_(frame_grace) {}
 
 ControlLoop::~ControlLoop() {
   stop();
@@ -80,29 +79,38 @@ bool ControlLoop::stop_within(std::chrono::milliseconds timeout) {
 }
 
 void ControlLoop::run() {
-  TimePoint deadline = Clock::now() + period_;
+  TimePoint last_tick = Clock::now();
+  TimePoint due = last_tick + period_ + frame_grace_;
   while (running_.load(std::memory_order_relaxed)) {
-    const timespec wake = to_timespec(deadline);
-    while (::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &wake, nullptr) == EINTR) {
-    }
+    const bool on_frame = wait_for_frame(last_tick, due);
     const TimePoint now = Clock::now();
-    const auto late = now - deadline;
-    stats_.wake_lateness.record(late);
-    if (late >= period_) {  // missed whole cycles are skipped, not run in a burst
-      const auto missed = late / period_;
-      stats_.missed_cycles += static_cast<std::uint64_t>(missed);
-      deadline += missed * period_;
+    if (on_frame) {
+      ++stats_.frame_wakes;
+      due = now + period_ + frame_grace_;
+    } else {
+      ++stats_.deadline_wakes;
+      const auto late = now - due;
+      stats_.wake_lateness.record(late);
+      if (late >= period_) {  // missed whole cycles are skipped, not run in a burst
+        const auto missed = late / period_;
+        stats_.missed_cycles += static_cast<std::uint64_t>(missed);
+        due += missed * period_;
+      }
+      due += period_;
     }
     tick(now);
-    deadline = aligned(deadline + period_);
+    if (on_frame) stats_.wake_lateness.record(now - frame_.stamp);
+    last_tick = now;
     heartbeat_ns_.store(monotonic_now().count(), std::memory_order_relaxed);
   }
   finished_.set_value();
 }
 
-TimePoint ControlLoop::aligned(TimePoint deadline) const {
-  if (frame_.present.bits == 0) return deadline;
-  return core::align_deadline(deadline, frame_.stamp, period_, align_after_);
+bool ControlLoop::wait_for_frame(TimePoint last_tick, TimePoint due) {
+  const timespec earliest = to_timespec(std::min(last_tick + period_ / 2, due));
+  while (::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &earliest, nullptr) == EINTR) {
+  }
+  return channels_.frame_landed.wait_until(frames_seen_, due);
 }
 
 void ControlLoop::swap_in_new_set() {
@@ -117,6 +125,10 @@ void ControlLoop::swap_in_new_set() {
 
 void ControlLoop::tick(TimePoint now) {
   swap_in_new_set();
+  // Read before the take, so that a frame landing in between is not counted as taken.
+  const std::uint32_t landed = channels_.frame_landed.sequence();
+  if (landed - frames_seen_ > 1) stats_.frames_passed_over += landed - frames_seen_ - 1;
+  frames_seen_ = landed;
   channels_.frames.take(frame_);
   std::size_t count = 0;
   while (count < requests_.size() && channels_.requests.pop(requests_[count]))

@@ -179,7 +179,7 @@ void Daemon::start_loop() {
   loop_ = std::make_unique<ControlLoop>(
       *controller_, ms_from(config_.period_ms), channels_,
       std::chrono::duration_cast<std::chrono::nanoseconds>(
-          std::chrono::duration<double, std::milli>(config_.align_after_ms)));
+          std::chrono::duration<double, std::milli>(config_.frame_grace_ms)));
   for (const auto& warning : loop_->start(config_.realtime_priority, config_.lock_memory)) {
     spdlog::warn("{}", warning);
   }
@@ -303,6 +303,7 @@ void Daemon::wait_for_reload_signal() {
 
 void Daemon::on_frame(const SensorFrame& frame) {
   channels_.frames.publish(frame);
+  channels_.frame_landed.notify();
   if (!ready_sent_) {
     ready_sent_ = true;
     notifier_.ready();
@@ -407,11 +408,13 @@ void Daemon::log_statistics() const {
   const auto& s = status_.stats;
   const auto& link = link_->counters();
   spdlog::info(
-      "statistics: {} ticks, {} missed cycles; wake lateness p50 {:.0f} us, p99 {:.0f} us, max {} "
+      "statistics: {} ticks ({} on a frame, {} on the deadline; {} frames passed over), {} missed "
+      "cycles; wake lateness p50 {:.0f} us, p99 {:.0f} us, max {} "
       "us; tick p50 {:.1f} us, max {} us; sensor age p50 {:.0f} us, p99 {:.0f} us; sense-to-act "
       "p50 {:.0f} us, p99 {:.0f} us, max {} us; {} frames, {} checksum errors, {} bytes skipped, "
       "{} reconnects",
-      s.ticks, s.missed_cycles, s.wake_lateness.quantile_us(0.5), s.wake_lateness.quantile_us(0.99),
+      s.ticks, s.frame_wakes, s.deadline_wakes, s.frames_passed_over, s.missed_cycles,
+      s.wake_lateness.quantile_us(0.5), s.wake_lateness.quantile_us(0.99),
       s.wake_lateness.max().count() / 1000, s.tick_time.quantile_us(0.5),
       s.tick_time.max().count() / 1000, s.sensor_age.quantile_us(0.5),
       s.sensor_age.quantile_us(0.99), sense_to_act_.quantile_us(0.5),

@@ -1,7 +1,10 @@
 #include "behave/io/serial_link.hpp"
 
 #include <sys/ioctl.h>
+#include <termios.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -88,6 +91,7 @@ SerialLink::Opened SerialLink::open() {
     return Opened::retrying;
   }
   if (settings_.set_latency_timer) set_latency_timer();
+  vmin_ = 0;  // a new descriptor: VMIN is set again by the first read
   backoff_ = std::chrono::milliseconds(100);
   retries_ = 0;
   stream_.expect(request_);
@@ -184,38 +188,68 @@ void SerialLink::close() {
   writing_ = false;
 }
 
+// One wake per frame: the tty holds the reader back (VMIN) until the bytes that can complete
+// the frame begun are there, and the wait is for readiness alone, so each wake is one read()
+// and never a read that finds nothing (EAGAIN).
 void SerialLink::read() {
+  hold_until(stream_.bytes_to_complete());
   port_.async_read_some(
-      asio::buffer(buffer_),
-      [this, generation = generation_](const boost::system::error_code& ec, std::size_t n) {
+      asio::null_buffers(),
+      [this, generation = generation_](const boost::system::error_code& ec, std::size_t) {
         if (generation != generation_) return;
         if (ec) {
           lost("link lost: " + ec.message());
           return;
         }
-        counters_.bytes_read += n;
-        const auto arrived = Clock::now();
-        const auto fed =
-            stream_.feed(std::span(buffer_.data(), n), arrived, [this](const SensorFrame& f) {
-              if (frame_trace_) trace(stream_.handed_on());
-              on_frame_(f);
-            });
-        // An unproven frame may not move the robot, but one that claims a hazard stops it
-        // at once: stopping never waits for proof.
-        if (fed.hazard_claims > 0) {
-          counters_.hazard_stops += fed.hazard_claims;
-          send(oi::encode_drive_direct(DriveCommand::stop()));
+        const auto n = ::read(port_.native_handle(), buffer_.data(), buffer_.size());
+        if (n < 0 && (errno == EAGAIN || errno == EINTR)) {
+          read();
+          return;
         }
-        counters_.rejected = stream_.rejected();
-        if (fed.copies_resampled) send_one_copy();
-        if (fed.frames > 0) {
-          last_frame_ = arrived;
-          retries_ = 0;
-          set_state(LinkState::streaming, "streaming");
+        if (n <= 0) {
+          lost(n == 0 ? std::string("link lost: end of file")
+                      : "link lost: " + std::string(std::strerror(errno)));
+          return;
         }
-        counters_.parser = stream_.stats();
+        take(std::span(buffer_.data(), static_cast<std::size_t>(n)));
         read();
       });
+}
+
+// Sets the tty's VMIN to `bytes` (at most 255, what a cc_t holds) when it changes. Not a tty
+// (a test's socket): the reader just wakes more often.
+void SerialLink::hold_until(std::size_t bytes) {
+  const auto vmin = static_cast<cc_t>(std::clamp<std::size_t>(bytes, 1, 255));
+  if (vmin == vmin_) return;
+  termios tio{};
+  const int fd = port_.native_handle();
+  if (::tcgetattr(fd, &tio) != 0) return;
+  tio.c_cc[VMIN] = vmin;
+  tio.c_cc[VTIME] = 0;  // with VTIME set, poll would report every byte again
+  if (::tcsetattr(fd, TCSANOW, &tio) == 0) vmin_ = vmin;
+}
+
+void SerialLink::take(std::span<const std::uint8_t> bytes) {
+  counters_.bytes_read += bytes.size();
+  const auto arrived = Clock::now();
+  const auto fed = stream_.feed(bytes, arrived, [this](const SensorFrame& f) {
+    if (frame_trace_) trace(stream_.handed_on());
+    on_frame_(f);
+  });
+  // An unproven frame may not move the robot, but one that claims a hazard stops it at
+  // once: stopping never waits for proof.
+  if (fed.hazard_claims > 0) {
+    counters_.hazard_stops += fed.hazard_claims;
+    send(oi::encode_drive_direct(DriveCommand::stop()));
+  }
+  counters_.rejected = stream_.rejected();
+  if (fed.copies_resampled) send_one_copy();
+  if (fed.frames > 0) {
+    last_frame_ = arrived;
+    retries_ = 0;
+    set_state(LinkState::streaming, "streaming");
+  }
+  counters_.parser = stream_.stats();
 }
 
 void SerialLink::arm_watchdog() {

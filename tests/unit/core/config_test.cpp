@@ -103,7 +103,7 @@ TEST(Config, NanAndInfinityAreRefusedForEveryFloatKey) {
        {"[control]\nmax_wheel_speed_mm_s", "[control]\nmanual_timeout_ms", "[control]\nperiod_ms",
         "[control]\nstale_after_ms", "[control]\ncliff_hold_ms", "[control]\nbump_creep_mm_s",
         "[robot]\nreconnect_max_s", "[robot]\nstream_timeout_ms", "[robot]\nkeep_awake_s",
-        "[control]\nstuck_limit_ms"}) {
+        "[control]\nstuck_limit_ms", "[control]\nframe_grace_ms"}) {
     for (const std::string value : {"nan", "inf", "-inf"}) {
       const auto path = write_config(key + " = " + value + "\n");
       auto c = load_config(path);

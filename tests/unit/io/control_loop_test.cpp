@@ -5,7 +5,9 @@
 #include <sys/eventfd.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
+#include <thread>
 
 namespace behave::io {
 namespace {
@@ -68,6 +70,82 @@ TEST(ControlLoop, RequestsAreAnsweredInTheOutputOfTheTickThatTookThem) {
     [[maybe_unused]] const auto n = ::read(channels.wake_io_fd, &wakes, sizeof wakes);
   }
   EXPECT_TRUE(answered);
+  loop.stop();
+  ::close(channels.wake_io_fd);
+}
+
+// A frame as the I/O thread hands one over: published, then signalled.
+void land(LoopChannels& channels, TimePoint stamp) {
+  SensorFrame frame;
+  frame.stamp = stamp;
+  frame.present.bits = 1;
+  channels.frames.publish(frame);
+  channels.frame_landed.notify();
+}
+
+// The period is long (2 s, so the earliest tick after another is 1 s and the deadline
+// 2.004 s): each frame is ticked on as it lands, not on the deadline, and nothing else ticks.
+TEST(ControlLoop, ATickFollowsEachFrameAsItLands) {
+  core::Controller controller({}, {}, steady_now);
+  LoopChannels channels;
+  channels.wake_io_fd = ::eventfd(0, EFD_CLOEXEC);
+  ControlLoop loop(controller, 2s, channels);
+  EXPECT_TRUE(loop.start(0, false).empty());
+  StatusSnapshot status;
+  for (int frame = 1; frame <= 3; ++frame) {
+    const TimePoint stamp = Clock::now();
+    land(channels, stamp);
+    ASSERT_TRUE(wait_for_status(channels, status,
+                                [&](const StatusSnapshot& s) { return s.frame.stamp == stamp; }))
+        << "frame " << frame;
+    EXPECT_EQ(status.stats.frame_wakes, static_cast<std::uint64_t>(frame));
+    EXPECT_EQ(status.stats.deadline_wakes, 0U);
+    EXPECT_EQ(status.stats.ticks, static_cast<std::uint64_t>(frame));
+  }
+  loop.stop();
+  ::close(channels.wake_io_fd);
+}
+
+TEST(ControlLoop, WithNoFrameItTicksOnTheFixedRateDeadline) {
+  core::Controller controller({}, {}, steady_now);
+  LoopChannels channels;
+  channels.wake_io_fd = ::eventfd(0, EFD_CLOEXEC);
+  ControlLoop loop(controller, 1ms, channels);
+  EXPECT_TRUE(loop.start(0, false).empty());
+  StatusSnapshot status;
+  EXPECT_TRUE(wait_for_status(
+      channels, status, [](const StatusSnapshot& s) { return s.stats.deadline_wakes >= 20; }));
+  EXPECT_EQ(status.stats.frame_wakes, 0U);
+  EXPECT_EQ(status.stats.ticks, status.stats.deadline_wakes);
+  loop.stop();
+  ::close(channels.wake_io_fd);
+}
+
+// Frames as fast as they can be made: the loop still ticks at most once per half period,
+// and the frames it had no tick for are counted.
+TEST(ControlLoop, AFloodOfFramesCannotSpeedTheLoopUp) {
+  core::Controller controller({}, {}, steady_now);
+  LoopChannels channels;
+  channels.wake_io_fd = ::eventfd(0, EFD_CLOEXEC);
+  const auto period = 20ms;
+  ControlLoop loop(controller, period, channels);
+  EXPECT_TRUE(loop.start(0, false).empty());
+  std::atomic<bool> flooding{true};
+  std::thread flood([&] {
+    while (flooding)
+      land(channels, Clock::now());
+  });
+  StatusSnapshot first, last;
+  EXPECT_TRUE(wait_for_status(channels, first,
+                              [](const StatusSnapshot& s) { return s.stats.frame_wakes >= 1; }));
+  EXPECT_TRUE(wait_for_status(channels, last, [&](const StatusSnapshot& s) {
+    return s.stats.ticks >= first.stats.ticks + 10;
+  }));
+  flooding = false;
+  flood.join();
+  const auto ticks = static_cast<std::int64_t>(last.stats.ticks - first.stats.ticks);
+  EXPECT_GE(last.at - first.at, ticks * (period / 2));
+  EXPECT_GT(last.stats.frames_passed_over, 0U);
   loop.stop();
   ::close(channels.wake_io_fd);
 }

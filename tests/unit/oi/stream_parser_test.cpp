@@ -61,6 +61,24 @@ TEST(StreamParser, FindsTheFrameWhateverPointItIsSplitAt) {
   }
 }
 
+// A reader that sleeps for bytes_to_complete() bytes (the tty's VMIN) wakes once per frame
+// on a clean stream, and on the frame's last byte, wherever it was split.
+TEST(StreamParser, SaysHowManyBytesCompleteTheFrameBegun) {
+  StreamParser parser(spec_ids);
+  EXPECT_EQ(parser.bytes_to_complete(), spec_frame.size());
+  for (std::size_t split = 1; split < spec_frame.size(); ++split) {
+    const Bytes head(spec_frame.begin(), spec_frame.begin() + static_cast<long>(split));
+    EXPECT_TRUE(parser.feed(head).empty());
+    EXPECT_EQ(parser.bytes_to_complete(), spec_frame.size() - split) << "split at " << split;
+    const Bytes tail(spec_frame.begin() + static_cast<long>(split), spec_frame.end());
+    EXPECT_EQ(parser.feed(tail).size(), 1U);
+    EXPECT_EQ(parser.bytes_to_complete(), spec_frame.size());
+  }
+  // Garbage with no header in it leaves nothing begun: a whole frame is needed.
+  EXPECT_TRUE(parser.feed(ascii("OK\r\n")).empty());
+  EXPECT_EQ(parser.bytes_to_complete(), spec_frame.size());
+}
+
 TEST(StreamParser, FindsAGroup100FrameFedOneByteAtATime) {
   const std::vector<std::uint8_t> ids{100};
   const auto bytes = encode_stream_frame(ids, test::sample_frame());

@@ -70,7 +70,8 @@ void read_control(TomlFields& f, Config& c) {
   std::int64_t priority = c.realtime_priority, strikes = c.quarantine_after;
   std::int64_t evidence = c.evidence_frames;
   f.read_in("period_ms", c.period_ms, 5, 100)
-      .read_in("align_after_ms", c.align_after_ms, 0, 10)
+      .read_in("frame_grace_ms", c.frame_grace_ms, 0.5, 50)
+      .read_in("align_after_ms", c.align_after_ms, 0, 10)  // no longer used; older configs load
       .read("realtime_priority", priority)
       .read("lock_memory", c.lock_memory)
       .read_in("stale_after_ms", c.stale_after_ms, 15, 2000)

@@ -66,6 +66,7 @@ class SensorStream {
   std::span<const std::uint8_t> handed_on() const { return handed_on_; }
 
   const StreamStats& stats() const { return parser_.stats(); }
+  std::size_t bytes_to_complete() const { return parser_.bytes_to_complete(); }
   const RejectionCounts& rejected() const { return rejected_; }
 
  private:

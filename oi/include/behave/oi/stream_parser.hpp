@@ -36,6 +36,9 @@ class StreamParser {
 
   const StreamStats& stats() const { return stats_; }
   std::size_t payload_size() const { return payload_size_; }
+  // The fewest bytes that can complete the frame begun (a whole frame if none is), so a
+  // reader can sleep until they are there: one wake per frame.
+  std::size_t bytes_to_complete() const;
 
  private:
   enum class Candidate { good, need_more, bad };

@@ -1,7 +1,8 @@
 #pragma once
-// The control thread: wakes at absolute deadlines of a fixed period, takes the newest frame
-// and requests without blocking, steps the Controller, and hands the result to the I/O
-// thread. It never allocates, locks, logs or throws in steady state.
+// The control thread: wakes as each proven frame lands (a fixed-rate deadline stands in for a
+// frame that is late or missing), takes the newest frame and requests without blocking,
+// steps the Controller, and hands the result to the I/O thread. It never allocates, locks,
+// logs or throws in steady state.
 #include <atomic>
 #include <chrono>
 #include <future>
@@ -10,6 +11,7 @@
 
 #include "behave/core/controller.hpp"
 #include "behave/core/histogram.hpp"
+#include "behave/io/frame_signal.hpp"
 #include "behave/io/mailbox.hpp"
 #include "behave/io/thread.hpp"
 
@@ -40,9 +42,12 @@ struct BehaviourStatus {
 struct LoopStats {
   std::uint64_t ticks = 0;
   std::uint64_t missed_cycles = 0;
+  std::uint64_t frame_wakes = 0;      // ticks woken by a frame as it landed
+  std::uint64_t deadline_wakes = 0;   // ticks with no frame in time: the fixed-rate fallback
+  std::uint64_t frames_passed_over = 0;  // landed, then replaced by a newer before any tick
   std::uint64_t outputs_dropped = 0;  // the I/O thread fell 64 ticks behind (never expected)
   std::array<std::uint64_t, core::veto_kinds> vetoes{};  // ticks the safety filter changed, by kind
-  core::Histogram wake_lateness;  // how late each wake-up was against its deadline
+  core::Histogram wake_lateness;  // each wake against what woke it: the frame or the deadline
   core::Histogram tick_time;      // Controller::step
   core::Histogram sensor_age;     // frame age when the decision was taken
 };
@@ -61,6 +66,7 @@ using BehaviourSet = std::vector<core::GuardedBehaviour>;
 
 struct LoopChannels {
   LatestValue<SensorFrame> frames;                          // I/O → control
+  FrameSignal frame_landed;                                 // I/O → control, after each frame
   SpscQueue<core::ControlRequest, 64> requests;             // I/O → control
   SpscQueue<core::ControlOutput, 64> outputs;               // control → I/O
   LatestValue<StatusSnapshot> status;                       // control → I/O
@@ -71,11 +77,12 @@ struct LoopChannels {
 
 class ControlLoop {
  public:
-  // With `align_after` > 0 the deadlines drift (at most 1 ms per tick) until each tick comes
-  // that long after a frame arrives, so decisions use frames that are fresh, not up to a
-  // period old. The loop stays fixed-rate; only its phase moves.
+  // A tick follows each frame as it lands, but never sooner than half a period after the
+  // last (a flood of frames cannot speed the loop up). With no frame by a period and
+  // `frame_grace` after the last tick it ticks anyway, and then every period until frames
+  // come again: the loop stays phase-locked to the robot's stream and fixed-rate without it.
   ControlLoop(core::Controller& controller, std::chrono::nanoseconds period, LoopChannels& channels,
-              std::chrono::nanoseconds align_after = std::chrono::nanoseconds(0));
+              std::chrono::nanoseconds frame_grace = std::chrono::milliseconds(4));
   ~ControlLoop();
 
   // Starts the thread; asks for SCHED_FIFO at `priority` (0: don't) and mlockall (where
@@ -94,15 +101,17 @@ class ControlLoop {
 
  private:
   void run();
+  // Sleeps until a frame lands or `due`; true if a frame woke it.
+  bool wait_for_frame(TimePoint last_tick, TimePoint due);
   void tick(TimePoint now);
   void swap_in_new_set();
   void publish_status(TimePoint now, const core::ControlOutput& out);
-  TimePoint aligned(TimePoint deadline) const;
 
   core::Controller& controller_;
   std::chrono::nanoseconds period_;
   LoopChannels& channels_;
-  std::chrono::nanoseconds align_after_;
+  std::chrono::nanoseconds frame_grace_;
+  std::uint32_t frames_seen_ = 0;  // the signal's sequence when the last frame was taken
   Thread thread_;
   std::promise<void> finished_;
   std::future<void> finished_future_ = finished_.get_future();

@@ -84,6 +84,8 @@ class SerialLink {
   void send_one_copy();
   void trace(std::span<const std::uint8_t> payload);
   void read();
+  void hold_until(std::size_t bytes);
+  void take(std::span<const std::uint8_t> bytes);
   void write_next();
   void arm_watchdog();
   void set_latency_timer();
@@ -98,6 +100,7 @@ class SerialLink {
   asio::steady_timer brc_timer_;
   DeviceWatch device_watch_;
   std::array<std::uint8_t, 1024> buffer_{};
+  unsigned char vmin_ = 0;  // the tty's VMIN as last set; 0: not yet
   std::deque<oi::Bytes> writes_;
   bool writing_ = false;
   std::vector<std::uint8_t> request_;  // the stream's list, second copies included

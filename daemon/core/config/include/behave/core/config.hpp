@@ -40,8 +40,11 @@ struct Config {
   double reconnect_max_s = 5.0;      // robot.reconnect_max_s: backoff ceiling
   double keep_awake_s = 60.0;        // robot.keep_awake_s: BRC pulse when docked
 
-  double period_ms = 15.0;       // control.period_ms
-  double align_after_ms = 1.0;   // control.align_after_ms: tick this long after a frame; 0 = off
+  double period_ms = 15.0;  // control.period_ms
+  // control.frame_grace_ms: a tick follows each frame as it lands; with no frame this long
+  // past a period after the last tick, the loop ticks without one.
+  double frame_grace_ms = 4.0;
+  double align_after_ms = 1.0;   // no longer used (the loop wakes on each frame); still read
   int realtime_priority = 50;    // control.realtime_priority: SCHED_FIFO, 0 = off
   bool lock_memory = true;       // control.lock_memory: mlockall
   double stale_after_ms = 60.0;  // control.stale_after_ms: no motion on older frames
