@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
     frame.oi_mode = OiMode::safe;
     frame.present.bits = ~std::uint64_t{0};
     TimePoint next = Clock::now();
-    core::ControlOutput out;
+    io::TickOutput out;
     std::uint64_t wakes;
     while (feeding) {
       next += period;

@@ -32,6 +32,7 @@ add_library(behave_io STATIC
   io/src/memory_lock.cpp
   io/src/thread.cpp
   io/src/reload_worker.cpp
+  io/src/robot_wire.cpp
   io/src/log.cpp
   io/src/notify.cpp
   io/src/serial_link.cpp

@@ -91,6 +91,33 @@ TEST(Daemon, DrivesWhatTheWinningBehaviourProposesRightWheelFirst) {
   EXPECT_EQ(drive->mode, "safe");
 }
 
+// Each frame wakes the control thread, which writes the drive itself; the robot gets every
+// command whole: nothing the I/O thread writes (Start, the stream) cuts into one.
+TEST(Daemon, TheControlThreadWakesOnEachFrameAndWritesItsDrivesWhole) {
+  DaemonRig rig(shipped_world("seed-arena"));
+  rig.start_daemon(rig.write_config(scripted_behaviour("drive", 100, 120)));
+  int drives_seen = 0;
+  std::vector<int> strange;
+  const auto hundredth = rig.wait_for([&](const Rx& rx) {
+    if (!rx.event.empty()) return false;  // the simulator's own events, not commands
+    if (rx.op == op_drive_direct) ++drives_seen;
+    const bool known = rx.op == op_start || rx.op == op_safe || rx.op == op_full ||
+                       rx.op == op_stream || rx.op == op_drive_direct;
+    if (!known || (rx.op == op_drive_direct && rx.data.size() != 4)) strange.push_back(rx.op);
+    return drives_seen == 100;
+  });
+  ASSERT_TRUE(hundredth);
+  EXPECT_THAT(strange, IsEmpty());
+  ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
+  test::ApiClient c(rig.socket_path());
+  ASSERT_TRUE(c.receive_class("VERSION"));
+  const auto stats = c.request({{"class", "stats"}});
+  ASSERT_TRUE(stats);
+  const auto& loop = (*stats)["loop"];
+  EXPECT_GT(loop["frame_wakes"].get<int>(), 50) << loop.dump();
+  EXPECT_GT(loop["commands"]["written_by_control"].get<int>(), 50) << loop.dump();
+}
+
 // The order, not the latency (a loaded machine stretches that; it is not a test's to time):
 // once the stream stalls, the next drive command stops the robot, nothing moves it until
 // frames come again, and then it drives again.

@@ -134,13 +134,24 @@ void ControlLoop::tick(TimePoint now) {
   while (count < requests_.size() && channels_.requests.pop(requests_[count]))
     ++count;
   const auto started = Clock::now();
-  const core::ControlOutput out = controller_.step(frame_, now, std::span(requests_.data(), count));
+  TickOutput out;
+  static_cast<core::ControlOutput&>(out) =
+      controller_.step(frame_, now, std::span(requests_.data(), count));
   stats_.tick_time.record(Clock::now() - started);
   if (out.fresh) stats_.sensor_age.record(now - frame_.stamp);
   if (out.vetoed_by != core::Veto::none) ++stats_.vetoes[static_cast<std::size_t>(out.vetoed_by)];
   ++stats_.ticks;
+  if (!out.commands.empty()) {
+    out.on_wire = channels_.wire.try_write(out.commands);
+    if (out.on_wire) out.written_at = Clock::now();
+    ++(out.on_wire ? stats_.written_on_wire : stats_.handed_over);
+  }
   publish_status(now, out);  // before the output, so the I/O thread sees both together
-  if (!channels_.outputs.push(out)) ++stats_.outputs_dropped;
+  if (!channels_.outputs.push(out)) {
+    ++stats_.outputs_dropped;
+  } else if (!out.on_wire && !out.commands.empty()) {
+    channels_.wire.handed_over();
+  }
   const std::uint64_t one = 1;
   [[maybe_unused]] const auto written = ::write(channels_.wake_io_fd, &one, sizeof one);
 }

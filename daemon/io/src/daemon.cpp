@@ -135,6 +135,7 @@ void Daemon::start_link() {
   link.stream_retries = config_.stream_retries;
   link.reconnect_max = ms_from(config_.reconnect_max_s * 1000);
   link.trace_frames_path = options_.trace_frames_path;
+  link.wire = &channels_.wire;
   link.mode_at_start = [this]() -> std::optional<oi::Bytes> {
     // Before the first tick the config's start mode, then the mode the last tick ran in.
     const auto mode =
@@ -328,6 +329,8 @@ void Daemon::wait_for_outputs() {
 }
 
 void Daemon::drain_outputs() {
+  // Read before the pops: every output counted in it is among them.
+  const std::uint64_t handed = channels_.wire.handed();
   std::size_t count = 0;
   while (count < drained_.size() && channels_.outputs.pop(drained_[count]))
     ++count;
@@ -336,20 +339,24 @@ void Daemon::drain_outputs() {
   channels_.status.take(status_);
   for (std::size_t i = 0; i < count; ++i)
     act(drained_[i]);
+  link_->flushed_when_written(handed);
   std::unique_ptr<BehaviourSet> retired;
   while (channels_.retired_set.pop(retired))
     retired.reset();  // destroyed here, off the control thread
 }
 
 // The tick's effect, carried as it is: every command whole, in order.
-void Daemon::act(const core::ControlOutput& out) {
+void Daemon::act(const TickOutput& out) {
   if (out.new_behaviour_set) reload_took_effect();
   forget_enabled_quarantines(out);
   housekeeping_->set_mode(out.mode);
   events_->tick(out, status_);
-  for (const auto& command : out.commands)
-    link_->send(bytes_of(command));
-  if (out.send_drive && out.fresh) sense_to_act_.record(Clock::now() - out.frame_stamp);
+  if (!out.on_wire) {
+    for (const auto& command : out.commands)
+      link_->send(bytes_of(command));
+  }
+  const TimePoint written = out.on_wire ? out.written_at : Clock::now();
+  if (out.send_drive && out.fresh) sense_to_act_.record(written - out.frame_stamp);
   control_api_->answer(out.replies);
 }
 
@@ -439,7 +446,7 @@ void Daemon::shutdown() {
     std::_Exit(1);  // its code is still running: no destructor may pull it from under it
   }
   // What the last ticks decided is not sent: the robot has been told to stop.
-  core::ControlOutput discarded;
+  TickOutput discarded;
   while (channels_.outputs.pop(discarded)) {
   }
   channels_.status.take(status_);

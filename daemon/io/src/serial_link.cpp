@@ -91,6 +91,11 @@ SerialLink::Opened SerialLink::open() {
     return Opened::retrying;
   }
   if (settings_.set_latency_timer) set_latency_timer();
+  if (settings_.wire) {
+    hold_wire();
+    settings_.wire->set_fd(port_.native_handle());
+    release_wire();
+  }
   vmin_ = 0;  // a new descriptor: VMIN is set again by the first read
   backoff_ = std::chrono::milliseconds(100);
   retries_ = 0;
@@ -180,12 +185,35 @@ void SerialLink::close() {
   boost::system::error_code ignored;
   watchdog_.cancel();
   brc_timer_.cancel();
+  hold_wire();  // the control thread never writes to a closed (or reused) descriptor
+  if (settings_.wire) settings_.wire->set_fd(-1);
   if (port_.is_open()) {
     release_device(port_.native_handle());
     port_.close(ignored);
   }
   writes_.clear();
   writing_ = false;
+  release_wire();
+}
+
+// While the link writes, the wire is its own: the control thread hands its commands over.
+void SerialLink::hold_wire() {
+  if (!settings_.wire || holding_wire_) return;
+  settings_.wire->lock();
+  holding_wire_ = true;
+}
+
+// Nothing left to write: what was handed over is out (or was dropped with the port).
+void SerialLink::release_wire() {
+  if (!settings_.wire || !holding_wire_) return;
+  settings_.wire->flushed(handed_queued_);
+  holding_wire_ = false;
+  settings_.wire->unlock();
+}
+
+void SerialLink::flushed_when_written(std::uint64_t handed) {
+  handed_queued_ = handed;
+  if (settings_.wire && !holding_wire_) settings_.wire->flushed(handed);
 }
 
 // One wake per frame: the tty holds the reader back (VMIN) until the bytes that can complete
@@ -279,9 +307,11 @@ void SerialLink::send(oi::Bytes command) {
 void SerialLink::write_next() {
   if (writes_.empty()) {
     writing_ = false;
+    release_wire();
     return;
   }
   writing_ = true;
+  hold_wire();
   asio::async_write(
       port_, asio::buffer(writes_.front()),
       [this, generation = generation_](const boost::system::error_code& ec, std::size_t) {
@@ -298,11 +328,14 @@ void SerialLink::write_next() {
 
 void SerialLink::write_now(const std::vector<oi::Bytes>& commands) {
   if (!port_.is_open()) return;
+  const bool held = holding_wire_;
+  hold_wire();
   boost::system::error_code ec;
   for (const auto& c : commands) {
     asio::write(port_, asio::buffer(c), ec);
-    if (ec) return;
+    if (ec) break;
   }
+  if (!held) release_wire();
 }
 
 int SerialLink::native_handle() {

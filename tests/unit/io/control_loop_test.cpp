@@ -56,7 +56,7 @@ TEST(ControlLoop, RequestsAreAnsweredInTheOutputOfTheTickThatTookThem) {
   idle.mode = core::ModeRequest::idle;
   idle.ticket = 42;
   ASSERT_TRUE(channels.requests.push(idle));
-  core::ControlOutput out;
+  TickOutput out;
   bool answered = false;
   const auto deadline = Clock::now() + 20s;
   while (!answered && Clock::now() < deadline) {

@@ -13,6 +13,7 @@
 #include "behave/core/histogram.hpp"
 #include "behave/io/frame_signal.hpp"
 #include "behave/io/mailbox.hpp"
+#include "behave/io/robot_wire.hpp"
 #include "behave/io/thread.hpp"
 
 namespace behave::io {
@@ -42,10 +43,12 @@ struct BehaviourStatus {
 struct LoopStats {
   std::uint64_t ticks = 0;
   std::uint64_t missed_cycles = 0;
-  std::uint64_t frame_wakes = 0;      // ticks woken by a frame as it landed
-  std::uint64_t deadline_wakes = 0;   // ticks with no frame in time: the fixed-rate fallback
+  std::uint64_t frame_wakes = 0;         // ticks woken by a frame as it landed
+  std::uint64_t deadline_wakes = 0;      // ticks with no frame in time: the fixed-rate fallback
+  std::uint64_t written_on_wire = 0;  // ticks whose commands the control thread wrote itself
+  std::uint64_t handed_over = 0;      // ticks whose commands it left to the I/O thread
   std::uint64_t frames_passed_over = 0;  // landed, then replaced by a newer before any tick
-  std::uint64_t outputs_dropped = 0;  // the I/O thread fell 64 ticks behind (never expected)
+  std::uint64_t outputs_dropped = 0;     // the I/O thread fell 64 ticks behind (never expected)
   std::array<std::uint64_t, core::veto_kinds> vetoes{};  // ticks the safety filter changed, by kind
   core::Histogram wake_lateness;  // each wake against what woke it: the frame or the deadline
   core::Histogram tick_time;      // Controller::step
@@ -64,11 +67,19 @@ struct StatusSnapshot {
 
 using BehaviourSet = std::vector<core::GuardedBehaviour>;
 
+// A tick's output as it reaches the I/O thread: its commands already on the wire, written by
+// the control thread, or left for the I/O thread to write.
+struct TickOutput : core::ControlOutput {
+  bool on_wire = false;
+  TimePoint written_at{};
+};
+
 struct LoopChannels {
   LatestValue<SensorFrame> frames;                          // I/O → control
   FrameSignal frame_landed;                                 // I/O → control, after each frame
   SpscQueue<core::ControlRequest, 64> requests;             // I/O → control
-  SpscQueue<core::ControlOutput, 64> outputs;               // control → I/O
+  SpscQueue<TickOutput, 64> outputs;                        // control → I/O
+  RobotWire wire;                                           // both: the serial descriptor
   LatestValue<StatusSnapshot> status;                       // control → I/O
   SpscQueue<std::unique_ptr<BehaviourSet>, 2> next_set;     // I/O → control: a reload
   SpscQueue<std::unique_ptr<BehaviourSet>, 2> retired_set;  // control → I/O: to destroy there

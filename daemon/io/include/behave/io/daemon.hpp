@@ -51,7 +51,7 @@ class Daemon {
   void on_link(LinkState state, const std::string& why);
   void wait_for_outputs();
   void drain_outputs();
-  void act(const core::ControlOutput& out);
+  void act(const TickOutput& out);
   void reload(ChangeDone done);
   void finish_reload(PreparedReload prepared);
   void refuse_reload(const std::string& error);
@@ -91,7 +91,7 @@ class Daemon {
   std::vector<std::pair<std::string, core::FileIdentity>> plugin_files_;
   std::optional<core::QuarantineStore> quarantine_store_;
   std::vector<core::QuarantineRecord> persisted_;  // quarantines the store holds
-  std::vector<core::ControlOutput> drained_;       // one drain's outputs, reused
+  std::vector<TickOutput> drained_;                // one drain's outputs, reused
   core::Histogram sense_to_act_;                   // frame arrival to its drive being written
   StatusSnapshot status_;                          // the newest the control thread published
   ChangeDone reload_done_;                         // a reload waiting for its set to run

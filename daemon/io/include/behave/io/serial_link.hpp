@@ -14,6 +14,7 @@
 
 #include "behave/io/asio.hpp"
 #include "behave/io/device_watch.hpp"
+#include "behave/io/robot_wire.hpp"
 #include "behave/oi/commands.hpp"
 #include "behave/oi/sensor_stream.hpp"
 #include "behave/result.hpp"
@@ -34,6 +35,9 @@ struct LinkSettings {
   // Sent between Start and the stream request when the daemon means to drive (Safe or Full),
   // so the robot is in its drive mode by the first frame; none when it does not.
   std::function<std::optional<oi::Bytes>()> mode_at_start;
+  // Shared with the control thread, which writes its ticks' commands itself while the link
+  // is not writing (robot_wire.hpp); none: every command goes through the link.
+  RobotWire* wire = nullptr;
 };
 
 enum class LinkState { closed, opening, streaming, stalled };
@@ -64,6 +68,9 @@ class SerialLink {
   void send(oi::Bytes command);
   // Writes these at once, blocking, bypassing the queue (shutdown and fatal paths).
   void write_now(const std::vector<oi::Bytes>& commands);
+  // The control thread's commands handed over up to `handed` are all queued by now: once
+  // they are written it may write its own again.
+  void flushed_when_written(std::uint64_t handed);
   void close();
   // Pulses BRC low through RTS to keep a Passive robot awake; false if the port cannot.
   bool pulse_brc();
@@ -87,6 +94,8 @@ class SerialLink {
   void hold_until(std::size_t bytes);
   void take(std::span<const std::uint8_t> bytes);
   void write_next();
+  void hold_wire();
+  void release_wire();
   void arm_watchdog();
   void set_latency_timer();
   void set_state(LinkState state, const std::string& why);
@@ -103,6 +112,8 @@ class SerialLink {
   unsigned char vmin_ = 0;  // the tty's VMIN as last set; 0: not yet
   std::deque<oi::Bytes> writes_;
   bool writing_ = false;
+  bool holding_wire_ = false;          // the control thread may not write
+  std::uint64_t handed_queued_ = 0;    // what flushed_when_written last said
   std::vector<std::uint8_t> request_;  // the stream's list, second copies included
   oi::SensorStream stream_;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> frame_trace_{nullptr, std::fclose};
