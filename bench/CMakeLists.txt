@@ -1,5 +1,10 @@
 find_package(benchmark REQUIRED)
 
+# The bare C reference reader beside the daemon (bench/sense_to_act.sh).
+enable_language(C)
+add_executable(bench_bare_reader bare_reader.c)
+target_compile_options(bench_bare_reader PRIVATE -Wall -Wextra -Wpedantic -Werror)
+
 add_executable(bench_stream_parser stream_parser_bench.cpp)
 target_link_libraries(bench_stream_parser PRIVATE behave::oi benchmark::benchmark)
 behave_warnings(bench_stream_parser)

@@ -88,6 +88,8 @@ int main(int argc, char** argv) {
   serve->add_flag("--no-pacing", no_pacing, "send bytes at once, not at the 115200 wire rate");
   serve->add_flag("--echo", serve_options.echo,
                   "print each command received and each event on stdout");
+  serve->add_flag("--echo-frames", serve_options.echo_frames,
+                  "print the CLOCK_MONOTONIC time each frame's last byte went out on stdout");
   serve->add_option("--trace-frames", serve_options.trace_frames_path,
                     "write a digest of every frame sent here, one per line");
   add_fault_options(*serve, sim_options.faults);

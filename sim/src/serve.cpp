@@ -79,6 +79,10 @@ class Cable {
     return plugged() && ::ioctl(pty_.slave_fd(), TIOCGEXCL, &exclusive) == 0 && exclusive != 0;
   }
 
+  // A frame is among the bytes queued next; its last byte is the last of them (frames are
+  // what the robot sends; nothing else is queued behind one within a step).
+  void frame_queued() { frame_queued_ = true; }
+
   void queue(const oi::Bytes& bytes) {
     if (plugged()) pending_.insert(pending_.end(), bytes.begin(), bytes.end());
   }
@@ -103,6 +107,7 @@ class Cable {
     // A full pty buffer (the host is not reading) keeps the rest for later, in order.
     const ssize_t written = ::write(pty_.master_fd(), chunk, allowed);
     if (written > 0) pending_.erase(pending_.begin(), pending_.begin() + written);
+    if (written > 0 && pending_.empty() && frame_queued_) echo_frame_out();
     if (pending_.size() > max_pending_bytes) pending_.clear();  // nobody is listening
   }
 
@@ -113,7 +118,15 @@ class Cable {
   const ServeOptions& options_;
   Pty pty_;
   std::deque<std::uint8_t> pending_;
+  void echo_frame_out() {
+    frame_queued_ = false;
+    if (!options_.echo_frames) return;
+    const double wall = std::chrono::duration<double>(WallClock::now().time_since_epoch()).count();
+    std::printf("frame wall=%.6f\n", wall);
+  }
+
   WallClock::time_point last_release_;
+  bool frame_queued_ = false;
 };
 
 bool in_window(double t, double at, double length) {
@@ -174,10 +187,12 @@ int serve(Simulation& sim, const ServeOptions& options, const std::atomic<bool>&
       std::cerr << "behave-sim: cannot write " << options.trace_frames_path << '\n';
       return 1;
     }
-    sim.on_frame_sent([file = frame_trace.get()](std::span<const std::uint8_t> frame) {
-      std::fprintf(file, "%016llx\n", static_cast<unsigned long long>(oi::frame_digest(frame)));
-    });
   }
+  sim.on_frame_sent([&cable, file = frame_trace.get()](std::span<const std::uint8_t> frame) {
+    cable.frame_queued();
+    if (file)
+      std::fprintf(file, "%016llx\n", static_cast<unsigned long long>(oi::frame_digest(frame)));
+  });
   std::cout << "device: " << options.link_path << std::endl;
   if (options.echo) echo_commands(sim);
   std::size_t events_echoed = 0;

@@ -25,6 +25,14 @@ std::chrono::nanoseconds monotonic_now() {
   return Clock::now().time_since_epoch();
 }
 
+// The stack a tick may use, touched before the first: its pages are resident (and locked,
+// under mlockall) before any tick needs them, not faulted in during one.
+[[gnu::noinline]] void prefault_stack() {
+  volatile char probe[prefault_stack_bytes];
+  for (std::size_t at = 0; at < sizeof probe; at += 4096)
+    probe[at] = 0;
+}
+
 }  // namespace
 
 ControlLoop::ControlLoop(core::Controller& controller, std::chrono::nanoseconds period,
@@ -79,6 +87,7 @@ bool ControlLoop::stop_within(std::chrono::milliseconds timeout) {
 }
 
 void ControlLoop::run() {
+  prefault_stack();
   TimePoint last_tick = Clock::now();
   TimePoint due = last_tick + period_ + frame_grace_;
   while (running_.load(std::memory_order_relaxed)) {

@@ -24,7 +24,7 @@ class JournalPrefix : public spdlog::custom_flag_formatter {
   }
 };
 
-constexpr std::size_t queue_lines = 4096;
+constexpr std::size_t queue_lines = 1024;  // about 400 KiB, all of it resident
 bool asynchronous = false;
 
 void configure(spdlog::logger& logger, bool debug) {

@@ -51,7 +51,11 @@ MemoryLockOutcome lock_memory_within_limits(std::size_t headroom_bytes) {
                          "may page-fault"};
     }
   }
-  if (::mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
+  // Locked as each page is first touched (MCL_ONFAULT, Linux 4.4): what the hot path uses is
+  // resident and never paged out, and the libraries' code it never runs is not read in
+  // and pinned; mlockall without it made 12 MiB resident where 7 are used.
+  if (::mlockall(MCL_CURRENT | MCL_FUTURE | MCL_ONFAULT) != 0 &&
+      (errno != EINVAL || ::mlockall(MCL_CURRENT | MCL_FUTURE) != 0)) {
     return {false, std::string("control.lock_memory: mlockall refused (") + std::strerror(errno) +
                        "): the control thread may page-fault"};
   }

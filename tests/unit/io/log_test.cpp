@@ -30,7 +30,7 @@ TEST(Log, AReaderThatDoesNotReadNeverBlocksTheCallerAndDropsAreCounted) {
     [[maybe_unused]] const auto n = ::read(pipe_fds[0], sink, sizeof sink);
   }
   ::dup2(saved_stderr, STDERR_FILENO);
-  EXPECT_GT(dropped, 10000U) << "the queue holds 4096 lines and the pipe a few dozen";
+  EXPECT_GT(dropped, 10000U) << "the queue holds 1024 lines and the pipe a few dozen";
   spdlog::drop_all();
   ::close(pipe_fds[0]);
   ::close(pipe_fds[1]);

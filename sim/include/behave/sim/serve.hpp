@@ -14,6 +14,7 @@ struct ServeOptions {
   std::string svg_path;           // written at exit when set
   double duration_s = 0.0;        // stop after this much simulated time; 0 = until a signal
   bool echo = false;              // print every command received and every event on stdout
+  bool echo_frames = false;       // print "frame wall=SECONDS" as each frame's last byte goes out
   std::string trace_frames_path;  // one digest line per frame sent (oi::frame_digest), if set
 };
 

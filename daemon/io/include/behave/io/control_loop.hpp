@@ -22,6 +22,9 @@ inline constexpr std::size_t max_reported_behaviours = 16;
 // The control thread's stack: the controller and the shipped behaviours use a few KiB; a
 // plugin gets the rest. Explicit, because mlockall locks all of it.
 inline constexpr std::size_t control_stack_bytes = 1 << 20;
+// Of which this much is made resident before the first tick (memory is locked as it is
+// touched): many times what the shipped behaviours use.
+inline constexpr std::size_t prefault_stack_bytes = 128 << 10;
 // What mlockall must leave unlocked-but-lockable for the mappings that follow it (thread
 // stacks, the API's buffers, a reload's plugins).
 inline constexpr std::size_t lock_headroom_bytes = 32 << 20;
@@ -45,8 +48,8 @@ struct LoopStats {
   std::uint64_t missed_cycles = 0;
   std::uint64_t frame_wakes = 0;         // ticks woken by a frame as it landed
   std::uint64_t deadline_wakes = 0;      // ticks with no frame in time: the fixed-rate fallback
-  std::uint64_t written_on_wire = 0;  // ticks whose commands the control thread wrote itself
-  std::uint64_t handed_over = 0;      // ticks whose commands it left to the I/O thread
+  std::uint64_t written_on_wire = 0;     // ticks whose commands the control thread wrote itself
+  std::uint64_t handed_over = 0;         // ticks whose commands it left to the I/O thread
   std::uint64_t frames_passed_over = 0;  // landed, then replaced by a newer before any tick
   std::uint64_t outputs_dropped = 0;     // the I/O thread fell 64 ticks behind (never expected)
   std::array<std::uint64_t, core::veto_kinds> vetoes{};  // ticks the safety filter changed, by kind

@@ -10,7 +10,7 @@ namespace behave::io {
 // Synchronous: for start-up and the one-shot commands (--check-config), whose lines must
 // all come out before they exit.
 void init_logging(bool debug);
-// From here on a line is queued (at most 4096) and written by a logging thread: a journal
+// From here on a line is queued (at most 1024) and written by a logging thread: a journal
 // or a pipe that reads slowly never blocks the I/O thread (or anyone); when the queue is
 // full the oldest line is dropped and counted.
 void log_asynchronously();
