@@ -1,10 +1,15 @@
 // The socket API under load, against a running behaved:
+//   0. status requests per second over raw sockets, 1 and 8 clients back to back, each
+//      reply read to its newline and not parsed (as redis-benchmark reads redis's), beside
+//      redis GET of a value of the same size (bench/api_bench.sh);
 //   1. status requests per second and their latency, one client, back to back;
 //   2. the control loop's wake lateness with no clients, then with 64 watchers at the
 //      tick rate (all read by this program), from the daemon's own histogram (STATS).
 // With DAEMON_PID, also the daemon's CPU (user + system, of one core) in each window.
 //   bench_api SOCKET [SECONDS] [DAEMON_PID]
 #include <poll.h>
+#include <sys/socket.h>
+#include <sys/un.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -89,6 +94,58 @@ void report(const char* what, const std::vector<std::uint64_t>& a,
               quantile(a, b, 0.99), middle_us(top));
 }
 
+// Raw clients, all on one thread as redis-benchmark's are: each connects, reads its VERSION
+// line, then asks for STATUS again as soon as the reply's newline is in.
+struct RawClient {
+  int fd = -1;
+  bool version_read = false;
+  std::size_t line = 0;
+};
+
+bool connect_raw(RawClient& c, const std::string& socket) {
+  c.fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  sockaddr_un addr{};
+  addr.sun_family = AF_UNIX;
+  std::strncpy(addr.sun_path, socket.c_str(), sizeof addr.sun_path - 1);
+  return c.fd >= 0 && ::connect(c.fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0;
+}
+
+void raw_status_rate(const std::string& socket, int count, std::chrono::seconds seconds) {
+  static constexpr char request[] = "{\"class\":\"status\"}\n";
+  std::vector<RawClient> clients(static_cast<std::size_t>(count));
+  std::vector<pollfd> fds;
+  for (auto& c : clients) {
+    if (!connect_raw(c, socket)) return;
+    fds.push_back({c.fd, POLLIN, 0});
+  }
+  std::uint64_t replies = 0;
+  std::size_t reply_bytes = 0;
+  char buffer[65536];
+  const auto end = SteadyClock::now() + seconds;
+  while (SteadyClock::now() < end) {
+    if (::poll(fds.data(), fds.size(), 100) <= 0) continue;
+    for (std::size_t k = 0; k < fds.size(); ++k) {
+      if (!(fds[k].revents & POLLIN)) continue;
+      auto& c = clients[k];
+      const auto n = ::read(c.fd, buffer, sizeof buffer);
+      if (n <= 0) return;
+      for (ssize_t i = 0; i < n; ++i) {
+        ++c.line;
+        if (buffer[i] != '\n') continue;
+        if (c.version_read) ++replies, reply_bytes = c.line;
+        c.version_read = true;
+        c.line = 0;
+        if (::write(c.fd, request, sizeof request - 1) <= 0) return;
+      }
+    }
+  }
+  for (auto& c : clients)
+    ::close(c.fd);
+  std::printf("status requests, %d raw client(s) on one thread: %.0f /s (replies of %zu bytes)\n",
+              count, static_cast<double>(replies) / static_cast<double>(seconds.count()),
+              reply_bytes);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -105,6 +162,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "no daemon on %s\n", socket.c_str());
     return 3;
   }
+  raw_status_rate(socket, 1, seconds);
+  raw_status_rate(socket, 8, seconds);
   std::vector<double> latency_us;
   const auto end = SteadyClock::now() + seconds;
   while (SteadyClock::now() < end) {

@@ -36,5 +36,7 @@ target_compile_definitions(integration_sdk PRIVATE
   BEHAVE_INSTALLED_PLUGIN_DIR="${BEHAVE_TEST_PREFIX}/${BEHAVE_PLUGIN_INSTALL_DIR}")
 add_dependencies(integration_sdk behaved behave-sim docking obstacle_avoidance wall_following)
 gtest_discover_tests(integration_sdk DISCOVERY_TIMEOUT 30
-                     PROPERTIES FIXTURES_REQUIRED "installed;example_plugin"
+                     # One fixture: a list would be split by gtest_discover_tests into two
+                     # properties. The example's build itself requires the install.
+                     PROPERTIES FIXTURES_REQUIRED example_plugin
                                 RESOURCE_LOCK install_prefix)

@@ -44,7 +44,11 @@ pid_t live_server_on(const std::string& path) {
 }  // namespace
 
 ApiServer::ApiServer(asio::io_context& io, ApiBackend& backend, ApiSettings settings)
-    : backend_(backend), settings_(std::move(settings)), acceptor_(io), accept_retry_(io) {}
+    : backend_(backend),
+      settings_(std::move(settings)),
+      acceptor_(io),
+      accept_retry_(io),
+      watch_timer_(io) {}
 
 ApiServer::~ApiServer() {
   close();
@@ -103,6 +107,7 @@ void ApiServer::close() {
     std::error_code fs_ec;
     std::filesystem::remove(settings_.path, fs_ec);
   }
+  watch_timer_.cancel();
   auto sessions = sessions_;
   for (const auto& s : sessions)
     s->close();
@@ -174,6 +179,51 @@ void ApiServer::forget(ApiSession* session) {
     }
   }
   counters_.clients = sessions_.size();
+}
+
+namespace {
+
+std::chrono::nanoseconds top_watch_period(const ApiSettings& s) {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double>(1.0 / s.max_watch_rate_hz));
+}
+
+}  // namespace
+
+void ApiServer::watch_started() {
+  if (watch_timer_running_) return;
+  watch_timer_running_ = true;
+  watch_timer_.expires_after(top_watch_period(settings_));
+  watch_timer_.async_wait([this](const boost::system::error_code& ec) {
+    if (ec) {
+      watch_timer_running_ = false;
+      return;
+    }
+    feed_watchers();
+  });
+}
+
+void ApiServer::feed_watchers() {
+  watchers_.clear();  // a send may drop a slow client and change the set: a copy is fed
+  for (const auto& s : sessions_) {
+    if (s->watching()) watchers_.push_back(s);
+  }
+  const auto now = WatchClock::now();
+  const auto top = top_watch_period(settings_);
+  for (const auto& s : watchers_)
+    s->feed_watch(now, top);
+  watch_timer_running_ = false;
+  if (watchers_.empty()) return;
+  watchers_.clear();
+  watch_timer_running_ = true;
+  watch_timer_.expires_at(watch_timer_.expiry() + top);  // fixed rate, not drifting
+  watch_timer_.async_wait([this](const boost::system::error_code& ec) {
+    if (ec) {
+      watch_timer_running_ = false;
+      return;
+    }
+    feed_watchers();
+  });
 }
 
 void ApiServer::broadcast(const json& event) {

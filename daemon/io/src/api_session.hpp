@@ -53,13 +53,14 @@ inline std::shared_ptr<const std::string> line_with_id(std::shared_ptr<const std
 
 }  // namespace
 
+using WatchClock = asio::steady_timer::clock_type;
+
 class ApiSession : public std::enable_shared_from_this<ApiSession> {
  public:
   ApiSession(ApiServer& server, Local::socket socket, Peer peer, bool privileged)
       : server_(server),
         socket_(std::move(socket)),
         input_(server.settings_.max_line_bytes + 1),
-        watch_timer_(socket_.get_executor()),
         idle_timer_(socket_.get_executor()),
         uid_(peer.uid),
         gid_(peer.gid),
@@ -70,6 +71,7 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
               {"release", BEHAVE_VERSION},
               {"proto_major", core::protocol_major},
               {"proto_minor", core::protocol_minor}});
+    arm_idle_timer(server_.settings_.idle_timeout);
     read();
   }
 
@@ -94,11 +96,19 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
   }
 
   bool watching() const { return watching_; }
+  // The server's watch timer, at the top rate: a STATUS if this watcher's turn has come
+  // (within half the top period, so a watcher at the top rate gets every one).
+  void feed_watch(WatchClock::time_point now, std::chrono::nanoseconds top_period) {
+    if (!watching_ || closed_ || now + top_period / 2 < next_watch_at_) return;
+    send(server_.backend_.status_line());
+    next_watch_at_ += period_;
+    if (next_watch_at_ + top_period < now) next_watch_at_ = now + period_;  // fell behind
+  }
+
   void close() {
     if (closed_) return;
     closed_ = true;
     boost::system::error_code ignored;
-    watch_timer_.cancel();
     idle_timer_.cancel();
     socket_.close(ignored);
     server_.forget(this);
@@ -106,20 +116,26 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
 
  private:
   void read() {
-    arm_idle_timer();
+    reading_ = true;
+    last_line_at_ = asio::steady_timer::clock_type::now();
     asio::async_read_until(socket_, input_, '\n',
                            [self = shared_from_this()](const boost::system::error_code& ec,
                                                        std::size_t n) { self->on_line(ec, n); });
   }
 
-  // A silent client holding no watch only takes a slot: closed after idle_timeout.
-  void arm_idle_timer() {
-    if (server_.settings_.idle_timeout.count() <= 0) return;
-    idle_timer_.expires_after(server_.settings_.idle_timeout);
-    idle_timer_.async_wait([weak = weak_from_this()](const boost::system::error_code& ec) {
+  // A silent client holding no watch only takes a slot: closed after idle_timeout. One timer
+  // for the session's life, not one per request: when it fires it looks at how long the
+  // client has been silent and waits out the rest.
+  void arm_idle_timer(std::chrono::nanoseconds after) {
+    const auto idle = server_.settings_.idle_timeout;
+    if (idle.count() <= 0) return;
+    idle_timer_.expires_after(after);
+    idle_timer_.async_wait([weak = weak_from_this(), idle](const boost::system::error_code& ec) {
       auto self = weak.lock();
       if (ec || !self || self->closed_) return;
-      if (self->watching_) return self->arm_idle_timer();
+      const auto silent = asio::steady_timer::clock_type::now() - self->last_line_at_;
+      if (self->watching_ || !self->reading_) return self->arm_idle_timer(idle);
+      if (silent < idle) return self->arm_idle_timer(idle - silent);
       ++self->server_.counters_.closed_idle;
       self->send(error_reply("idle for " +
                              std::to_string(self->server_.settings_.idle_timeout.count() / 1000) +
@@ -131,7 +147,7 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
 
   void on_line(const boost::system::error_code& ec, std::size_t n) {
     if (closed_) return;
-    idle_timer_.cancel();
+    reading_ = false;
     if (ec == asio::error::not_found) {  // the buffer filled without a newline
       ++server_.counters_.errors;
       send(error_reply("request line longer than " +
@@ -158,6 +174,10 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
   // False while a change is under way (reading resumes when it is answered).
   bool handle(const std::string& line) {
     ++server_.counters_.requests;
+    if (line == R"({"class":"status"})") {  // the commonest request, matched as bytes
+      send(server_.backend_.status_line());
+      return true;
+    }
     auto request = core::parse_api_request(line);
     if (!request) {
       ++server_.counters_.errors;
@@ -219,26 +239,17 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
 
   json watch(const core::ApiRequest& r) {
     watching_ = r.watch_on;
-    watch_timer_.cancel();
     // Clamped both ways: a tiny rate would overflow the timer's period.
     const double rate =
         std::clamp(r.rate_hz, core::min_watch_rate_hz, server_.settings_.max_watch_rate_hz);
     if (watching_) {
       period_ = std::chrono::duration_cast<std::chrono::nanoseconds>(
           std::chrono::duration<double>(1.0 / rate));
-      tick_watch();
+      next_watch_at_ = WatchClock::now() + period_;
+      server_.watch_started();
     }
     return with_id(
         json{{"class", "WATCH"}, {"enable", watching_}, {"rate_hz", watching_ ? rate : 0.0}}, r.id);
-  }
-
-  void tick_watch() {
-    watch_timer_.expires_after(period_);
-    watch_timer_.async_wait([self = shared_from_this()](const boost::system::error_code& ec) {
-      if (ec || self->closed_ || !self->watching_) return;
-      self->send(self->server_.backend_.status_line());
-      self->tick_watch();
-    });
   }
 
   void write_next() {
@@ -263,16 +274,18 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
   ApiServer& server_;
   Local::socket socket_;
   asio::streambuf input_;
-  asio::steady_timer watch_timer_;
   asio::steady_timer idle_timer_;
   std::deque<std::shared_ptr<const std::string>> writes_;
   std::size_t queued_bytes_ = 0;
   std::chrono::nanoseconds period_{0};
+  WatchClock::time_point next_watch_at_{};
   unsigned uid_ = 65534, gid_ = 65534;
   bool privileged_ = false;
   bool watching_ = false;
   bool closed_ = false;
   bool shutdown_after_writes_ = false;
+  bool reading_ = false;  // waiting for the client's next line (not for a change's answer)
+  asio::steady_timer::clock_type::time_point last_line_at_{};
 };
 
 }  // namespace behave::io

@@ -99,11 +99,18 @@ class ApiServer {
   void turn_away(asio::local::stream_protocol::socket& socket, const std::string& why);
   bool may_change(unsigned uid, unsigned gid) const;
   void forget(ApiSession* session);
+  // One timer at the top watch rate feeds every watcher, rather than a timer each: 64
+  // watchers cost about one timer's wakes. It runs while anyone watches.
+  void watch_started();
+  void feed_watchers();
 
   ApiBackend& backend_;
   ApiSettings settings_;
   asio::local::stream_protocol::acceptor acceptor_;
   asio::steady_timer accept_retry_;
+  asio::steady_timer watch_timer_;
+  bool watch_timer_running_ = false;
+  std::vector<std::shared_ptr<ApiSession>> watchers_;  // one feed's, reused
   std::set<std::shared_ptr<ApiSession>> sessions_;
   std::map<unsigned, int> sessions_by_uid_;               // unprivileged peers only
   LogLimiter turned_away_log_{std::chrono::seconds(10)};  // by uid: connections refused
