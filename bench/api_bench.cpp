@@ -157,13 +157,13 @@ int main(int argc, char** argv) {
   const auto seconds = std::chrono::seconds(argc > 2 ? std::atoi(argv[2]) : 20);
   const long daemon_pid = argc > 3 ? std::atol(argv[3]) : 0;
 
+  raw_status_rate(socket, 1, seconds);  // before `c` connects: it would idle out meanwhile
+  raw_status_rate(socket, 8, seconds);
   ApiClient c(socket);
   if (!c.receive_class("VERSION")) {
     std::fprintf(stderr, "no daemon on %s\n", socket.c_str());
     return 3;
   }
-  raw_status_rate(socket, 1, seconds);
-  raw_status_rate(socket, 8, seconds);
   std::vector<double> latency_us;
   const auto end = SteadyClock::now() + seconds;
   while (SteadyClock::now() < end) {
