@@ -114,6 +114,9 @@ int main(int argc, char** argv) {
   run->add_option("--set", run_options.world_overrides, set_help);
   run->add_option("--time-limit", run_options.time_limit_s, "simulated seconds per trial")
       ->capture_default_str();
+  run->add_option("--jobs", run_options.jobs,
+                  "trials run at once on this many threads (each trial's result is the same)")
+      ->check(CLI::Range(1, 64));
   run->add_option("--trace", run_options.trace_path,
                   "write every tick (time, pose, behaviour, action, IR, bump) to this file");
   run->add_flag("--json", run_options.json, "one JSON object per trial, then a summary");

@@ -1,10 +1,12 @@
 #include "behave/sim/run_command.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "behave/sim/runner.hpp"
 #include "behave/sim/world_loader.hpp"
@@ -65,6 +67,26 @@ json summary_json(const Summary& s) {
           {"quarantines", s.quarantines}};
 }
 
+// Trials taken in turn by `jobs` threads; the results in trial order. A trial depends only
+// on its seed (its own simulation, controller, plugins and clock), so each is the same
+// whichever thread ran it.
+template <class OptionsOf>
+std::vector<Result<TrialResult>> run_in_parallel(const RunSetup& setup, int trials, int jobs,
+                                                 OptionsOf options_of) {
+  std::vector<Result<TrialResult>> results(static_cast<std::size_t>(trials), Error{"not run"});
+  std::atomic<int> next{0};
+  std::vector<std::thread> workers;
+  for (int j = 0; j < std::min(jobs, trials); ++j) {
+    workers.emplace_back([&] {
+      for (int i = next++; i < trials; i = next++)
+        results[static_cast<std::size_t>(i)] = run_trial(setup, options_of(i));
+    });
+  }
+  for (auto& w : workers)
+    w.join();
+  return results;
+}
+
 }  // namespace
 
 int run_command(const RunOptions& o) {
@@ -81,25 +103,43 @@ int run_command(const RunOptions& o) {
   RunSetup setup{std::move(*world), std::move(*config), o.plugin_dir};
   setup.keep_svg = !o.svg_dir.empty();
   const bool docking_goal = setup.world.has_dock;
+  if (o.jobs > 1 && !o.trace_path.empty()) {
+    std::cerr << "behave-sim: --trace writes one trial's ticks after another: use --jobs 1\n";
+    return 2;
+  }
   std::vector<TrialResult> results;
   std::ofstream trace;
   if (!o.trace_path.empty()) trace.open(o.trace_path);
-  for (int i = 0; i < o.trials; ++i) {
+  const auto report = [&](Result<TrialResult>& r) {
+    if (!r) {
+      std::cerr << "behave-sim: " << r.error() << '\n';
+      return false;
+    }
+    if (setup.keep_svg)
+      std::ofstream(o.svg_dir + "/trial-" + std::to_string(r->seed) + ".svg") << r->svg;
+    if (o.json) std::cout << trial_json(*r).dump() << '\n';
+    results.push_back(std::move(*r));
+    return true;
+  };
+  const auto trial_options = [&](int i) {
     TrialOptions t;
     t.seed = o.seed + static_cast<std::uint64_t>(i);
     t.time_limit_s = o.time_limit_s;
     t.stop_when_docked = true;
     t.start_index = o.start_index;
     if (trace.is_open()) t.trace = &trace;
-    auto r = run_trial(setup, t);
-    if (!r) {
-      std::cerr << "behave-sim: " << r.error() << '\n';
-      return 1;
+    return t;
+  };
+  if (o.jobs <= 1) {
+    for (int i = 0; i < o.trials; ++i) {
+      auto r = run_trial(setup, trial_options(i));
+      if (!report(r)) return 1;
     }
-    if (setup.keep_svg)
-      std::ofstream(o.svg_dir + "/trial-" + std::to_string(t.seed) + ".svg") << r->svg;
-    if (o.json) std::cout << trial_json(*r).dump() << '\n';
-    results.push_back(std::move(*r));
+  } else {
+    auto all = run_in_parallel(setup, o.trials, o.jobs, trial_options);
+    for (auto& r : all) {
+      if (!report(r)) return 1;
+    }
   }
   const auto summary = summarise(results, docking_goal);
   if (o.json) {

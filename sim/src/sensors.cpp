@@ -72,14 +72,19 @@ bool robot_over_box(const Polygon& c, const Vec2& centre) {
 CliffReading read_cliffs(const World& world, const Pose& pose, std::mt19937_64& rng) {
   CliffReading out;
   std::normal_distribution<double> noise(0.0, std::max(world.noise.cliff_signal_sd, 1e-9));
-  const PlacedFrame frame = pose.placed();
   std::array<Vec2, cliff_sensor_mm.size()> at;
-  for (std::size_t i = 0; i < at.size(); ++i)
-    at[i] = frame.to_world(cliff_sensor_mm[i]);
+  bool placed = false;
   // Read every millisecond: only a cliff whose bounding box the robot is over (its cliff
-  // sensors are all within its radius) is tested, which is nearly none nearly always.
+  // sensors are all within its radius) is tested, which is nearly none nearly always, and
+  // only then are the sensors placed (a sine and a cosine).
   for (const auto& c : world.cliffs) {
     if (!robot_over_box(c, pose.position_mm)) continue;
+    if (!placed) {
+      const PlacedFrame frame = pose.placed();
+      for (std::size_t i = 0; i < at.size(); ++i)
+        at[i] = frame.to_world(cliff_sensor_mm[i]);
+      placed = true;
+    }
     for (std::size_t i = 0; i < at.size(); ++i)
       out.cliff[i] = out.cliff[i] || inside_polygon(c.points, at[i]);
   }
@@ -161,6 +166,11 @@ Pose docked_pose(const DockModel& dock) {
 DockContact read_dock_contact(const World& world, const Pose& pose) {
   if (!world.has_dock) return {};
   const auto& dock = world.dock;
+  // Read every millisecond: far from the dock (the contacts engage within a few cm of the
+  // docked pose, `reach` from the dock's centre) there is nothing to place.
+  const double reach = dock.body_depth_mm + robot_radius_mm + 10.0 + 15.0 + dock.contact_lateral_mm;
+  if ((pose.position_mm - dock.pose.position_mm).squaredNorm() > (reach + 1.0) * (reach + 1.0))
+    return {};
   const Pose docked = docked_pose(dock);
   const Vec2 offset = pose.position_mm - docked.position_mm;
   const Vec2 out = dock.pose.forward();

@@ -195,6 +195,11 @@ void Simulation::send(std::span<const std::uint8_t> bytes) {
   const auto& f = options_.faults;
   const double drop = f.drop_byte_probability, insert = f.insert_byte_probability,
                substitute = f.substitute_byte_probability;
+  if (drop <= 0 && insert <= 0 && substitute <= 0) {  // a clean cable: the bytes as they are
+    output_.insert(output_.end(), bytes.begin(), bytes.end());
+    counters_.bytes_sent += bytes.size();
+    return;
+  }
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::uniform_int_distribution<int> any_byte(0, 255);
   for (auto b : bytes) {
@@ -275,14 +280,23 @@ void Simulation::resample_second_copies(oi::Bytes& frame) {
 
 // Distance and angle count from their last report; what the report rounded off is kept.
 void Simulation::take_odometry_if_reported(std::span<const std::uint8_t> ids) {
+  // Asked every frame with the same list: worked out once per list.
+  if (!std::equal(ids.begin(), ids.end(), odometry_ids_.begin(), odometry_ids_.end())) {
+    odometry_ids_.assign(ids.begin(), ids.end());
+    odometry_reported_ = odometry_packets_in(ids);
+  }
+  if (odometry_reported_.distance) distance_mm_ -= saturate_i16(distance_mm_);
+  if (odometry_reported_.angle) angle_deg_ -= saturate_i16(angle_deg_);
+}
+
+Simulation::OdometryReported Simulation::odometry_packets_in(std::span<const std::uint8_t> ids) {
   const auto covers = [&](std::uint8_t packet) {
     return std::any_of(ids.begin(), ids.end(), [&](std::uint8_t id) {
       const auto group = oi::group_info(id);
       return id == packet || (group && group->first <= packet && packet <= group->last);
     });
   };
-  if (covers(19)) distance_mm_ -= saturate_i16(distance_mm_);
-  if (covers(20)) angle_deg_ -= saturate_i16(angle_deg_);
+  return {covers(19), covers(20)};
 }
 
 void Simulation::physics_tick() {

@@ -63,6 +63,31 @@ TEST(SimRun, TheSameSeedGivesTheSameTrial) {
   EXPECT_EQ(*first, *second);
 }
 
+// All the lines of a run's output, in order.
+std::vector<std::string> lines_of(Process& run) {
+  std::vector<std::string> lines;
+  while (auto line = run.read_line(120s))
+    lines.push_back(*line);
+  return lines;
+}
+
+// Trials taken by two threads at once give every seed the same trial, in the same order.
+TEST(SimRun, TwoJobsGiveEverySeedTheSameTrialAsOne) {
+  Process one(run_args("room", {"--trials", "6", "--seed", "3", "--json"}));
+  Process two(run_args("room", {"--trials", "6", "--seed", "3", "--json", "--jobs", "2"}));
+  const auto serial = lines_of(one), parallel = lines_of(two);
+  EXPECT_EQ(one.wait_exit(10s), 0) << one.stderr_text();
+  EXPECT_EQ(two.wait_exit(10s), 0) << two.stderr_text();
+  ASSERT_EQ(serial.size(), 7U);  // six trials and the summary
+  EXPECT_EQ(serial, parallel);
+}
+
+TEST(SimRun, ATraceNeedsOneJob) {
+  Process run(run_args("room", {"--trials", "2", "--jobs", "2", "--trace", "/dev/null"}));
+  EXPECT_EQ(run.wait_exit(10s), 2);
+  EXPECT_THAT(run.stderr_text(), HasSubstr("--jobs 1"));
+}
+
 TEST(SimRun, TextSaysWhatWasMeasuredAndABadSetIsRefused) {
   Process text(run_args("dock-approach", {"--trials", "2"}));
   const auto line = text.read_line(60s);

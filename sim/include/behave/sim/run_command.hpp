@@ -10,6 +10,7 @@ struct RunOptions {
   std::string config_path;
   std::string plugin_dir;
   int trials = 100;
+  int jobs = 1;  // trials run on this many threads at once; the results are the same
   std::uint64_t seed = 1;
   bool json = false;
   std::string svg_dir;

@@ -114,6 +114,11 @@ class Simulation {
   void reset_robot();
   void sample_sensors();
   void take_odometry_if_reported(std::span<const std::uint8_t> ids);
+  struct OdometryReported {
+    bool distance = false;  // packet 19, directly or in a group
+    bool angle = false;     // packet 20
+  };
+  static OdometryReported odometry_packets_in(std::span<const std::uint8_t> ids);
 
   World world_;
   SimOptions options_;
@@ -148,6 +153,8 @@ class Simulation {
   SimCounters counters_;
   CommandObserver observer_;
   std::function<void(std::span<const std::uint8_t>)> frame_sink_;
+  std::vector<std::uint8_t> odometry_ids_;  // the list odometry_reported_ is for
+  OdometryReported odometry_reported_;
 };
 
 std::string_view name(EventKind kind);
