@@ -35,6 +35,14 @@ LightBumpReading read_light_bumps(const World& world, const RobotBody& body, std
   const auto& m = world.light_bumps;
   const auto yaws = light_bump_yaws_rad(m);
   LightBumpReading out;
+  // Every edge further than a ray reaches: nothing to see, and nothing to cast (a miss
+  // draws no noise, so the reading is the same as if each ray had been cast).
+  if (body.clearance_at_least_mm() > robot_radius_mm + m.range_mm + 1.0) {
+    out.distance_mm.fill(std::numeric_limits<double>::infinity());
+    out.signal.fill(clamp_signal(0.0));
+    out.detected.fill(clamp_signal(0.0) >= m.detect_signal);
+    return out;
+  }
   std::normal_distribution<double> noise(0.0, std::max(world.noise.light_bump_sd, 1e-9));
   const PlacedFrame frame = body.pose().placed();
   for (std::size_t i = 0; i < yaws.size(); ++i) {

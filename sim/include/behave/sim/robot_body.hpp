@@ -43,6 +43,8 @@ class RobotBody {
   double take_right_travel_mm();
 
   const std::vector<Segment>& solid_segments() const { return solid_; }
+  // From the centre to the nearest solid edge, at least (a lower bound kept every step).
+  double clearance_at_least_mm() const { return clearance_mm_; }
 
  private:
   void update_bumper();
