@@ -26,5 +26,6 @@ behave_warnings(behave_sim_runner)
 
 add_executable(behave-sim src/main.cpp)
 target_link_libraries(behave-sim PRIVATE behave_sim_runner CLI11::CLI11)
+target_compile_definitions(behave-sim PRIVATE BEHAVE_VERSION="${PROJECT_VERSION}")
 behave_warnings(behave-sim)
 install(TARGETS behave-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

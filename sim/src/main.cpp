@@ -65,6 +65,7 @@ int run_serve(const std::string& world_path, const std::vector<std::string>& ove
 int main(int argc, char** argv) {
   CLI::App app{"behave-sim: a simulated iRobot Create 2 speaking the Open Interface on a pty"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", "behave-sim " BEHAVE_VERSION);
 
   std::string world_path;
   std::vector<std::string> overrides;

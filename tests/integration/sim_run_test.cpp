@@ -88,6 +88,14 @@ TEST(SimRun, ATraceNeedsOneJob) {
   EXPECT_THAT(run.stderr_text(), HasSubstr("--jobs 1"));
 }
 
+TEST(SimRun, VersionSaysWhichReleaseItIs) {
+  Process run({BEHAVE_SIM_BIN, "--version"});
+  const auto line = run.read_line(10s);
+  EXPECT_EQ(run.wait_exit(10s), 0);
+  ASSERT_TRUE(line);
+  EXPECT_THAT(*line, ::testing::MatchesRegex("behave-sim [0-9]+\\.[0-9]+\\.[0-9]+"));
+}
+
 TEST(SimRun, TextSaysWhatWasMeasuredAndABadSetIsRefused) {
   Process text(run_args("dock-approach", {"--trials", "2"}));
   const auto line = text.read_line(60s);
