@@ -1,7 +1,9 @@
 #include "client.hpp"
 
+#include <grp.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <sys/un.h>
 #include <unistd.h>
 
@@ -9,20 +11,46 @@
 #include <cstring>
 
 namespace behave::cli {
+namespace {
+
+// Why connecting failed, and what to do about it.
+std::string connect_error(const std::string& path, int error, bool defaulted) {
+  const std::string head = "cannot connect to " + path + ": " + std::strerror(error);
+  struct stat st {};
+  if ((error == EACCES || error == EPERM) && ::stat(path.c_str(), &st) == 0) {
+    const group* g = ::getgrgid(st.st_gid);
+    const std::string name = g ? g->gr_name : std::to_string(st.st_gid);
+    char mode[8];
+    std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(st.st_mode & 07777));
+    return head + ". The socket is group " + name + " (mode " + mode +
+           "): join that group (sudo usermod -aG " + name +
+           " $USER, then log in again) or run as root";
+  }
+  if (error == ECONNREFUSED)
+    return head + ". No daemon answers on it: behaved is not running (systemctl status behaved)";
+  if (error == ENOENT && defaulted)
+    return head +
+           ". No socket in the default places (/run/behaved/behaved.sock, "
+           "$XDG_RUNTIME_DIR/behaved.sock, then this one): is behaved running "
+           "(systemctl status behaved)? Name its socket with --socket PATH";
+  if (error == ENOENT) return head + ". Is behaved running with socket.path = \"" + path + "\"?";
+  return head + " (is behaved running? --socket PATH)";
+}
+
+}  // namespace
 
 Client::~Client() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-std::optional<std::string> Client::connect(const std::string& path) {
+std::optional<std::string> Client::connect(const std::string& path, bool defaulted) {
   sockaddr_un address{};
   if (path.size() >= sizeof address.sun_path) return "socket path too long: " + path;
   address.sun_family = AF_UNIX;
   std::memcpy(address.sun_path, path.data(), path.size());
   fd_ = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
   if (fd_ < 0 || ::connect(fd_, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
-    return "cannot connect to " + path + ": " + std::strerror(errno) +
-           " (is behaved running? --socket)";
+    return connect_error(path, errno, defaulted);
   }
   auto greeting = receive(std::chrono::seconds(5));
   if (!greeting) return "no greeting from " + path + (error_.empty() ? "" : ": " + error_);

@@ -11,7 +11,8 @@ class Client {
  public:
   ~Client();
   // Connects and reads the VERSION greeting; the error says what failed.
-  std::optional<std::string> connect(const std::string& path);
+  // `defaulted`: the path is behavectl's default (for the error's advice).
+  std::optional<std::string> connect(const std::string& path, bool defaulted = false);
   bool send(const nlohmann::json& request);
   // The next message, or nullopt on timeout, EOF or a malformed line (see error()).
   std::optional<nlohmann::json> receive(std::chrono::milliseconds timeout);

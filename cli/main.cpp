@@ -165,7 +165,7 @@ int main(int argc, char** argv) {
 
   const std::string path = o.socket.empty() ? behave::default_socket_path_to_connect() : o.socket;
   behave::cli::Client client;
-  if (auto error = client.connect(path)) {
+  if (auto error = client.connect(path, o.socket.empty())) {
     std::cerr << "behavectl: " << *error << '\n';
     return exit_unreachable;
   }

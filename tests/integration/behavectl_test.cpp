@@ -100,6 +100,7 @@ TEST(Behavectl, UsageErrorsExitTwoAndAnUnreachableDaemonThree) {
   Process gone({BEHAVE_CTL_BIN, "--socket", ctl.rig.dir() + "/nobody-here.sock", "status"});
   EXPECT_EQ(gone.wait_exit(10s), 3);
   EXPECT_THAT(gone.stderr_text(), HasSubstr("cannot connect"));
+  EXPECT_THAT(gone.stderr_text(), HasSubstr("Is behaved running with socket.path"));
   Process help({BEHAVE_CTL_BIN, "drive", "--help"});
   EXPECT_THAT(help.read_line(10s).value_or(""), HasSubstr("drive the wheels"));
   EXPECT_EQ(help.wait_exit(10s), 0);
@@ -108,6 +109,18 @@ TEST(Behavectl, UsageErrorsExitTwoAndAnUnreachableDaemonThree) {
 // These switch to uid 65534 or give the socket to group nogroup: only root can.
 #define BEHAVE_SKIP_UNLESS_ROOT() \
   if (::geteuid() != 0) GTEST_SKIP() << "needs root (switches to uid 65534 / chowns to nogroup)"
+
+// Refused by the socket's mode: the error names the group to join and the socket tried.
+TEST(Behavectl, APeerTheSocketRefusesIsToldWhichGroupToJoin) {
+  BEHAVE_SKIP_UNLESS_ROOT();
+  Ctl ctl("0660");
+  ::chmod(ctl.rig.dir().c_str(), 0755);
+  EXPECT_EQ(ctl.run({"status"}, "65534").first, 3);
+  const auto error = ctl.last->stderr_text();
+  EXPECT_THAT(error, HasSubstr(ctl.rig.socket_path()));
+  EXPECT_THAT(error, HasSubstr("Permission denied"));
+  EXPECT_THAT(error, HasSubstr("The socket is group root (mode 0660): join that group"));
+}
 
 TEST(Behavectl, APeerWithoutPermissionMayReadButNotChange) {
   BEHAVE_SKIP_UNLESS_ROOT();
