@@ -736,9 +736,17 @@ TEST(Daemon, AFatalSignalStillStopsTheWheels) {
     const auto signalled_at = test::DaemonRig::mark();
     rig.daemon().signal(signo);
     EXPECT_EQ(rig.daemon().wait_exit(10s), 128 + signo);
-    EXPECT_TRUE(rig.wait_for_after(
-        signalled_at, [](const test::Rx& rx) { return is_zero_drive(rx); }, 5s))
-        << signo;
+    // Every command after the signal, for the failure message.
+    std::string after;
+    const auto stopped = rig.wait_for_after(
+        signalled_at,
+        [&](const test::Rx& rx) {
+          after += " op=" + std::to_string(rx.op) + "/" + std::to_string(rx.data.size());
+          return is_zero_drive(rx);
+        },
+        5s);
+    EXPECT_TRUE(stopped) << signo << ": after the signal:" << after << "\n"
+                         << rig.daemon().stderr_text();
     const auto start = rig.wait_for_op(op_start, 5s);
     ASSERT_TRUE(start) << signo;
     EXPECT_EQ(start->mode, "passive");
