@@ -216,7 +216,9 @@ void ApiServer::feed_watchers() {
   if (watchers_.empty()) return;
   watchers_.clear();
   watch_timer_running_ = true;
-  watch_timer_.expires_at(watch_timer_.expiry() + top);  // fixed rate, not drifting
+  // Fixed rate, not drifting; after a stall of the I/O thread, from now rather than in a
+  // burst of catch-up wakes.
+  watch_timer_.expires_at(std::max(watch_timer_.expiry() + top, now));
   watch_timer_.async_wait([this](const boost::system::error_code& ec) {
     if (ec) {
       watch_timer_running_ = false;
