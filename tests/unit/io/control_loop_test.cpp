@@ -30,28 +30,35 @@ bool wait_for_status(LoopChannels& channels, StatusSnapshot& status, Done done) 
   return false;
 }
 
-TEST(ControlLoop, AFullOutputQueueIsCountedNotSilentlyDropped) {
-  core::Controller controller({}, {}, steady_now);
+// A running loop with no behaviours. Its wake eventfd blocks, so the waits need no sleeps.
+struct LoopRig {
+  explicit LoopRig(std::chrono::nanoseconds period) : loop(controller, period, channels) {
+    channels.wake_io_fd = ::eventfd(0, EFD_CLOEXEC);
+    EXPECT_TRUE(loop.start(0, false).empty());
+  }
+  ~LoopRig() {
+    loop.stop();
+    ::close(channels.wake_io_fd);
+  }
+  core::Controller controller{{}, {}, steady_now};
   LoopChannels channels;
-  channels.wake_io_fd = ::eventfd(0, EFD_CLOEXEC);
-  ControlLoop loop(controller, 1ms, channels);
-  EXPECT_TRUE(loop.start(0, false).empty());
+  ControlLoop loop;
+};
+
+TEST(ControlLoop, AFullOutputQueueIsCountedNotSilentlyDropped) {
+  LoopRig rig(1ms);
+  auto& channels = rig.channels;
   // Nobody pops the outputs: after 64 ticks the queue is full and each further tick counts.
   StatusSnapshot status;
   EXPECT_TRUE(wait_for_status(
       channels, status, [](const StatusSnapshot& s) { return s.stats.outputs_dropped >= 10; }))
       << "ticks " << status.stats.ticks;
   EXPECT_GE(status.stats.ticks, 64U + status.stats.outputs_dropped);
-  loop.stop();
-  ::close(channels.wake_io_fd);
 }
 
 TEST(ControlLoop, RequestsAreAnsweredInTheOutputOfTheTickThatTookThem) {
-  core::Controller controller({}, {}, steady_now);
-  LoopChannels channels;
-  channels.wake_io_fd = ::eventfd(0, EFD_CLOEXEC);
-  ControlLoop loop(controller, 1ms, channels);
-  EXPECT_TRUE(loop.start(0, false).empty());
+  LoopRig rig(1ms);
+  auto& channels = rig.channels;
   core::ControlRequest idle;
   idle.mode = core::ModeRequest::idle;
   idle.ticket = 42;
@@ -70,8 +77,6 @@ TEST(ControlLoop, RequestsAreAnsweredInTheOutputOfTheTickThatTookThem) {
     [[maybe_unused]] const auto n = ::read(channels.wake_io_fd, &wakes, sizeof wakes);
   }
   EXPECT_TRUE(answered);
-  loop.stop();
-  ::close(channels.wake_io_fd);
 }
 
 // A frame as the I/O thread hands one over: published, then signalled.
@@ -86,11 +91,8 @@ void land(LoopChannels& channels, TimePoint stamp) {
 // The period is long (2 s, so the earliest tick after another is 1 s and the deadline
 // 2.004 s): each frame is ticked on as it lands, not on the deadline, and nothing else ticks.
 TEST(ControlLoop, ATickFollowsEachFrameAsItLands) {
-  core::Controller controller({}, {}, steady_now);
-  LoopChannels channels;
-  channels.wake_io_fd = ::eventfd(0, EFD_CLOEXEC);
-  ControlLoop loop(controller, 2s, channels);
-  EXPECT_TRUE(loop.start(0, false).empty());
+  LoopRig rig(2s);
+  auto& channels = rig.channels;
   StatusSnapshot status;
   for (int frame = 1; frame <= 3; ++frame) {
     const TimePoint stamp = Clock::now();
@@ -102,34 +104,24 @@ TEST(ControlLoop, ATickFollowsEachFrameAsItLands) {
     EXPECT_EQ(status.stats.deadline_wakes, 0U);
     EXPECT_EQ(status.stats.ticks, static_cast<std::uint64_t>(frame));
   }
-  loop.stop();
-  ::close(channels.wake_io_fd);
 }
 
 TEST(ControlLoop, WithNoFrameItTicksOnTheFixedRateDeadline) {
-  core::Controller controller({}, {}, steady_now);
-  LoopChannels channels;
-  channels.wake_io_fd = ::eventfd(0, EFD_CLOEXEC);
-  ControlLoop loop(controller, 1ms, channels);
-  EXPECT_TRUE(loop.start(0, false).empty());
+  LoopRig rig(1ms);
+  auto& channels = rig.channels;
   StatusSnapshot status;
   EXPECT_TRUE(wait_for_status(
       channels, status, [](const StatusSnapshot& s) { return s.stats.deadline_wakes >= 20; }));
   EXPECT_EQ(status.stats.frame_wakes, 0U);
   EXPECT_EQ(status.stats.ticks, status.stats.deadline_wakes);
-  loop.stop();
-  ::close(channels.wake_io_fd);
 }
 
 // Frames as fast as they can be made: the loop still ticks at most once per half period,
 // and the frames it had no tick for are counted.
 TEST(ControlLoop, AFloodOfFramesCannotSpeedTheLoopUp) {
-  core::Controller controller({}, {}, steady_now);
-  LoopChannels channels;
-  channels.wake_io_fd = ::eventfd(0, EFD_CLOEXEC);
   const auto period = 20ms;
-  ControlLoop loop(controller, period, channels);
-  EXPECT_TRUE(loop.start(0, false).empty());
+  LoopRig rig(period);
+  auto& channels = rig.channels;
   std::atomic<bool> flooding{true};
   std::thread flood([&] {
     while (flooding)
@@ -146,8 +138,6 @@ TEST(ControlLoop, AFloodOfFramesCannotSpeedTheLoopUp) {
   const auto ticks = static_cast<std::int64_t>(last.stats.ticks - first.stats.ticks);
   EXPECT_GE(last.at - first.at, ticks * (period / 2));
   EXPECT_GT(last.stats.frames_passed_over, 0U);
-  loop.stop();
-  ::close(channels.wake_io_fd);
 }
 
 }  // namespace
