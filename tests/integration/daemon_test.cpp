@@ -436,12 +436,19 @@ std::set<std::string> lines_of(const std::string& path) {
 TEST(Daemon, OnACableThatCorruptsBytesItTakesOnlyFramesTheRobotSent) {
   const auto traces = test::scratch_dir();
   const auto sent_path = traces + "/sent", taken_path = traces + "/taken";
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  // 3 300 frames: a sanitized simulator and daemon sharing one core with a guard test took
+  // over 120 s for 10 000.
+  const std::string simulated_s = "50";
+#else
+  const std::string simulated_s = "150";  // 10 000 frames, 7.5 s at 20 times the pace
+#endif
   DaemonRig rig(shipped_world("seed-arena"),
-                {"--substitute-byte-probability", "0.01", "--speed", "20", "--duration", "150",
-                 "--trace-frames", sent_path});
+                {"--substitute-byte-probability", "0.01", "--speed", "20", "--duration",
+                 simulated_s, "--trace-frames", sent_path});
   rig.start_daemon(rig.write_config(scripted_behaviour("drive", 100, 100)),
                    {"--trace-frames", taken_path});
-  ASSERT_TRUE(rig.sim().wait_exit(120s));  // 10 000 frames, 7.5 s at 20 times the pace
+  ASSERT_TRUE(rig.sim().wait_exit(200s));
   rig.daemon().signal(SIGTERM);
   ASSERT_TRUE(rig.daemon().wait_exit(20s));
   const auto sent = lines_of(sent_path), taken = lines_of(taken_path);
