@@ -115,6 +115,10 @@ int main(int argc, char** argv) {
   run->add_option("--set", run_options.world_overrides, set_help);
   run->add_option("--time-limit", run_options.time_limit_s, "simulated seconds per trial")
       ->capture_default_str();
+  run->add_option("--hold", run_options.hold_s,
+                  "a docked trial goes on this many simulated seconds after charging")
+      ->check(CLI::Range(0.0, 3600.0))
+      ->capture_default_str();
   run->add_option("--jobs", run_options.jobs,
                   "trials run at once on this many threads (each trial's result is the same)")
       ->check(CLI::Range(1, 64));

@@ -23,6 +23,24 @@ bool OiState::trip(SafetyTrip) {
   return true;
 }
 
+void OiState::advance(double dt_s) {
+  if (!song_playing) return;
+  song_left_s_ -= dt_s;
+  if (song_left_s_ <= 0.0) song_playing = false;
+}
+
+namespace {
+
+// Song (140): number, note count, then a note and its duration in 1/64 s per note.
+double song_length_s(const std::vector<std::uint8_t>& data) {
+  double sixty_fourths = 0.0;
+  for (std::size_t i = 3; i < data.size(); i += 2)
+    sixty_fourths += data[i];
+  return sixty_fourths / 64.0;
+}
+
+}  // namespace
+
 bool OiState::cliff_trips_now() const {
   const double v = wheels_.forward_mm_s();
   const double omega = wheels_.turn_rate_rad_s();
@@ -63,7 +81,10 @@ OiEffect OiState::apply(const oi::RobotCommand& c) {
       enter(OiMode::passive);
       return OiEffect::none;
     case Opcode::song:
-      if (c.data[0] <= oi::max_song_number) songs_defined_[c.data[0]] = true;
+      if (c.data[0] <= oi::max_song_number) {
+        songs_defined_[c.data[0]] = true;
+        song_length_s_[c.data[0]] = song_length_s(c.data);
+      }
       return OiEffect::none;
     case Opcode::sensors:
     case Opcode::query_list:
@@ -110,7 +131,8 @@ OiEffect OiState::apply_drive(const oi::RobotCommand& c) {
     case Opcode::play:
       if (c.data[0] <= oi::max_song_number && songs_defined_[c.data[0]]) {
         song_number = c.data[0];
-        song_playing = true;
+        song_left_s_ = song_length_s_[c.data[0]];
+        song_playing = song_left_s_ > 0.0;
       }
       return OiEffect::none;
     default:

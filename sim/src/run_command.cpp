@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -32,6 +33,9 @@ json trial_json(const TrialResult& r) {
           {"docked", r.docked},
           {"time_to_dock_s", r.docked ? json(r.time_to_dock_s) : json(nullptr)},
           {"left_dock_after_contact", r.left_dock_after_contact},
+          {"roll_offs", r.roll_offs},
+          {"drive_offs", r.drive_offs},
+          {"charging_losses", r.charging_losses},
           {"bumps", r.bumps},
           {"cliff_events", r.cliff_events},
           {"fell", r.fell},
@@ -48,14 +52,18 @@ json trial_json(const TrialResult& r) {
           {"quarantines", r.quarantines}};
 }
 
-json summary_json(const Summary& s) {
+json summary_json(const Summary& s, double hold_s) {
   return {{"class", "SUMMARY"},
           {"trials", s.trials},
           {"successes", s.successes},
           {"success_rate", s.success_rate},
           {"success_rate_ci95", {s.ci_low, s.ci_high}},
-          {"median_time_to_dock_s", s.median_time_to_dock_s},
+          {"median_time_to_dock_s", s.any_docked ? json(s.median_time_to_dock_s) : json(nullptr)},
+          {"hold_s", hold_s},
           {"left_dock_after_contact", s.left_dock_after_contact},
+          {"roll_offs", s.roll_offs},
+          {"drive_offs", s.drive_offs},
+          {"charging_losses", s.charging_losses},
           {"mean_bumps", s.mean_bumps},
           {"bumps_per_m", s.bumps_per_m},
           {"wall_error_rms_mm", number_or_null(s.wall_error_rms_mm)},
@@ -87,6 +95,27 @@ std::vector<Result<TrialResult>> run_in_parallel(const RunSetup& setup, int tria
   return results;
 }
 
+void print_docking_summary(const Summary& s, const std::string& world, double hold_s) {
+  char median[64] = "no trial docked";
+  if (s.any_docked)
+    std::snprintf(median, sizeof median, "median time to dock %.1f s", s.median_time_to_dock_s);
+  std::printf(
+      "%d trials of %s: docked %.1f%% (95%% CI %.1f-%.1f%%), %s, in the %.0f s after charging "
+      "%d left the dock (%d rolled off, %d drove off) and %d lost charging on it, "
+      "%.2f bumps/m\n",
+      s.trials, world.c_str(), 100 * s.success_rate, 100 * s.ci_low, 100 * s.ci_high, median,
+      hold_s, s.left_dock_after_contact, s.roll_offs, s.drive_offs, s.charging_losses,
+      s.bumps_per_m);
+}
+
+// Refused before any trial runs, not found missing after them.
+bool svg_dir_usable(const std::string& dir) {
+  std::error_code error;
+  if (std::filesystem::is_directory(dir, error)) return true;
+  std::cerr << "behave-sim: --svg " << dir << ": not a directory (create it first)\n";
+  return false;
+}
+
 }  // namespace
 
 int run_command(const RunOptions& o) {
@@ -102,6 +131,7 @@ int run_command(const RunOptions& o) {
   }
   RunSetup setup{std::move(*world), std::move(*config), o.plugin_dir};
   setup.keep_svg = !o.svg_dir.empty();
+  if (setup.keep_svg && !svg_dir_usable(o.svg_dir)) return 2;
   const bool docking_goal = setup.world.has_dock;
   if (o.jobs > 1 && !o.trace_path.empty()) {
     std::cerr << "behave-sim: --trace writes one trial's ticks after another: use --jobs 1\n";
@@ -115,8 +145,15 @@ int run_command(const RunOptions& o) {
       std::cerr << "behave-sim: " << r.error() << '\n';
       return false;
     }
-    if (setup.keep_svg)
-      std::ofstream(o.svg_dir + "/trial-" + std::to_string(r->seed) + ".svg") << r->svg;
+    if (setup.keep_svg) {
+      const std::string path = o.svg_dir + "/trial-" + std::to_string(r->seed) + ".svg";
+      std::ofstream svg(path);
+      svg << r->svg;
+      if (!svg.flush()) {
+        std::cerr << "behave-sim: cannot write " << path << '\n';
+        return false;
+      }
+    }
     if (o.json) std::cout << trial_json(*r).dump() << '\n';
     results.push_back(std::move(*r));
     return true;
@@ -126,6 +163,7 @@ int run_command(const RunOptions& o) {
     t.seed = o.seed + static_cast<std::uint64_t>(i);
     t.time_limit_s = o.time_limit_s;
     t.stop_when_docked = true;
+    t.hold_after_charge_s = o.hold_s;
     t.start_index = o.start_index;
     if (trace.is_open()) t.trace = &trace;
     return t;
@@ -143,14 +181,9 @@ int run_command(const RunOptions& o) {
   }
   const auto summary = summarise(results, docking_goal);
   if (o.json) {
-    std::cout << summary_json(summary).dump() << '\n';
+    std::cout << summary_json(summary, o.hold_s).dump() << '\n';
   } else if (docking_goal) {
-    std::printf(
-        "%d trials of %s: docked %.1f%% (95%% CI %.1f-%.1f%%), median time to dock %.1f s, "
-        "%d left the dock in the %.0f s after contact, %.2f bumps/m\n",
-        summary.trials, setup.world.name.c_str(), 100 * summary.success_rate, 100 * summary.ci_low,
-        100 * summary.ci_high, summary.median_time_to_dock_s, summary.left_dock_after_contact,
-        TrialOptions{}.hold_after_charge_s, summary.bumps_per_m);
+    print_docking_summary(summary, setup.world.name, o.hold_s);
   } else {
     std::printf(
         "%d trials of %s: no fall in %.1f%%, %.2f bumps/m, wall error %.1f mm RMS over %llu "

@@ -175,7 +175,13 @@ Result<TrialResult> run_trial(const RunSetup& setup, const TrialOptions& options
         r.docked = true;
         r.time_to_dock_s = seconds(events[events_seen].at);
       }
-      if (kind == EventKind::dock_left && charged_once) r.left_dock_after_contact = true;
+      if (kind == EventKind::dock_left && charged_once) {
+        r.left_dock_after_contact = true;
+        const bool wheels_still =
+            sim.oi().wheels().left_mm_s == 0 && sim.oi().wheels().right_mm_s == 0;
+        ++(wheels_still ? r.roll_offs : r.drive_offs);
+      }
+      r.charging_losses += kind == EventKind::charging_stopped && charged_once;
     }
     // Docked is not done: the trial goes on for the hold, so that rolling or driving off the
     // dock afterwards (the original program's failure) is seen.
@@ -207,6 +213,9 @@ Summary summarise(const std::vector<TrialResult>& results, bool success_is_docki
     s.successes += ok;
     if (r.docked) times.push_back(r.time_to_dock_s);
     s.left_dock_after_contact += r.left_dock_after_contact;
+    s.roll_offs += r.roll_offs;
+    s.drive_offs += r.drive_offs;
+    s.charging_losses += r.charging_losses;
     bumps += r.bumps;
     metres += r.distance_mm / 1000.0;
     s.max_dwell_s = std::max(s.max_dwell_s, r.max_dwell_s);
@@ -226,6 +235,7 @@ Summary summarise(const std::vector<TrialResult>& results, bool success_is_docki
   const double half = z * std::sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n);
   s.ci_low = std::max(0.0, centre - half);
   s.ci_high = std::min(1.0, centre + half);
+  s.any_docked = !times.empty();
   if (!times.empty()) {
     std::sort(times.begin(), times.end());
     s.median_time_to_dock_s = times[times.size() / 2];

@@ -42,6 +42,8 @@ std::string_view name(EventKind kind) {
       return "dock_left";
     case EventKind::charging:
       return "charging";
+    case EventKind::charging_stopped:
+      return "charging_stopped";
     case EventKind::safety_trip:
       return "safety_trip";
     case EventKind::reset:
@@ -303,6 +305,7 @@ void Simulation::physics_tick() {
   const double dt_s = seconds(physics_step);
   body_.set_wheel_targets(oi_.wheels().left_mm_s, oi_.wheels().right_mm_s);
   body_.step(dt_s, rng_);
+  oi_.advance(dt_s);
   const double left = body_.take_left_travel_mm();
   const double right = body_.take_right_travel_mm();
   // Not quadrature: the firmware counts in the commanded direction (up when commanded 0).
@@ -350,6 +353,8 @@ void Simulation::update_charging(double dt_s) {
   charging_ = contact_ && oi_.mode() == OiMode::passive &&
               seconds(now_ - contact_since_) >= world_.dock.charge_detect_delay_s;
   if (charging_ && !was_charging) record(EventKind::charging);
+  // On the contacts still: the charger stopped because the robot left Passive.
+  if (!charging_ && was_charging && contact_) record(EventKind::charging_stopped);
   const double speed = (std::abs(body_.left_mm_s()) + std::abs(body_.right_mm_s())) / 2.0;
   current_ma_ =
       charging_ ? b.charging_current_ma : b.idle_current_ma + b.drive_current_ma_per_mm_s * speed;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <sstream>
 
 namespace behave::sim {
@@ -54,9 +55,13 @@ void dock_beams(std::ostream& out, const DockModel& d) {
   };
   wedge(-half_overlap, lobe - half_overlap, "red");
   wedge(-(lobe - half_overlap), half_overlap, "green");
-  out << "<circle cx=\"" << std::lround(e.x()) << "\" cy=\"" << std::lround(-e.y()) << "\" r=\""
-      << std::lround(d.force_field_radius_mm)
-      << "\" fill=\"none\" stroke=\"#888\" stroke-dasharray=\"20,20\"/>\n";
+  // The force field is modelled only in front of the dock (sensors.cpp): a half disc.
+  const double r = d.force_field_radius_mm;
+  const Vec2 right = e + unit_vector(d.pose.heading_rad - std::numbers::pi / 2) * r;
+  const Vec2 left = e + unit_vector(d.pose.heading_rad + std::numbers::pi / 2) * r;
+  out << "<path class=\"force-field\" d=\"M" << point(right) << " A" << std::lround(r) << ','
+      << std::lround(r) << " 0 0 0 " << point(left)
+      << " Z\" fill=\"none\" stroke=\"#888\" stroke-dasharray=\"20,20\"/>\n";
   polyline(out, dock_body(d), true, "fill=\"#333\"");
 }
 

@@ -46,13 +46,63 @@ TEST(SimRun, JsonGivesOneLinePerTrialThenASummaryThatAddsThemUp) {
     EXPECT_EQ(t["success"], success);
     successes += success;
     if (t["docked"]) {
-      // The hold after the first charge is part of the trial.
-      EXPECT_GE(t["simulated_s"].get<double>(), t["time_to_dock_s"].get<double>() + 10.0 - 0.02);
+      // The hold after the first charge (60 s by default) is part of the trial.
+      EXPECT_GE(t["simulated_s"].get<double>(), t["time_to_dock_s"].get<double>() + 60.0 - 0.02);
     }
   }
   EXPECT_EQ((*summary)["trials"], 4);
   EXPECT_EQ((*summary)["successes"], successes);
+  EXPECT_EQ((*summary)["hold_s"], 60.0);
+  int roll_offs = 0, drive_offs = 0, charging_losses = 0;
+  for (const auto& t : trials) {
+    roll_offs += t["roll_offs"].get<int>();
+    drive_offs += t["drive_offs"].get<int>();
+    charging_losses += t["charging_losses"].get<int>();
+  }
+  EXPECT_EQ((*summary)["roll_offs"], roll_offs);
+  EXPECT_EQ((*summary)["drive_offs"], drive_offs);
+  EXPECT_EQ((*summary)["charging_losses"], charging_losses);
   EXPECT_GT(successes, 0);
+}
+
+// --hold sets how long a docked trial goes on after its first charging.
+TEST(SimRun, HoldSetsHowLongADockedTrialGoesOn) {
+  Process run(
+      run_args("dock-approach", {"--trials", "1", "--seed", "20", "--json", "--hold", "3"}));
+  const auto line = run.read_line(60s);
+  ASSERT_TRUE(line);
+  const auto t = json::parse(*line);
+  ASSERT_TRUE(t["docked"]);
+  EXPECT_NEAR(t["simulated_s"].get<double>(), t["time_to_dock_s"].get<double>() + 3.0, 0.05);
+  EXPECT_EQ(run.wait_exit(30s), 0);
+}
+
+// No trial docked: the median time to dock is no figure at all, not 0.0 s.
+TEST(SimRun, WithNothingDockedThereIsNoMedianTimeToDock) {
+  Process json_run(run_args("room", {"--trials", "1", "--time-limit", "1", "--json"}));
+  const auto lines = [&] {
+    std::vector<std::string> all;
+    while (auto line = json_run.read_line(60s))
+      all.push_back(*line);
+    return all;
+  }();
+  ASSERT_EQ(lines.size(), 2U);
+  const auto summary = json::parse(lines[1]);
+  EXPECT_EQ(summary["successes"], 0);
+  EXPECT_TRUE(summary["median_time_to_dock_s"].is_null());
+  Process text(run_args("room", {"--trials", "1", "--time-limit", "1"}));
+  const auto line = text.read_line(60s);
+  ASSERT_TRUE(line);
+  EXPECT_THAT(*line, HasSubstr("no trial docked"));
+  EXPECT_THAT(*line, ::testing::Not(HasSubstr("median")));
+  EXPECT_EQ(text.wait_exit(10s), 0);
+}
+
+// A missing --svg directory is refused before any trial runs, not found after them.
+TEST(SimRun, AMissingSvgDirectoryIsRefused) {
+  Process run(run_args("room", {"--trials", "1", "--svg", "/nonexistent/svg-dir"}));
+  EXPECT_EQ(run.wait_exit(30s), 2);
+  EXPECT_THAT(run.stderr_text(), HasSubstr("/nonexistent/svg-dir: not a directory"));
 }
 
 TEST(SimRun, TheSameSeedGivesTheSameTrial) {
@@ -101,7 +151,9 @@ TEST(SimRun, TextSaysWhatWasMeasuredAndABadSetIsRefused) {
   const auto line = text.read_line(60s);
   ASSERT_TRUE(line);
   EXPECT_THAT(*line, HasSubstr("2 trials of dock-approach: docked"));
-  EXPECT_THAT(*line, HasSubstr("left the dock in the 10 s after contact"));
+  EXPECT_THAT(*line, HasSubstr("in the 60 s after charging"));
+  EXPECT_THAT(*line, ::testing::ContainsRegex("[0-9]+ rolled off, [0-9]+ drove off"));
+  EXPECT_THAT(*line, HasSubstr("lost charging on it"));
   EXPECT_EQ(text.wait_exit(10s), 0);
   Process bad(run_args("dock-approach", {"--trials", "1", "--set", "dock.buoy_lobe_deg=nan"}));
   EXPECT_EQ(bad.wait_exit(30s), 1);

@@ -242,5 +242,22 @@ TEST(OiOpcodes, PlayNeedsSafeOrFull) {
   EXPECT_FALSE(host.sim.oi().song_playing);
 }
 
+// Packet 37 is 1 only while a song plays: two notes of 16/64 s are half a second.
+TEST(OiOpcodes, ASongPlaysForTheSumOfItsNotesThenPacket37IsZero) {
+  SimHost host(box_world());
+  host.send(oi::encode_start());
+  host.send(oi::encode_safe());
+  const std::vector<oi::SongNote> notes{{69, 16}, {72, 16}};
+  host.send(oi::encode_song(2, notes));
+  host.send(oi::encode_play(2));
+  host.run(450ms);
+  EXPECT_TRUE(host.sim.sense().song_playing);
+  host.run(100ms);
+  EXPECT_FALSE(host.sim.sense().song_playing);
+  EXPECT_EQ(host.sim.sense().song_number, 2);
+  host.send(oi::encode_play(2));  // played again, it plays again
+  EXPECT_TRUE(host.sim.sense().song_playing);
+}
+
 }  // namespace
 }  // namespace behave::sim

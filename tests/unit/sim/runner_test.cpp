@@ -109,6 +109,20 @@ TEST(Runner, ADockedTrialGoesOnForTheHoldAfterCharging) {
   EXPECT_EQ(summarise({*r}, true).successes, 1);
 }
 
+// Leaving the dock and losing the charger are counted in the summary, trial by trial.
+TEST(Summary, AddsUpRollOffsDriveOffsAndChargingLosses) {
+  std::vector<TrialResult> results(3);
+  results[0].roll_offs = 1;
+  results[1].drive_offs = 2;
+  results[1].charging_losses = 1;
+  results[2].charging_losses = 3;
+  const auto s = summarise(results, true);
+  EXPECT_EQ(s.roll_offs, 1);
+  EXPECT_EQ(s.drive_offs, 2);
+  EXPECT_EQ(s.charging_losses, 4);
+  EXPECT_FALSE(s.any_docked);
+}
+
 TEST(Runner, AMissingPluginIsAnError) {
   auto config = scripted_config(1, 1);
   config.behaviours[0].plugin = "nonexistent";

@@ -1,6 +1,8 @@
 // Safe mode's drops to Passive (create2-oi.md §2), and charging on the dock's contacts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "behave/sim/sensors.hpp"
 #include "support/sim_host.hpp"
 
@@ -106,6 +108,23 @@ TEST(DockContacts, FullModeOnTheContactsDoesNotCharge) {
   EXPECT_TRUE(frame.charging_sources.home_base);
   EXPECT_FALSE(frame.is_charging());
   EXPECT_LT(frame.current_ma, 0);
+}
+
+bool has_event(const Simulation& sim, EventKind kind) {
+  const auto& e = sim.events();
+  return std::any_of(e.begin(), e.end(), [&](const SimEvent& x) { return x.kind == kind; });
+}
+
+// Full on the contacts stops the charger: the runner counts that as a loss of charging.
+TEST(DockContacts, FullOnTheContactsStopsChargingAndSaysSo) {
+  auto host = host_driving_onto_dock(oi::encode_safe());
+  host.run(3s);
+  ASSERT_TRUE(host.sim.charging());
+  EXPECT_FALSE(has_event(host.sim, EventKind::charging_stopped));
+  host.send(oi::encode_full());
+  host.run(20ms);
+  EXPECT_FALSE(host.sim.charging());
+  EXPECT_TRUE(has_event(host.sim, EventKind::charging_stopped));
 }
 
 TEST(DockContacts, SafeEnteredOnTheContactsDropsBackAtOnce) {

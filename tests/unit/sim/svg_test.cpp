@@ -3,12 +3,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <sstream>
+
 #include "support/sim_host.hpp"
 
 namespace behave::sim {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using namespace std::chrono_literals;
 
 TEST(Svg, DrawsTheWorldThePathByBehaviourAndTheEvents) {
@@ -36,6 +40,21 @@ TEST(Svg, DrawsTheWorldThePathByBehaviourAndTheEvents) {
   EXPECT_THAT(svg, HasSubstr(">docking</text>"));
   EXPECT_THAT(svg, HasSubstr("fill=\"lime\""));  // the dock contact event
   EXPECT_THAT(svg, HasSubstr("</svg>"));
+}
+
+// The force field is modelled within ±90° of the dock's heading, so only that half is drawn:
+// from the dock's right (east, facing north) round to its left, and no full circle.
+TEST(Svg, TheForceFieldIsDrawnOnlyInFrontOfTheDock) {
+  World w = test::box_world(true, {Vec2(3000, 1000), degrees_to_radians(-90)});
+  w.dock.force_field_radius_mm = 550;
+  const Vec2 emitter = w.dock.pose.position_mm + w.dock.pose.forward() * w.dock.body_depth_mm;
+  const auto svg = render_svg(w, {}, {}, {});
+  std::ostringstream expected;
+  expected << "class=\"force-field\" d=\"M" << std::lround(emitter.x() + 550) << ','
+           << std::lround(-emitter.y()) << " A550,550 0 0 0 " << std::lround(emitter.x() - 550)
+           << ',' << std::lround(-emitter.y()) << " Z\"";
+  EXPECT_THAT(svg, HasSubstr(expected.str()));
+  EXPECT_THAT(svg, Not(HasSubstr("r=\"550\"")));
 }
 
 }  // namespace

@@ -30,6 +30,8 @@ class OiState {
   OiEffect apply(const oi::RobotCommand& command);
   // Safe → Passive on a hazard; a no-op in other modes (Full has no safeties).
   bool trip(SafetyTrip why);
+  // Time passing: a song plays for the sum of its notes' durations, then packet 37 is 0.
+  void advance(double dt_s);
 
   OiMode mode() const { return mode_; }
   // Wheel velocities the motors are asked for; zero unless Safe or Full.
@@ -62,6 +64,8 @@ class OiState {
   bool streaming_ = false;
   std::vector<std::uint8_t> query_ids_;
   std::array<bool, 5> songs_defined_{};
+  std::array<double, 5> song_length_s_{};  // each note's duration is in 1/64 s
+  double song_left_s_ = 0.0;
 };
 
 }  // namespace behave::sim

@@ -15,10 +15,10 @@ struct RunOptions {
   bool json = false;
   std::string svg_dir;
   double time_limit_s = 300.0;
+  double hold_s = 60.0;  // a docked trial goes on this long after its first charging
   int start_index = -1;
-  std::string trace_path;
-  std::vector<std::string> world_overrides;  // --set table.key=value  // every tick of every trial,
-                                             // for debugging a behaviour
+  std::string trace_path;                    // every tick of every trial, for debugging a behaviour
+  std::vector<std::string> world_overrides;  // --set table.key=value
 };
 
 int run_command(const RunOptions& options);

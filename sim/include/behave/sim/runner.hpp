@@ -14,9 +14,11 @@ namespace behave::sim {
 
 struct TrialOptions {
   std::uint64_t seed = 1;
-  double time_limit_s = 300.0;        // five simulated minutes
-  bool stop_when_docked = true;       // end the trial once it has held the dock after charging
-  double hold_after_charge_s = 10.0;  // how long after the first charging it must stay
+  double time_limit_s = 300.0;   // five simulated minutes
+  bool stop_when_docked = true;  // end the trial once it has held the dock after charging
+  // How long after the first charging it must stay: the original program rolled off within
+  // a minute of docking, when the robot dropped to Passive.
+  double hold_after_charge_s = 60.0;
   int start_index = -1;
   std::ostream* trace = nullptr;  // one line per tick: time, pose, who, action, IR, bumps
 };
@@ -26,7 +28,10 @@ struct TrialResult {
   bool docked = false;  // reached charging
   double time_to_dock_s = 0.0;
   bool left_dock_after_contact = false;  // rolled or drove off after first charging
-  bool charging_at_end = false;          // still on the charger when the hold ended
+  int roll_offs = 0;                     // of those leavings, with the wheels commanded still
+  int drive_offs = 0;                    // and with the wheels commanded to move
+  int charging_losses = 0;       // the charger stopped, still on the contacts, after the first
+  bool charging_at_end = false;  // still on the charger when the hold ended
   int bumps = 0;
   int cliff_events = 0;
   bool fell = false;
@@ -64,6 +69,8 @@ struct Summary {
   double ci_low = 0.0, ci_high = 0.0;  // Wilson 95%
   double median_time_to_dock_s = 0.0;
   int left_dock_after_contact = 0;
+  int roll_offs = 0, drive_offs = 0, charging_losses = 0;  // summed over the trials
+  bool any_docked = false;  // no docked trial: the median time to dock means nothing
   double mean_bumps = 0.0;
   double max_dwell_s = 0.0;
   double max_at_edge_s = 0.0;

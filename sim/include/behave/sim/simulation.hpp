@@ -36,6 +36,7 @@ enum class EventKind {
   dock_contact,
   dock_left,
   charging,
+  charging_stopped,  // the charger stopped with the robot still on its contacts
   safety_trip,
   reset,
   unknown_opcode
