@@ -119,7 +119,9 @@ void RobotBody::step(double dt_s, std::mt19937_64& rng) {
   double clearance_next = at_next.distance_mm;
   if (!allowed(clearance_next)) {
     const double into = step.dot(at_next.away);
-    moved = into < 0 ? Vec2(step - into * at_next.away) : step;
+    // The bumper's shell slides along what it meets; the bare back does not.
+    const bool slides = !(world_.bumper.rear_blocks && behind_bumper(-at_next.away));
+    moved = into < 0 ? (slides ? Vec2(step - into * at_next.away) : Vec2(Vec2::Zero())) : step;
     clearance_next = nearest_solid_mm(pose_.position_mm + moved);
   }
   const bool moves = allowed(clearance_next);
@@ -131,11 +133,49 @@ void RobotBody::step(double dt_s, std::mt19937_64& rng) {
   check_cliffs_and_bumper();
 }
 
+bool RobotBody::behind_bumper(const Vec2& towards) const {
+  const double angle = wrap_angle(std::atan2(towards.y(), towards.x()) - pose_.heading_rad);
+  return std::abs(angle) > degrees_to_radians(world_.bumper.side_to_deg);
+}
+
+namespace {
+
+// Whether p is within `margin` of the region's bounding box (cheap, and nearly always false).
+bool near_box(const Polygon& region, const Vec2& p, double margin) {
+  if (region.points.empty()) return false;
+  Vec2 low = region.points[0], high = low;
+  for (const auto& q : region.points) {
+    low = low.cwiseMin(q);
+    high = high.cwiseMax(q);
+  }
+  return p.x() > low.x() - margin && p.x() < high.x() + margin && p.y() > low.y() - margin &&
+         p.y() < high.y() + margin;
+}
+
+}  // namespace
+
+// Over a drop the robot falls: its centre, or (the wheels being at its sides, behind the
+// cliff sensors) a drive wheel, which tips it over the edge.
 void RobotBody::check_cliffs_and_bumper() {
+  const double half_track = create2::wheelbase_mm / 2.0;
   for (const auto& cliff : world_.cliffs) {
+    if (!near_box(cliff, pose_.position_mm, half_track)) continue;
     if (inside_polygon(cliff.points, pose_.position_mm)) fell_ = true;
+    if (!world_.wheel_over_edge_falls) continue;
+    for (const double side : {1.0, -1.0}) {
+      if (inside_polygon(cliff.points, pose_.to_world(Vec2(0, side * half_track)))) fell_ = true;
+    }
   }
   update_bumper();
+}
+
+// Speed at which the bumper's point facing `towards` (unit) moves into what is there.
+double RobotBody::push_mm_s(const Vec2& towards) const {
+  const double v = (left_mm_s_ + right_mm_s_) / 2.0;
+  const double omega = (right_mm_s_ - left_mm_s_) / create2::wheelbase_mm;
+  const Vec2 r = towards * robot_radius_mm;
+  const Vec2 point_velocity = pose_.forward() * v + Vec2(-r.y(), r.x()) * omega;
+  return point_velocity.dot(towards);
 }
 
 void RobotBody::update_bumper() {
@@ -148,6 +188,9 @@ void RobotBody::update_bumper() {
     const Vec2 contact = closest_point(s, pose_.position_mm);
     const Vec2 towards = contact - pose_.position_mm;
     if (towards.norm() > touch) continue;
+    // Touching is not pressing: the shell must be pushed into the contact.
+    if (towards.norm() > 0 && push_mm_s(towards / towards.norm()) < world_.bumper.press_mm_s)
+      continue;
     const double angle = wrap_angle(std::atan2(towards.y(), towards.x()) - pose_.heading_rad);
     if (std::abs(angle) <= both) {
       bumper_.left = bumper_.right = true;

@@ -92,6 +92,79 @@ TEST(Physics, TheRobotCanBackAwayFromAWall) {
   EXPECT_FALSE(host.latest().any_bump());
 }
 
+// The bumper is a switch behind a sprung shell: a wall touched while spinning on the spot
+// (the touching point moves along it) presses nothing; turning into it does.
+TEST(Bumper, AWallGrazedWhileSpinningOnTheSpotPressesNothingButTurningIntoItDoes) {
+  // Facing east, the north wall just touching the bumper's left side.
+  SimHost host(instant_world({Vec2(3000, 6000 - robot_radius_mm - 0.5), 0.0}));
+  host.start();
+  host.send(oi::encode_drive_direct(DriveCommand::spin(100)));
+  bool pressed = false;
+  for (const auto& f : host.run(1s))
+    pressed = pressed || f.any_bump();
+  EXPECT_FALSE(pressed);
+  EXPECT_NE(host.sim.body().pose().heading_rad, 0.0);  // it did turn
+  host.send(oi::encode_drive_direct({100, 200}));      // forward, curving left into the wall
+  bool left = false;
+  for (const auto& f : host.run(1s))
+    left = left || f.bump_left;
+  EXPECT_TRUE(left);
+}
+
+// Parked against a wall with the wheels still, the shell springs back: no bump.
+TEST(Bumper, ReleasesWhenTheRobotStopsPushing) {
+  SimHost host(instant_world({Vec2(5500, 3000), 0.0}));
+  host.start();
+  host.send(oi::encode_drive_direct({200, 200}));
+  host.run(3s);
+  ASSERT_TRUE(host.latest().any_bump());
+  host.send(oi::encode_drive_direct({0, 0}));
+  host.run(100ms);
+  EXPECT_FALSE(host.latest().any_bump());
+  EXPECT_NEAR(host.sim.body().pose().position_mm.x(), 6000 - robot_radius_mm, 1.0);
+}
+
+// The back has no bumper: reversing into a wall at a slant stops the robot where it meets
+// the wall (its wheels slip), with no bump bit and no sliding along the wall.
+TEST(Physics, ReversingIntoAWallStopsWithoutSlidingOrABump) {
+  // Facing north-east, backing towards the west wall at 45°.
+  SimHost host(instant_world({Vec2(400, 3000), degrees_to_radians(45)}));
+  host.start();
+  host.send(oi::encode_drive_direct({-200, -200}));
+  bool bumped = false;
+  for (const auto& f : host.run(3s))
+    bumped = bumped || f.any_bump();
+  const Vec2 at = host.sim.body().pose().position_mm;
+  EXPECT_FALSE(bumped);
+  EXPECT_NEAR(at.x(), robot_radius_mm, 2.0);
+  const double y_at_contact = 3000 - (400 - robot_radius_mm);  // 45°: as far down as across
+  EXPECT_NEAR(at.y(), y_at_contact, 3.0);
+  host.run(2s);
+  EXPECT_NEAR(host.sim.body().pose().position_mm.y(), y_at_contact, 3.0);  // and stays
+  EXPECT_FALSE(host.latest().stasis.forward_progress);
+}
+
+// A wheel is at the robot's side, behind the cliff sensors: driving along a drop with one
+// wheel over it tips the robot over the edge, though its centre is on the floor.
+TEST(Physics, AWheelOverADropTipsTheRobotOverTheEdge) {
+  World w = instant_world({Vec2(3000, 3000), 0.0});
+  // The drop begins 80 mm to the robot's right, under its right wheel (117.5 mm out).
+  w.cliffs.push_back({{Vec2(2000, 2000), Vec2(4000, 2000), Vec2(4000, 2920), Vec2(2000, 2920)}});
+  SimHost host(std::move(w));
+  host.start(oi::encode_full());
+  host.send(oi::encode_drive_direct({100, 100}));
+  host.run(200ms);
+  EXPECT_TRUE(host.sim.body().fell());
+  EXPECT_TRUE(host.latest().wheel_drop_right);
+  World no_tip = instant_world({Vec2(3000, 3000), 0.0});
+  no_tip.wheel_over_edge_falls = false;
+  no_tip.cliffs = {{{Vec2(2000, 2000), Vec2(4000, 2000), Vec2(4000, 2920), Vec2(2000, 2920)}}};
+  SimHost old(std::move(no_tip));
+  old.start(oi::encode_full());
+  old.run(200ms);
+  EXPECT_FALSE(old.sim.body().fell());
+}
+
 TEST(Encoders, CountAboutTwoPointTwoFivePerMillimetre) {
   SimHost host(instant_world());
   host.start(oi::encode_safe(), {43, 44});

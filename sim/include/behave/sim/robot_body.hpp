@@ -48,6 +48,8 @@ class RobotBody {
 
  private:
   void update_bumper();
+  double push_mm_s(const Vec2& towards) const;
+  bool behind_bumper(const Vec2& towards) const;
   struct Nearest {
     double distance_mm = std::numeric_limits<double>::infinity();
     Vec2 away = Vec2::Zero();  // unit vector from the nearest solid point towards p

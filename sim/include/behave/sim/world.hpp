@@ -48,7 +48,14 @@ struct LightBumpModel {
 
 struct BumperModel {
   double both_within_deg = 30.0;  // contact within ± this of ahead sets both bits
-  double side_to_deg = 90.0;      // and up to this, one side's bit
+  double side_to_deg = 90.0;      // and up to this, one side's bit; behind it is no bumper
+  // The switch closes only when the shell is pushed: the touching point of the bumper must
+  // move into the obstacle at least this fast. A wall grazed while spinning on the spot
+  // (the point moves along it) presses nothing. ⚠ a guess: a few mm/s of push.
+  double press_mm_s = 5.0;
+  // Behind the bumper (the back, beyond side_to_deg) the robot does not slide along what it
+  // backs into: its wheels slip and it stays.
+  bool rear_blocks = true;
 };
 
 struct Noise {
@@ -91,6 +98,8 @@ struct World {
   double cliff_floor_signal = 2800.0;      // cliff signal over floor
   double cliff_drop_signal = 20.0;         // over a drop
   double max_acceleration_mm_s2 = 2000.0;  // wheel speed changes at most this fast
+  // A drive wheel over a drop tips the robot over the edge (a fall), not only its centre.
+  bool wheel_over_edge_falls = true;
 };
 
 }  // namespace behave::sim
