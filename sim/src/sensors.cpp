@@ -113,6 +113,69 @@ bool wheel_dropped(const World& world, const RobotBody& body, bool left_wheel) {
                      [&](const Polygon& r) { return inside_polygon(r.points, wheel); });
 }
 
+namespace {
+
+// The red and green lobes at a bearing from the dock's heading (CCW: the dock's left).
+DockBeams buoys_at(const DockModel& dock, double bearing) {
+  const double half_overlap = degrees_to_radians(dock.buoy_overlap_deg) / 2.0;
+  const double lobe = degrees_to_radians(dock.buoy_lobe_deg);
+  DockBeams beams;
+  // From the dock looking out, red is on its left (positive bearing), green on its right.
+  beams.red_buoy = bearing >= -half_overlap && bearing <= lobe - half_overlap;
+  beams.green_buoy = bearing <= half_overlap && bearing >= -(lobe - half_overlap);
+  return beams;
+}
+
+// Pulled 1 mm from `at` towards `from`: a line of sight that ends on a reflecting segment
+// must not count that segment as in the way.
+Vec2 short_of(const Vec2& at, const Vec2& from) {
+  const Vec2 d = from - at;
+  return d.norm() > 1.0 ? Vec2(at + d / d.norm()) : at;
+}
+
+// The buoys seen in a mirror: the beam off one wall or furniture edge into the receiver. The
+// mirror image of the emitter across the segment's line, with its heading mirrored too (a
+// mirror swaps left and right, so red and green change sides).
+DockBeams reflected_buoys(const DockModel& dock, const Vec2& emitter,
+                          const std::vector<Segment>& occluders, const Vec2& position,
+                          double facing_rad, double fov_rad, double reach_mm) {
+  DockBeams seen;
+  const Vec2 forward = dock.pose.forward();
+  for (const auto& s : occluders) {
+    const Vec2 along = s.b - s.a;
+    const double length = along.norm();
+    if (length < 1.0) continue;
+    const Vec2 d = along / length;
+    const auto side = [&](const Vec2& p) { return d.x() * (p - s.a).y() - d.y() * (p - s.a).x(); };
+    const double emitter_side = side(emitter), receiver_side = side(position);
+    if (emitter_side * receiver_side <= 0) continue;  // a mirror reflects only on its own side
+    const Vec2 image = s.a + 2.0 * (emitter - s.a).dot(d) * d - (emitter - s.a);
+    const Vec2 path = position - image;
+    if (path.norm() > reach_mm) continue;
+    // Where the bounced path meets the segment's line, and whether that is on the segment.
+    const double t = emitter_side / (emitter_side + receiver_side);
+    const Vec2 bounce = image + path * t;
+    const double on = (bounce - s.a).dot(d);
+    if (on < 0 || on > length) continue;
+    const Vec2 to_bounce = bounce - position;
+    const double look = wrap_angle(std::atan2(to_bounce.y(), to_bounce.x()) - facing_rad);
+    if (std::abs(look) > fov_rad / 2.0 && fov_rad < 2.0 * pi) continue;
+    const Vec2 image_forward = 2.0 * forward.dot(d) * d - forward;
+    const double bearing_in_image = wrap_angle(std::atan2(path.y(), path.x()) -
+                                               std::atan2(image_forward.y(), image_forward.x()));
+    const DockBeams lobes = buoys_at(dock, -bearing_in_image);
+    if (!lobes.red_buoy && !lobes.green_buoy) continue;
+    if (blocked(emitter, short_of(bounce, emitter), occluders) ||
+        blocked(short_of(bounce, position), position, occluders))
+      continue;
+    seen.red_buoy = seen.red_buoy || lobes.red_buoy;
+    seen.green_buoy = seen.green_buoy || lobes.green_buoy;
+  }
+  return seen;
+}
+
+}  // namespace
+
 DockBeams beams_at(const World& world, const std::vector<Segment>& occluders, const Vec2& position,
                    double facing_rad, double fov_rad, double range_scale) {
   if (!world.has_dock) return {};
@@ -122,19 +185,23 @@ DockBeams beams_at(const World& world, const std::vector<Segment>& occluders, co
   const double distance = from_dock.norm();
   const Vec2 to_dock = -from_dock;
   // Out of reach of every beam: nothing to see (and no occlusion test, the costly part).
-  if (distance > std::max(dock.buoy_range_mm, dock.force_field_radius_mm) * range_scale) return {};
-  const double look = wrap_angle(std::atan2(to_dock.y(), to_dock.x()) - facing_rad);
-  if (std::abs(look) > fov_rad / 2.0 && fov_rad < 2.0 * pi) return {};
-  if (blocked(position, emitter, occluders)) return {};
+  const double reflected_reach = dock.buoy_range_mm * dock.reflection_range_scale * range_scale;
+  if (distance > std::max({dock.buoy_range_mm, dock.force_field_radius_mm}) * range_scale)
+    return {};
   DockBeams beams;
+  // A bounced path is longer than the direct one: within its reach, look in the mirrors.
+  if (distance <= reflected_reach)
+    beams =
+        reflected_buoys(dock, emitter, occluders, position, facing_rad, fov_rad, reflected_reach);
+  const double look = wrap_angle(std::atan2(to_dock.y(), to_dock.x()) - facing_rad);
+  if (std::abs(look) > fov_rad / 2.0 && fov_rad < 2.0 * pi) return beams;
+  if (blocked(position, emitter, occluders)) return beams;
   const double bearing =
       wrap_angle(std::atan2(from_dock.y(), from_dock.x()) - dock.pose.heading_rad);
-  const double half_overlap = degrees_to_radians(dock.buoy_overlap_deg) / 2.0;
-  const double lobe = degrees_to_radians(dock.buoy_lobe_deg);
   if (distance <= dock.buoy_range_mm * range_scale) {
-    // From the dock looking out, red is on its left (positive bearing), green on its right.
-    beams.red_buoy = bearing >= -half_overlap && bearing <= lobe - half_overlap;
-    beams.green_buoy = bearing <= half_overlap && bearing >= -(lobe - half_overlap);
+    const DockBeams direct = buoys_at(dock, bearing);
+    beams.red_buoy = beams.red_buoy || direct.red_buoy;
+    beams.green_buoy = beams.green_buoy || direct.green_buoy;
   }
   beams.force_field =
       distance <= dock.force_field_radius_mm * range_scale && std::abs(bearing) < pi / 2.0;
@@ -148,7 +215,14 @@ IrReading read_ir(const World& world, const RobotBody& body, const std::vector<S
   const Pose& pose = body.pose();
   const double side_yaw = degrees_to_radians(r.side_yaw_deg);
   const double side_fov = degrees_to_radians(r.side_fov_deg);
+  // A flickering beam is missed by every receiver in the same frame.
+  const double flicker = world.dock.beam_flicker;
+  const bool red_off = chance(rng, flicker), green_off = chance(rng, flicker),
+             field_off = chance(rng, flicker);
   const auto receive = [&](DockBeams beams) {
+    beams.red_buoy = beams.red_buoy && !red_off;
+    beams.green_buoy = beams.green_buoy && !green_off;
+    beams.force_field = beams.force_field && !field_off;
     return chance(rng, world.noise.ir_dropout) ? IrCharacter{} : home_base_character(beams);
   };
   IrReading out;

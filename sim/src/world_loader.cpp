@@ -90,7 +90,9 @@ void read_dock(TomlFields& f, DockModel& d) {
       .read_in("body_width_mm", d.body_width_mm, 10, 1000)
       .read_in("contact_lateral_mm", d.contact_lateral_mm, 1, 200)
       .read_in("contact_heading_deg", d.contact_heading_deg, 1, 90)
-      .read_in("charge_detect_delay_s", d.charge_detect_delay_s, 0, 10);
+      .read_in("charge_detect_delay_s", d.charge_detect_delay_s, 0, 10)
+      .read_in("reflection_range_scale", d.reflection_range_scale, 0, 1)
+      .read_in("beam_flicker", d.beam_flicker, 0, 1);
   f.reject_unknown_keys();
 }
 

@@ -114,6 +114,53 @@ TEST(DockBeams, AnObstacleHidesTheDock) {
   EXPECT_FALSE(ir_at(1200, 0, w).omni.dock().any());
 }
 
+// A wardrobe's side 150 mm to the dock's right bounces the green beam back across the
+// dock's front. Where an obstacle hides the dock itself, the bounced green is all there
+// is to see, and only with reflections on.
+TEST(DockBeams, AWallBesideTheDockReflectsABeamWithItsColour) {
+  World w = box_world(true);
+  w.dock.beam_flicker = 0;
+  w.obstacles.push_back({{Vec2(3150, 100), Vec2(3170, 100), Vec2(3170, 2000), Vec2(3150, 2000)}});
+  const Vec2 emitter = w.dock.pose.position_mm + w.dock.pose.forward() * (w.dock.body_depth_mm + 1);
+  const double theta = degrees_to_radians(20);  // in the green lobe, on the dock's right
+  const Vec2 bounce = emitter + Vec2(std::sin(theta), std::cos(theta)) * (150 / std::sin(theta));
+  const Vec2 seen_at = bounce + Vec2(-std::sin(theta), std::cos(theta)) * 500;
+  // A small box on the direct line, clear of the bounced path.
+  const Vec2 on_direct = emitter + (seen_at - emitter) * 0.7;
+  w.obstacles.push_back({{on_direct + Vec2(-25, -20), on_direct + Vec2(25, -20),
+                          on_direct + Vec2(25, 20), on_direct + Vec2(-25, 20)}});
+  const auto occluders = wall_and_obstacle_segments(w);
+  const double omni = 2 * std::numbers::pi + 1;
+  const auto beams = beams_at(w, occluders, seen_at, 0.0, omni, 1.0);
+  EXPECT_TRUE(beams.green_buoy);
+  EXPECT_FALSE(beams.red_buoy);
+  w.dock.reflection_range_scale = 0;
+  EXPECT_FALSE(beams_at(w, occluders, seen_at, 0.0, omni, 1.0).any());
+}
+
+// A flickering beam is missed by every receiver in the same frame, at its rate.
+TEST(DockBeams, AFlickeringBeamIsMissedByEveryReceiverAtOnce) {
+  World w = box_world(true);
+  w.dock.beam_flicker = 1.0;
+  EXPECT_FALSE(ir_at(1200, 0, w).omni.dock().any());
+  w.dock.beam_flicker = 0.3;
+  const Vec2 emitter = w.dock.pose.position_mm + w.dock.pose.forward() * w.dock.body_depth_mm;
+  RobotBody body(w, {emitter + Vec2(0, 1200), degrees_to_radians(-90)});
+  const auto occluders = wall_and_obstacle_segments(w);
+  std::mt19937_64 rng(7);
+  int red_seen = 0;
+  constexpr int reads = 4000;
+  for (int i = 0; i < reads; ++i) {
+    const auto ir = read_ir(w, body, occluders, rng);
+    red_seen += ir.omni.dock().red_buoy;
+    if (!ir.omni.dock().red_buoy) {  // on the centre line only a flicker hides it
+      EXPECT_FALSE(ir.left.dock().red_buoy);
+      EXPECT_FALSE(ir.right.dock().red_buoy);
+    }
+  }
+  EXPECT_NEAR(static_cast<double>(red_seen) / reads, 0.7, 0.03);
+}
+
 TEST(DockContacts, TouchOnlyWhenLinedUpOnTheDock) {
   World w = box_world(true);
   const Pose docked = docked_pose(w.dock);

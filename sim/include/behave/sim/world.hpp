@@ -25,6 +25,12 @@ struct DockModel {
   double contact_lateral_mm = 35.0;    // how far off centre the contacts still touch
   double contact_heading_deg = 20.0;   // how far off facing the dock they still touch
   double charge_detect_delay_s = 0.4;  // contacts → charging state reported (Passive)
+  // ⚠ The buoys' light bounces off walls and furniture: a reflected beam is seen as far as
+  // this fraction of the direct range (along its bounced path); 0 = no reflections.
+  double reflection_range_scale = 0.5;
+  // ⚠ Each frame, each beam (red, green, force field) may be missed by every receiver at
+  // once with this probability: the emitters' bursts and the receivers' gain drift.
+  double beam_flicker = 0.02;
 };
 
 struct Receivers {
