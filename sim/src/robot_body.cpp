@@ -16,21 +16,32 @@ Polygon dock_body(const DockModel& dock) {
            c - side * w + out * dock.body_depth_mm, c - side * w}};
 }
 
-std::vector<Segment> wall_and_obstacle_segments(const World& world) {
+namespace {
+
+// Walls, and the obstacles `counts` says yes to.
+template <class Counts>
+std::vector<Segment> walls_and(const World& world, Counts counts) {
   std::vector<Segment> out;
   for (const auto& wall : world.walls) {
     auto e = edges(wall.points, false);
     out.insert(out.end(), e.begin(), e.end());
   }
   for (const auto& obstacle : world.obstacles) {
+    if (!counts(obstacle)) continue;
     auto e = edges(obstacle.points, true);
     out.insert(out.end(), e.begin(), e.end());
   }
   return out;
 }
 
+}  // namespace
+
+std::vector<Segment> wall_and_obstacle_segments(const World& world) {
+  return walls_and(world, [](const Obstacle& o) { return o.blocks_ir; });
+}
+
 std::vector<Segment> solid_segments(const World& world) {
-  auto out = wall_and_obstacle_segments(world);
+  auto out = walls_and(world, [](const Obstacle& o) { return o.blocks_body; });
   if (world.has_dock) {
     const auto body = dock_body(world.dock);
     auto e = edges(body.points, true);
@@ -88,7 +99,8 @@ void RobotBody::step(double dt_s, std::mt19937_64& rng) {
     update_bumper();
     return;
   }
-  double left = left_mm_s_, right = right_mm_s_;
+  double left = left_mm_s_ * ground_speed_factor(true),
+         right = right_mm_s_ * ground_speed_factor(false);
   if (world_.noise.wheel_slip_sd > 0) {
     std::normal_distribution<double> slip(1.0, world_.noise.wheel_slip_sd);
     left *= slip(rng);
@@ -153,6 +165,19 @@ bool near_box(const Polygon& region, const Vec2& p, double margin) {
 }
 
 }  // namespace
+
+// A wheel on a rug or a threshold strip covers less ground than it turns.
+double RobotBody::ground_speed_factor(bool left_wheel) const {
+  if (world_.floor_patches.empty()) return 1.0;
+  const double y = (left_wheel ? 1.0 : -1.0) * create2::wheelbase_mm / 2.0;
+  const Vec2 wheel = pose_.to_world(Vec2(0, y));
+  double factor = 1.0;
+  for (const auto& patch : world_.floor_patches) {
+    if (near_box(patch, wheel, 0.0) && inside_polygon(patch.points, wheel))
+      factor = std::min(factor, patch.speed_factor);
+  }
+  return factor;
+}
 
 // Over a drop the robot falls: its centre, or (the wheels being at its sides, behind the
 // cliff sensors) a drive wheel, which tips it over the edge.

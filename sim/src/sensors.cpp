@@ -82,22 +82,30 @@ CliffReading read_cliffs(const World& world, const Pose& pose, std::mt19937_64& 
   std::normal_distribution<double> noise(0.0, std::max(world.noise.cliff_signal_sd, 1e-9));
   std::array<Vec2, cliff_sensor_mm.size()> at;
   bool placed = false;
-  // Read every millisecond: only a cliff whose bounding box the robot is over (its cliff
+  // Read every millisecond: only a region whose bounding box the robot is over (its cliff
   // sensors are all within its radius) is tested, which is nearly none nearly always, and
   // only then are the sensors placed (a sine and a cosine).
-  for (const auto& c : world.cliffs) {
-    if (!robot_over_box(c, pose.position_mm)) continue;
-    if (!placed) {
-      const PlacedFrame frame = pose.placed();
+  const auto over = [&](const std::vector<Polygon>& regions, std::array<bool, 4>& flags) {
+    for (const auto& c : regions) {
+      if (!robot_over_box(c, pose.position_mm)) continue;
+      if (!placed) {
+        const PlacedFrame frame = pose.placed();
+        for (std::size_t i = 0; i < at.size(); ++i)
+          at[i] = frame.to_world(cliff_sensor_mm[i]);
+        placed = true;
+      }
       for (std::size_t i = 0; i < at.size(); ++i)
-        at[i] = frame.to_world(cliff_sensor_mm[i]);
-      placed = true;
+        flags[i] = flags[i] || inside_polygon(c.points, at[i]);
     }
-    for (std::size_t i = 0; i < at.size(); ++i)
-      out.cliff[i] = out.cliff[i] || inside_polygon(c.points, at[i]);
-  }
+  };
+  std::array<bool, 4> dark{};
+  over(world.cliffs, out.cliff);
+  over(world.dark_floors, dark);
   for (std::size_t i = 0; i < at.size(); ++i) {
-    double signal = out.cliff[i] ? world.cliff_drop_signal : world.cliff_floor_signal;
+    double signal = out.cliff[i] ? world.cliff_drop_signal
+                    : dark[i]    ? world.cliff_dark_floor_signal
+                                 : world.cliff_floor_signal;
+    out.cliff[i] = out.cliff[i] || dark[i];  // the sensor cannot tell dark from deep
     if (world.noise.cliff_signal_sd > 0) signal += noise(rng);
     out.signal[i] = clamp_signal(signal);
   }

@@ -105,8 +105,17 @@ std::string render_svg(const World& world, std::span<const TracePoint> trace,
     polyline(out, c, true, "fill=\"#c9b3e6\" stroke=\"purple\"");
   for (const auto& r : world.wheel_drop_regions)
     polyline(out, r, true, "fill=\"#eee\" stroke=\"#999\"");
-  for (const auto& o : world.obstacles)
-    polyline(out, o, true, "fill=\"#bbb\" stroke=\"#333\" stroke-width=\"8\"");
+  for (const auto& f : world.floor_patches)
+    polyline(out, f, true, "fill=\"#f3e2c0\" stroke=\"#c9a86a\"");
+  for (const auto& d : world.dark_floors)
+    polyline(out, d, true, "fill=\"#5a4a3a\" stroke=\"#333\"");
+  for (const auto& o : world.obstacles) {
+    // Dashed: only part of the way down (beams pass under it, or the body does).
+    polyline(out, o, true,
+             o.blocks_ir && o.blocks_body
+                 ? "fill=\"#bbb\" stroke=\"#333\" stroke-width=\"8\""
+                 : "fill=\"#ddd\" stroke=\"#333\" stroke-width=\"8\" stroke-dasharray=\"30,20\"");
+  }
   for (const auto& w : world.walls)
     polyline(out, w, false, "fill=\"none\" stroke=\"black\" stroke-width=\"20\"");
   if (world.has_dock) dock_beams(out, world.dock);

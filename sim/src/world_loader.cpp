@@ -72,6 +72,29 @@ std::vector<Polygon> read_polygons(TomlFields& fields, std::string_view key,
   return out;
 }
 
+std::vector<Obstacle> read_obstacles(TomlFields& fields) {
+  std::vector<Obstacle> out;
+  for_each_table(fields, "obstacle", [&](TomlFields& entry) {
+    Obstacle o;
+    entry.read("blocks_ir", o.blocks_ir).read("blocks_body", o.blocks_body);
+    static_cast<Polygon&>(o) = read_polygon(entry, 3);
+    out.push_back(o);
+  });
+  return out;
+}
+
+// [[rug]] slips (speed_factor 0.85 unless given); [[threshold]] slows (0.5).
+void read_floor_patches(TomlFields& fields, std::string_view key, double speed_factor,
+                        std::vector<FloorPatch>& out) {
+  for_each_table(fields, key, [&](TomlFields& entry) {
+    FloorPatch patch;
+    patch.speed_factor = speed_factor;
+    entry.read_in("speed_factor", patch.speed_factor, 0.05, 1.0);
+    static_cast<Polygon&>(patch) = read_polygon(entry, 3);
+    out.push_back(patch);
+  });
+}
+
 Pose read_pose(TomlFields& fields) {
   double x = 0, y = 0, heading = 0;
   fields.read_in("x_mm", x, -max_coordinate_mm, max_coordinate_mm, true)
@@ -145,6 +168,7 @@ void read_models(TomlFields& f, World& w) {
   read_table(f, "floor", [&](TomlFields& fl) {
     fl.read_in("cliff_floor_signal", w.cliff_floor_signal, 0, 4095)
         .read_in("cliff_drop_signal", w.cliff_drop_signal, 0, 4095)
+        .read_in("cliff_dark_floor_signal", w.cliff_dark_floor_signal, 0, 4095)
         .read_in("max_acceleration_mm_s2", w.max_acceleration_mm_s2, 10, 100000)
         .read("wheel_over_edge_falls", w.wheel_over_edge_falls);
   });
@@ -185,9 +209,12 @@ Result<World> world_from(Result<toml::table> parsed, const std::string& path,
   f.read("name", w.name).read("seed", seed);
   w.seed = static_cast<std::uint64_t>(seed);
   w.walls = read_polygons(f, "wall", 2);
-  w.obstacles = read_polygons(f, "obstacle", 3);
+  w.obstacles = read_obstacles(f);
   w.cliffs = read_polygons(f, "cliff", 3);
   w.wheel_drop_regions = read_polygons(f, "wheel_drop", 3);
+  w.dark_floors = read_polygons(f, "dark_floor", 3);
+  read_floor_patches(f, "rug", 0.85, w.floor_patches);
+  read_floor_patches(f, "threshold", 0.5, w.floor_patches);
   if (const auto* dock = f.table("dock")) {
     TomlFields d(*dock, "dock", errors);
     w.has_dock = true;

@@ -165,6 +165,73 @@ TEST(Physics, AWheelOverADropTipsTheRobotOverTheEdge) {
   EXPECT_FALSE(old.sim.body().fell());
 }
 
+// A rug under both wheels: the wheels turn (and the encoders count) as commanded, the robot
+// covers its speed factor of that.
+TEST(Floor, OnARugTheRobotCoversLessGroundThanItsWheelsTurn) {
+  World w = instant_world();
+  w.floor_patches.push_back(
+      FloorPatch{{{Vec2(2000, 2000), Vec2(5000, 2000), Vec2(5000, 4000), Vec2(2000, 4000)}}, 0.8});
+  SimHost host(std::move(w));
+  host.start();
+  host.send(oi::encode_drive_direct({200, 200}));
+  host.run(2s);
+  EXPECT_NEAR(host.sim.body().pose().position_mm.x(), 3000 + 0.8 * 400, 1.0);
+}
+
+// A threshold strip under the left wheel only slows that wheel: the robot veers left.
+TEST(Floor, AThresholdUnderOneWheelTurnsTheRobotTowardsIt) {
+  World w = instant_world();
+  w.floor_patches.push_back(
+      FloorPatch{{{Vec2(2000, 3050), Vec2(5000, 3050), Vec2(5000, 3300), Vec2(2000, 3300)}}, 0.5});
+  SimHost host(std::move(w));
+  host.start();
+  host.send(oi::encode_drive_direct({200, 200}));
+  host.run(500ms);
+  EXPECT_GT(host.sim.body().pose().heading_rad, 0.05);
+}
+
+// Dark carpet reads as a cliff to the cliff sensors (and trips Safe mode going forward),
+// though the robot does not fall.
+TEST(Floor, DarkCarpetReadsAsACliffButNothingFalls) {
+  World w = instant_world();
+  w.dark_floors.push_back(
+      {{Vec2(3100, 2000), Vec2(4000, 2000), Vec2(4000, 4000), Vec2(3100, 4000)}});
+  SimHost host(std::move(w));
+  host.start();
+  host.send(oi::encode_drive_direct({100, 100}));
+  host.run(1s);
+  const auto frame = host.latest();
+  EXPECT_TRUE(frame.cliff_front_left && frame.cliff_front_right);
+  EXPECT_NEAR(frame.cliff_front_left_signal, 60, 1);
+  EXPECT_EQ(host.sim.oi().mode(), OiMode::passive);  // Safe tripped
+  EXPECT_FALSE(host.sim.body().fell());
+  EXPECT_FALSE(frame.wheel_drop_left || frame.wheel_drop_right);
+}
+
+// A table top's edge, high enough for the beams to pass under, still stops the robot; a
+// curtain to the floor hides the beams, but the robot pushes through it.
+TEST(Obstacles, APartHeightObstacleStopsTheBodyOrHidesTheBeamsAsItsHeightSays) {
+  World w = instant_world({Vec2(5000, 3000), 0.0});
+  Obstacle shelf{{{Vec2(5400, 2500), Vec2(5500, 2500), Vec2(5500, 3500), Vec2(5400, 3500)}}};
+  shelf.blocks_ir = false;
+  w.obstacles.push_back(shelf);
+  SimHost host(w);
+  host.start();
+  host.send(oi::encode_drive_direct({200, 200}));
+  host.run(3s);
+  EXPECT_NEAR(host.sim.body().pose().position_mm.x(), 5400 - robot_radius_mm, 1.0);
+  // Its four edges stop the body but do not hide the beams.
+  EXPECT_EQ(wall_and_obstacle_segments(w).size() + 4, solid_segments(w).size());
+
+  w.obstacles[0].blocks_ir = true;
+  w.obstacles[0].blocks_body = false;
+  SimHost curtain(w);
+  curtain.start();
+  curtain.send(oi::encode_drive_direct({200, 200}));
+  curtain.run(5s);  // through it, to the box's east wall
+  EXPECT_NEAR(curtain.sim.body().pose().position_mm.x(), 6000 - robot_radius_mm, 1.0);
+}
+
 TEST(Encoders, CountAboutTwoPointTwoFivePerMillimetre) {
   SimHost host(instant_world());
   host.start(oi::encode_safe(), {43, 44});

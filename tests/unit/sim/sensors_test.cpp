@@ -110,7 +110,8 @@ TEST(DockBeams, SideReceiversSeeOnlyWithinTheirFieldOfView) {
 
 TEST(DockBeams, AnObstacleHidesTheDock) {
   World w = box_world(true);
-  w.obstacles.push_back({{Vec2(2800, 500), Vec2(3200, 500), Vec2(3200, 600), Vec2(2800, 600)}});
+  w.obstacles.push_back(
+      Obstacle{{{Vec2(2800, 500), Vec2(3200, 500), Vec2(3200, 600), Vec2(2800, 600)}}});
   EXPECT_FALSE(ir_at(1200, 0, w).omni.dock().any());
 }
 
@@ -120,15 +121,16 @@ TEST(DockBeams, AnObstacleHidesTheDock) {
 TEST(DockBeams, AWallBesideTheDockReflectsABeamWithItsColour) {
   World w = box_world(true);
   w.dock.beam_flicker = 0;
-  w.obstacles.push_back({{Vec2(3150, 100), Vec2(3170, 100), Vec2(3170, 2000), Vec2(3150, 2000)}});
+  w.obstacles.push_back(
+      Obstacle{{{Vec2(3150, 100), Vec2(3170, 100), Vec2(3170, 2000), Vec2(3150, 2000)}}});
   const Vec2 emitter = w.dock.pose.position_mm + w.dock.pose.forward() * (w.dock.body_depth_mm + 1);
   const double theta = degrees_to_radians(20);  // in the green lobe, on the dock's right
   const Vec2 bounce = emitter + Vec2(std::sin(theta), std::cos(theta)) * (150 / std::sin(theta));
   const Vec2 seen_at = bounce + Vec2(-std::sin(theta), std::cos(theta)) * 500;
   // A small box on the direct line, clear of the bounced path.
   const Vec2 on_direct = emitter + (seen_at - emitter) * 0.7;
-  w.obstacles.push_back({{on_direct + Vec2(-25, -20), on_direct + Vec2(25, -20),
-                          on_direct + Vec2(25, 20), on_direct + Vec2(-25, 20)}});
+  w.obstacles.push_back(Obstacle{{{on_direct + Vec2(-25, -20), on_direct + Vec2(25, -20),
+                                   on_direct + Vec2(25, 20), on_direct + Vec2(-25, 20)}}});
   const auto occluders = wall_and_obstacle_segments(w);
   const double omni = 2 * std::numbers::pi + 1;
   const auto beams = beams_at(w, occluders, seen_at, 0.0, omni, 1.0);

@@ -17,7 +17,7 @@ using namespace std::chrono_literals;
 
 TEST(Svg, DrawsTheWorldThePathByBehaviourAndTheEvents) {
   World w = test::box_world(true, {Vec2(3000, 1000), degrees_to_radians(-90)});
-  w.obstacles.push_back({{Vec2(500, 500), Vec2(900, 500), Vec2(900, 900)}});
+  w.obstacles.push_back(Obstacle{{{Vec2(500, 500), Vec2(900, 500), Vec2(900, 900)}}});
   w.cliffs.push_back({{Vec2(5000, 5000), Vec2(5900, 5000), Vec2(5900, 5900)}});
   test::SimHost host(std::move(w));
   host.start();

@@ -46,6 +46,32 @@ TEST(WorldLoader, RoomHasObstaclesAndACliff) {
   EXPECT_EQ(world->cliffs.size(), 1U);
 }
 
+TEST(WorldLoader, ReadsPartHeightObstaclesRugsThresholdsAndDarkFloors) {
+  auto world = parse_world(
+      "name = \"x\"\n[[start]]\nx_mm = 1\ny_mm = 2\nheading_deg = 0\n"
+      "[[obstacle]]\nblocks_ir = false\npoints = [[0, 0], [10, 0], [10, 10]]\n"
+      "[[obstacle]]\npoints = [[0, 0], [10, 0], [10, 10]]\n"
+      "[[rug]]\npoints = [[0, 0], [10, 0], [10, 10]]\n"
+      "[[threshold]]\nspeed_factor = 0.4\npoints = [[0, 0], [10, 0], [10, 10]]\n"
+      "[[dark_floor]]\npoints = [[0, 0], [10, 0], [10, 10]]\n",
+      "inline.toml");
+  ASSERT_TRUE(world) << world.error();
+  ASSERT_EQ(world->obstacles.size(), 2U);
+  EXPECT_FALSE(world->obstacles[0].blocks_ir);
+  EXPECT_TRUE(world->obstacles[0].blocks_body);
+  EXPECT_TRUE(world->obstacles[1].blocks_ir);
+  ASSERT_EQ(world->floor_patches.size(), 2U);
+  EXPECT_DOUBLE_EQ(world->floor_patches[0].speed_factor, 0.85);  // a rug's default slip
+  EXPECT_DOUBLE_EQ(world->floor_patches[1].speed_factor, 0.4);
+  EXPECT_EQ(world->dark_floors.size(), 1U);
+  auto bad = parse_world(
+      "[[start]]\nx_mm = 1\ny_mm = 2\nheading_deg = 0\n"
+      "[[rug]]\nspeed_factor = nan\npoints = [[0, 0], [10, 0], [10, 10]]\n",
+      "bad.toml");
+  ASSERT_FALSE(bad);
+  EXPECT_THAT(bad.error(), HasSubstr("bad.toml:6:16: rug[0].speed_factor"));
+}
+
 TEST(WorldLoader, UnknownKeyNamesFileLineColumnAndKey) {
   const auto path = write_temp(
       "name = \"x\"\n[[start]]\nx_mm = 1\ny_mm = 2\nheading_deg = 0\n"

@@ -50,6 +50,7 @@ class RobotBody {
   void update_bumper();
   double push_mm_s(const Vec2& towards) const;
   bool behind_bumper(const Vec2& towards) const;
+  double ground_speed_factor(bool left_wheel) const;
   struct Nearest {
     double distance_mm = std::numeric_limits<double>::infinity();
     Vec2 away = Vec2::Zero();  // unit vector from the nearest solid point towards p
@@ -71,10 +72,11 @@ class RobotBody {
   bool blocked_ = false;
 };
 
-// Walls and obstacle edges: what hides the dock's beams.
+// Walls and the edges of obstacles that block IR: what hides the dock's beams.
 std::vector<Segment> wall_and_obstacle_segments(const World& world);
 
-// Walls, obstacle edges and the dock's body: everything the robot cannot drive through.
+// Walls, the edges of obstacles that block the body, and the dock's body: everything the
+// robot cannot drive through (and its light bumps see).
 std::vector<Segment> solid_segments(const World& world);
 
 // The dock's body, a rectangle in front of the wall.

@@ -13,6 +13,19 @@ struct Polygon {
   std::vector<Vec2> points;
 };
 
+// Furniture is not all full height: a table's top lets the dock's beams through between its
+// legs; a low shelf or a sofa's frame stops the robot's body (and its bumper's light) while
+// the beams, near the floor, pass under it.
+struct Obstacle : Polygon {
+  bool blocks_ir = true;    // hides the dock's beams
+  bool blocks_body = true;  // stops the robot and is seen by its light bumps
+};
+
+// A patch of floor the wheels feel: a rug slips, a threshold strip slows a wheel crossing it.
+struct FloorPatch : Polygon {
+  double speed_factor = 1.0;  // ground speed over wheel speed for a wheel on it
+};
+
 // Uncertain values (⚠ in create2-oi.md) are parameters with these defaults.
 struct DockModel {
   Pose pose;                             // on the wall, heading = the way the dock faces
@@ -90,9 +103,13 @@ struct World {
   std::string name;
   std::uint64_t seed = 1;
   std::vector<Polygon> walls;               // polylines, not closed
-  std::vector<Polygon> obstacles;           // closed polygons
+  std::vector<Obstacle> obstacles;          // closed polygons
   std::vector<Polygon> cliffs;              // closed regions where the floor drops away
   std::vector<Polygon> wheel_drop_regions;  // closed regions where the wheels drop
+  std::vector<FloorPatch> floor_patches;    // rugs and thresholds: wheels slip or slow
+  // Dark carpet reflects as little as a drop: the cliff sensors read a cliff over it (and
+  // Safe mode trips), though nothing falls.
+  std::vector<Polygon> dark_floors;
   bool has_dock = false;
   DockModel dock;
   Receivers receivers;
@@ -103,6 +120,7 @@ struct World {
   std::vector<StartPose> starts;
   double cliff_floor_signal = 2800.0;      // cliff signal over floor
   double cliff_drop_signal = 20.0;         // over a drop
+  double cliff_dark_floor_signal = 60.0;   // ⚠ over dark carpet: under the cliff threshold
   double max_acceleration_mm_s2 = 2000.0;  // wheel speed changes at most this fast
   // A drive wheel over a drop tips the robot over the edge (a fall), not only its centre.
   bool wheel_over_edge_falls = true;
