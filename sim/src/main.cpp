@@ -93,6 +93,13 @@ int main(int argc, char** argv) {
                   "print the CLOCK_MONOTONIC time each frame's last byte went out on stdout");
   serve->add_option("--trace-frames", serve_options.trace_frames_path,
                     "write a digest of every frame sent here, one per line");
+  serve->add_flag("--wire-both-ways", serve_options.wire_both_ways,
+                  "the host's bytes reach the robot at the 115200 wire rate too");
+  serve
+      ->add_option("--adapter-latency-ms", serve_options.adapter_latency_ms,
+                   "a USB adapter's latency timer: the robot's bytes reach the host in 62-byte "
+                   "packets or this long after the first (FTDI: 16; low_latency: 1)")
+      ->check(CLI::Range(0.0, 255.0));
   add_fault_options(*serve, sim_options.faults);
 
   behave::sim::RunOptions run_options;

@@ -5,6 +5,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -13,6 +14,8 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include "behave/oi/frame_digest.hpp"
 #include "behave/sim/pty.hpp"
@@ -60,16 +63,32 @@ class Cable {
   void unplug() {
     pty_.close();
     pending_.clear();
+    inbound_.clear();
+    adapter_.clear();
   }
   bool plugged() const { return pty_.is_open(); }
 
-  void read_into(Simulation& sim) {
+  void read_into(Simulation& sim, WallClock::time_point now) {
     std::uint8_t buffer[512];
     while (plugged()) {
       const ssize_t n = ::read(pty_.master_fd(), buffer, sizeof buffer);
       if (n <= 0) break;  // EAGAIN
-      sim.receive(std::span(buffer, static_cast<std::size_t>(n)));
+      if (!options_.wire_both_ways) {
+        sim.receive(std::span(buffer, static_cast<std::size_t>(n)));
+        continue;
+      }
+      // Each byte arrives a byte's wire time after the one before it (or after now).
+      for (ssize_t i = 0; i < n; ++i) {
+        inbound_free_at_ = std::max(inbound_free_at_, now) + byte_time();
+        inbound_.push_back({inbound_free_at_, buffer[i]});
+      }
     }
+    deliver_arrived(sim, now);
+  }
+  // When the next host byte reaches the robot, if one is on the wire.
+  std::optional<WallClock::time_point> next_arrival() const {
+    if (inbound_.empty()) return std::nullopt;
+    return inbound_.front().first;
   }
   // Whether a host holds the device exclusively (TIOCEXCL, as behaved claims it): for the
   // echo, which shows behaved's reopening of the port this way.
@@ -91,6 +110,7 @@ class Cable {
   void release(WallClock::time_point now) {
     if (!plugged() || pending_.empty()) {
       last_release_ = now;
+      if (plugged() && !adapter_.empty()) through_adapter(0, now);  // its timer may be up
       return;
     }
     std::size_t allowed = pending_.size();
@@ -101,23 +121,67 @@ class Cable {
       allowed = std::min(allowed, pending_.size());
       last_release_ = now;
     }
-    std::uint8_t chunk[4096];
-    allowed = std::min(allowed, sizeof chunk);
-    std::copy(pending_.begin(), pending_.begin() + static_cast<long>(allowed), chunk);
-    // A full pty buffer (the host is not reading) keeps the rest for later, in order.
-    const ssize_t written = ::write(pty_.master_fd(), chunk, allowed);
-    if (written > 0) pending_.erase(pending_.begin(), pending_.begin() + written);
-    if (written > 0 && pending_.empty() && frame_queued_) echo_frame_out();
-    if (pending_.size() > max_pending_bytes) pending_.clear();  // nobody is listening
+    if (options_.adapter_latency_ms > 0) {
+      through_adapter(allowed, now);
+      return;
+    }
+    write_out(pending_, allowed);
   }
 
-  bool has_pending() const { return !pending_.empty(); }
+  // Bytes off the wire wait in the adapter until a packet is full or its timer runs out.
+  void through_adapter(std::size_t off_the_wire, WallClock::time_point now) {
+    if (adapter_.empty() && off_the_wire > 0) adapter_since_ = now;
+    adapter_.insert(adapter_.end(), pending_.begin(),
+                    pending_.begin() + static_cast<long>(off_the_wire));
+    pending_.erase(pending_.begin(), pending_.begin() + static_cast<long>(off_the_wire));
+    while (adapter_.size() >= adapter_packet_bytes)
+      if (!write_out(adapter_, adapter_packet_bytes)) break;
+    if (!adapter_.empty() && now >= adapter_deadline()) write_out(adapter_, adapter_.size());
+  }
+  WallClock::time_point adapter_deadline() const {
+    return adapter_since_ + std::chrono::duration_cast<WallClock::duration>(
+                                std::chrono::duration<double, std::milli>(
+                                    options_.adapter_latency_ms / options_.speed));
+  }
+
+  // Writes up to `count` bytes of `from` to the pty; false when the pty took none.
+  bool write_out(std::deque<std::uint8_t>& from, std::size_t count) {
+    std::uint8_t chunk[4096];
+    count = std::min({count, sizeof chunk, from.size()});
+    std::copy(from.begin(), from.begin() + static_cast<long>(count), chunk);
+    // A full pty buffer (the host is not reading) keeps the rest for later, in order.
+    const ssize_t written = ::write(pty_.master_fd(), chunk, count);
+    if (written > 0) from.erase(from.begin(), from.begin() + written);
+    if (&from == &adapter_ && written > 0) adapter_since_ = WallClock::now();
+    if (written > 0 && pending_.empty() && adapter_.empty() && frame_queued_) echo_frame_out();
+    if (from.size() > max_pending_bytes) from.clear();  // nobody is listening
+    return written > 0;
+  }
+
+  bool has_pending() const { return !pending_.empty() || !adapter_.empty(); }
   int fd() const { return pty_.master_fd(); }
 
  private:
+  WallClock::duration byte_time() const {
+    return std::chrono::duration_cast<WallClock::duration>(
+        std::chrono::duration<double>(1.0 / (wire_bytes_per_s * options_.speed)));
+  }
+  void deliver_arrived(Simulation& sim, WallClock::time_point now) {
+    std::vector<std::uint8_t> arrived;
+    while (!inbound_.empty() && inbound_.front().first <= now) {
+      arrived.push_back(inbound_.front().second);
+      inbound_.pop_front();
+    }
+    if (!arrived.empty()) sim.receive(arrived);
+  }
+
   const ServeOptions& options_;
   Pty pty_;
   std::deque<std::uint8_t> pending_;
+  std::deque<std::pair<WallClock::time_point, std::uint8_t>> inbound_;  // host bytes on the wire
+  WallClock::time_point inbound_free_at_{};
+  std::deque<std::uint8_t> adapter_;  // off the wire, waiting in the USB adapter
+  WallClock::time_point adapter_since_{};
   void echo_frame_out() {
     frame_queued_ = false;
     if (!options_.echo_frames) return;
@@ -208,7 +272,7 @@ int serve(Simulation& sim, const ServeOptions& options, const std::atomic<bool>&
     const bool unplugged = in_window(t, faults.unplug_at_s, faults.unplug_for_s);
     if (unplugged && cable.plugged()) cable.unplug();
     if (!unplugged && !cable.plugged() && !cable.plug()) return 1;
-    cable.read_into(sim);
+    cable.read_into(sim, now);
     if (options.echo && cable.host_claimed() != host_claimed) {
       host_claimed = !host_claimed;
       echo_host(sim, host_claimed, cable.baud());
@@ -222,6 +286,9 @@ int serve(Simulation& sim, const ServeOptions& options, const std::atomic<bool>&
                                        (sim.now() + physics_step) / options.speed);
     auto wait = std::chrono::duration_cast<std::chrono::nanoseconds>(next_step - WallClock::now());
     if (cable.has_pending()) wait = std::min(wait, std::chrono::nanoseconds(250'000));
+    if (const auto arrival = cable.next_arrival())
+      wait = std::min(
+          wait, std::chrono::duration_cast<std::chrono::nanoseconds>(*arrival - WallClock::now()));
     wait = std::max(wait, std::chrono::nanoseconds(0));
     pollfd fds{cable.fd(), POLLIN, 0};
     const timespec timeout{static_cast<time_t>(wait.count() / 1'000'000'000),

@@ -139,7 +139,13 @@ std::optional<SimDuration> Simulation::next_frame_at() const {
 }
 
 void Simulation::receive(std::span<const std::uint8_t> bytes) {
+  if (now_ < booting_until_) {  // not listening yet
+    counters_.bytes_ignored_booting += bytes.size();
+    return;
+  }
+  bool was_reset = false;
   for (const auto& command : reader_.feed(bytes)) {
+    if (was_reset) break;  // what followed Reset in the same write reached a booting robot
     const bool was_streaming = oi_.streaming();
     const OiEffect effect = oi_.apply(command);
     if (observer_) observer_(now_, command, oi_.mode());
@@ -152,6 +158,7 @@ void Simulation::receive(std::span<const std::uint8_t> bytes) {
     switch (effect) {
       case OiEffect::reset:
         reset_robot();
+        was_reset = true;
         break;
       case OiEffect::query: {
         const auto reply = oi::encode_query_reply(oi_.query_ids(), sense());
@@ -168,12 +175,39 @@ void Simulation::receive(std::span<const std::uint8_t> bytes) {
         break;
     }
   }
+  if (was_reset) reader_ = oi::CommandReader{};  // a half-read command is lost too
 }
 
 void Simulation::reset_robot() {
   record(EventKind::reset);
   const auto banner = reset_banner();
-  send(std::span(reinterpret_cast<const std::uint8_t*>(banner.data()), banner.size()));
+  std::vector<std::string_view> lines;
+  for (std::size_t from = 0; from < banner.size();) {
+    const auto end = banner.find('\n', from);
+    const auto next = end == std::string_view::npos ? banner.size() : end + 1;
+    lines.push_back(banner.substr(from, next - from));
+    from = next;
+  }
+  const auto boot =
+      std::chrono::duration_cast<SimDuration>(std::chrono::duration<double>(world_.reset_boot_s));
+  banner_due_.clear();
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const auto at = lines.size() > 1
+                        ? boot * static_cast<long>(i) / static_cast<long>(lines.size() - 1)
+                        : SimDuration{};
+    banner_due_.emplace_back(now_ + at, lines[i]);
+  }
+  booting_until_ = now_ + boot;
+  emit_due_banner();
+}
+
+void Simulation::emit_due_banner() {
+  std::size_t sent = 0;
+  for (; sent < banner_due_.size() && banner_due_[sent].first <= now_; ++sent) {
+    const auto line = banner_due_[sent].second;
+    send(std::span(reinterpret_cast<const std::uint8_t*>(line.data()), line.size()));
+  }
+  banner_due_.erase(banner_due_.begin(), banner_due_.begin() + static_cast<long>(sent));
 }
 
 void Simulation::step(SimDuration dt) {
@@ -181,6 +215,7 @@ void Simulation::step(SimDuration dt) {
   while (now_ + physics_step <= until) {
     now_ += physics_step;
     physics_tick();
+    if (!banner_due_.empty()) emit_due_banner();
     if (oi_.streaming() && now_ >= next_frame_) {
       emit_faults();
       emit_frame();

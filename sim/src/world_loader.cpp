@@ -165,6 +165,7 @@ void read_models(TomlFields& f, World& w) {
         .read_in("charging_current_ma", w.battery.charging_current_ma, 0, 5000)
         .read_in("temperature_c", w.battery.temperature_c, -40, 80);
   });
+  read_table(f, "robot", [&](TomlFields& r) { r.read_in("reset_boot_s", w.reset_boot_s, 0, 60); });
   read_table(f, "floor", [&](TomlFields& fl) {
     fl.read_in("cliff_floor_signal", w.cliff_floor_signal, 0, 4095)
         .read_in("cliff_drop_signal", w.cliff_drop_signal, 0, 4095)

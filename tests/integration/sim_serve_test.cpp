@@ -86,6 +86,28 @@ TEST(SimServe, StreamsEveryFifteenMillisecondsOnThePty) {
   EXPECT_EQ(parser.stats().checksum_errors, 0U);
 }
 
+// With a USB adapter's 16 ms latency timer and the request's own wire time, a one-byte query
+// reply cannot reach the host sooner than 16 ms + three bytes' wire time after the request
+// (what broke a client that flushed its input right after each request).
+TEST(SimServe, AQueryReplyTakesTheWireBothWaysAndTheAdaptersLatency) {
+  Served served({"--wire-both-ways", "--adapter-latency-ms", "16"});
+  SerialClient port(served.link);
+  ASSERT_TRUE(port.is_open());
+  port.write(oi::encode_start());
+  port.read(100ms);  // nothing is sent back for Start; let it settle
+  for (int i = 0; i < 5; ++i) {
+    const auto asked = SteadyClock::now();
+    port.write(oi::encode_sensors(35));  // the OI mode: one byte back
+    const auto reply = port.read(2s, 1);
+    const auto answered = SteadyClock::now();
+    ASSERT_EQ(reply.size(), 1U) << "query " << i;
+    EXPECT_EQ(reply[0], 1);  // Passive
+    const double floor_ms = 16.0 + 3 * 1000.0 / 11520.0;
+    const double took_ms = std::chrono::duration<double, std::milli>(answered - asked).count();
+    EXPECT_GE(took_ms, floor_ms);
+  }
+}
+
 TEST(SimServe, SigtermStopsItWritesTheSvgAndRemovesTheLink) {
   const auto dir = test::scratch_dir();
   Served served({"--svg", dir + "/path.svg"});

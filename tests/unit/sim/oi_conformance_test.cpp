@@ -45,6 +45,30 @@ TEST(OiModes, StartSafeFullAndStopFollowTheSpec) {
   EXPECT_EQ(mode_of(host), OiMode::off);
 }
 
+// Reset takes seconds on a real robot: the banner comes out line by line over the boot, and
+// the robot takes no command until it has booted.
+TEST(OiModes, ResetBootsForSecondsPrintingItsBannerAndIgnoringCommands) {
+  World w = box_world();
+  w.reset_boot_s = 2.0;
+  SimHost host(std::move(w));
+  host.send(oi::encode_start());
+  host.send(oi::encode_reset());
+  const std::string banner(reset_banner());
+  const auto text = [&] { return std::string(host.raw.begin(), host.raw.end()); };
+  host.run(10ms);
+  EXPECT_FALSE(text().empty());
+  EXPECT_LT(text().size(), banner.size() / 4);  // the first line or so, not all of it
+  host.send(oi::encode_start());                // while booting: lost
+  host.run(1s);
+  EXPECT_EQ(mode_of(host), OiMode::off);
+  EXPECT_LT(text().size(), banner.size());
+  host.run(1s);
+  EXPECT_EQ(text(), banner);
+  host.send(oi::encode_start());
+  EXPECT_EQ(mode_of(host), OiMode::passive);
+  EXPECT_EQ(host.sim.counters().bytes_ignored_booting, 1U);
+}
+
 TEST(OiModes, SeekDockAndCleaningCommandsLeaveThePassiveRobotStill) {
   for (auto op : {143, 134, 135, 136}) {
     SimHost host(box_world());
@@ -78,7 +102,7 @@ TEST(OiModes, ResetGoesOffAndPrintsTheBanner) {
   SimHost host(box_world());
   host.start();
   host.send(oi::encode_reset());
-  host.run(100ms);
+  host.run(3s);  // the boot (2.5 s by default)
   EXPECT_EQ(mode_of(host), OiMode::off);
   const std::string text(host.raw.begin(), host.raw.end());
   EXPECT_THAT(text, ::testing::HasSubstr("r3_robot/tags/release-"));

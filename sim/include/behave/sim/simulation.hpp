@@ -59,6 +59,7 @@ struct SimCounters {
   std::uint64_t commands = 0;
   std::uint64_t unknown_opcodes = 0;
   std::uint64_t bytes_sent = 0;
+  std::uint64_t bytes_ignored_booting = 0;  // received while booting after a Reset
 };
 
 inline constexpr SimDuration stream_period = std::chrono::milliseconds(15);
@@ -113,6 +114,7 @@ class Simulation {
   void send(std::span<const std::uint8_t> bytes);
   void record(EventKind kind);
   void reset_robot();
+  void emit_due_banner();
   void sample_sensors();
   void take_odometry_if_reported(std::span<const std::uint8_t> ids);
   struct OdometryReported {
@@ -131,6 +133,9 @@ class Simulation {
   SimDuration next_frame_{};
   oi::Bytes output_;
   std::vector<Segment> occluders_;
+  // After a Reset: the banner's lines still to come, each at its time, and the boot's end.
+  std::vector<std::pair<SimDuration, std::string_view>> banner_due_;
+  SimDuration booting_until_{};
 
   // Cached sensor readings, refreshed every stream period as the robot's own 15 ms cycle.
   LightBumpReading light_bumps_;

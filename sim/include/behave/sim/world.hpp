@@ -122,6 +122,9 @@ struct World {
   double cliff_drop_signal = 20.0;         // over a drop
   double cliff_dark_floor_signal = 60.0;   // ⚠ over dark carpet: under the cliff threshold
   double max_acceleration_mm_s2 = 2000.0;  // wheel speed changes at most this fast
+  // ⚠ After Reset (7) the robot boots for this long: its banner's lines come out over that
+  // time, and it takes no command until it has booted.
+  double reset_boot_s = 2.5;
   // A drive wheel over a drop tips the robot over the edge (a fall), not only its centre.
   bool wheel_over_edge_falls = true;
 };
