@@ -2,15 +2,20 @@
 # The measured goals of the behaviours (bench/RESULTS.md), with the shipped config's
 # behaviours and defaults, in behave-sim's lockstep runner:
 #   docking: dock-approach, seed-arena and room, TRIALS seeded trials each (default 500); a
-#     trial succeeds when it charges within 5 minutes and is still charging 10 s later;
+#     trial succeeds when it charges within 5 minutes and is still charging when the 60 s
+#     hold after its first charging ends; roll-offs, drive-offs and losses of charging on the
+#     contacts within the hold are counted, and falls;
 #   robustness: seed-arena and room with each uncertain (⚠) dock and receiver value at the
 #     ends of its plausible range, with sensor noise on, and with everything at its worst;
 #   wall following: corners, both sides.
-# Prints markdown tables. Usage: bench/behaviours.sh [TRIALS] [BUILD_DIR]
+# Prints markdown tables. Usage: bench/behaviours.sh [TRIALS] [BUILD_DIR] [SECTIONS]
+# SECTIONS: any of docking, robustness, walls (default all three); JOBS threads (default 2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 trials=${1:-500}
 build=${2:-build}
+sections=${3:-docking robustness walls}
+jobs=${JOBS:-2}
 sim=$build/sim/behave-sim
 config=config/behaved.toml
 work=$(mktemp -d)
@@ -22,21 +27,29 @@ docking_row() {  # docking_row LABEL WORLD [--set ...]
   shift 2
   local out
   out=$("$sim" run --world "config/worlds/$world.toml" --config "$config" --trials "$trials" \
-    --json "$@" | tail -1)
+    --jobs "$jobs" --json "$@" | tail -1)
   python3 - "$label" "$world" "$out" <<'PY'
 import json, sys
 label, world, s = sys.argv[1], sys.argv[2], json.loads(sys.argv[3])
 lo, hi = s["success_rate_ci95"]
+median = s['median_time_to_dock_s']
+median = "none docked" if median is None else f"{median:.1f} s"
 print(f"| {label} | {world} | {100*s['success_rate']:.1f}% ({s['successes']}/{s['trials']}) "
-      f"| {100*lo:.1f}–{100*hi:.1f}% | {s['median_time_to_dock_s']:.1f} s "
-      f"| {s['left_dock_after_contact']} | {s['bumps_per_m']:.2f} |")
+      f"| {100*lo:.1f}–{100*hi:.1f}% | {median} "
+      f"| {s['roll_offs']} / {s['drive_offs']} / {s['charging_losses']} | {s['falls']} "
+      f"| {s['bumps_per_m']:.2f} |")
 PY
 }
 
+docking_header() {
+  echo "| variant | world | docked within 5 min, still charging when the 60 s hold ends | 95% CI | median time to dock | in the hold: rolled off / drove off / lost charging on the contacts | falls | bumps/m |"
+  echo "|---|---|---|---|---|---|---|---|"
+}
+
+if [[ " $sections " == *" docking "* ]]; then
 echo "### Docking, $trials trials per world"
 echo
-echo "| variant | world | docked within 5 min, still charging 10 s later | 95% CI | median time to dock | left the dock in the 10 s after charging | bumps/m |"
-echo "|---|---|---|---|---|---|---|"
+docking_header
 for world in dock-approach seed-arena room; do
   docking_row "shipped defaults" "$world"
 done
@@ -44,6 +57,7 @@ done
 for world in two-rooms hallway l-flat dining; do
   docking_row "shipped defaults, other homes" "$world"
 done
+fi
 
 noise=(--set noise.ir_dropout=0.1 --set noise.light_bump_sd=30 --set noise.cliff_signal_sd=30
   --set noise.wheel_slip_sd=0.05)
@@ -51,11 +65,11 @@ worst=(--set dock.buoy_lobe_deg=25 --set dock.buoy_overlap_deg=6 --set dock.buoy
   --set dock.force_field_radius_mm=500 --set receivers.side_fov_deg=60
   --set receivers.omni_fov_deg=220 --set receivers.side_range_scale=0.7
   --set receivers.side_yaw_deg=20 --set receivers.omni_forward_mm=110 "${noise[@]}")
+if [[ " $sections " == *" robustness "* ]]; then
 echo
 echo "### Robustness, $trials trials per row"
 echo
-echo "| variant | world | docked within 5 min, still charging 10 s later | 95% CI | median time to dock | left the dock in the 10 s after charging | bumps/m |"
-echo "|---|---|---|---|---|---|---|"
+docking_header
 for world in seed-arena room; do
   for set in dock.buoy_lobe_deg=25 dock.buoy_lobe_deg=30 dock.buoy_overlap_deg=6 \
       dock.buoy_overlap_deg=14 dock.buoy_range_mm=1500 dock.buoy_range_mm=2500 \
@@ -69,6 +83,8 @@ for world in seed-arena room; do
     "$world" "${noise[@]}"
   docking_row "all of the worst ends at once, with noise" "$world" "${worst[@]}"
 done
+fi
+[[ " $sections " == *" walls "* ]] || exit 0
 
 # Wall following alone: obstacle avoidance, then wall following on one side.
 for side in right left; do
@@ -93,7 +109,7 @@ for side in right left; do
   start=0
   [ "$side" = left ] && start=1
   "$sim" run --world config/worlds/corners.toml --config "$work/$side.toml" --trials "$trials" \
-    --time-limit 120 --start "$start" --json >"$work/$side.json"
+    --time-limit 120 --start "$start" --jobs "$jobs" --json >"$work/$side.json"
   python3 - "$side" "$work/$side.json" <<'PY'
 import json, sys
 side, path = sys.argv[1], sys.argv[2]

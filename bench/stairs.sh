@@ -18,12 +18,14 @@ for world in stairs-dock stairs-landing room; do
     config=config/behaved.toml
     [ "$mode" = full ] && config="$work/full.toml"
     out=$("$build/sim/behave-sim" run --world "config/worlds/$world.toml" --config "$config" \
-      --plugin-dir "$build/plugins" --trials "$trials" --json | tail -1)
+      --plugin-dir "$build/plugins" --trials "$trials" --jobs "${JOBS:-2}" --json | tail -1)
     python3 - "$world" "$mode" "$out" <<'PY'
 import json, sys
 world, mode, s = sys.argv[1], sys.argv[2], json.loads(sys.argv[3])
+median = s['median_time_to_dock_s']
+median = "none docked" if median is None else f"{median:.1f} s"
 print(f"| {world} | {mode} | {100*s['success_rate']:.2f}% ({s['successes']}/{s['trials']}) "
-      f"| {s['falls']} | {s['max_at_edge_s']:.2f} s | {s['median_time_to_dock_s']:.1f} s |")
+      f"| {s['falls']} | {s['max_at_edge_s']:.2f} s | {median} |")
 PY
   done
 done
