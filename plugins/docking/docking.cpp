@@ -168,7 +168,9 @@ class Docking : public behave::Behaviour {
         .number("heading_gain", l.heading_gain, {.above = 0, .max = 100})
         .number("lost_after_s", l.lost_after_s, {.above = 0, .max = 600})
         .number("rest_s", l.rest_s, {.min = 0, .max = 3600})
-        .integer("max_sweeps", l.max_sweeps, 1, 100);
+        .integer("max_sweeps", l.max_sweeps, 1, 100)
+        .number("retreat_mm", l.retreat_mm, {.min = 0, .max = 5000})
+        .integer("max_retreats", l.max_retreats, 0, 100);
     if (const auto status = bind.status(); !status) return status;
     lineup_strategy_ = behave::plugins::Lineup(l);
     return {};

@@ -20,6 +20,7 @@ constexpr double recentre_gain = 2.0;          // mm/s per mm still to go
 constexpr double orbit_wide = 1.5;             // radius share while the omni sees the field
 constexpr double orbit_tight = 0.6;            // ... and while it does not
 constexpr double beam_margin_mm = 50.0;        // past the omni's lead, to be in the beam
+constexpr double wall_beside_signal = 100.0;   // a side light bump over this: a wall there
 }  // namespace lineup_tuning
 
 std::optional<Proposal> Lineup::step(const Context& ctx) {
@@ -34,6 +35,11 @@ std::optional<Proposal> Lineup::step(const Context& ctx) {
   right_ = f.ir_right.dock();
   const bool seen = omni_.any() || left_.any() || right_.any();
   if (seen) last_seen_ = ctx.now;
+  field_seen_ = field_seen_ || omni_.force_field || left_.force_field || right_.force_field;
+  wall_left_ = std::max(f.light_bump_left_signal, f.light_bump_front_left_signal) >
+               lineup_tuning::wall_beside_signal;
+  wall_right_ = std::max(f.light_bump_right_signal, f.light_bump_front_right_signal) >
+                lineup_tuning::wall_beside_signal;
   if (phase_ == Phase::rest) {
     if (ctx.now < rest_until_) return std::nullopt;
     phase_ = Phase::idle;
@@ -44,6 +50,8 @@ std::optional<Proposal> Lineup::step(const Context& ctx) {
     closed_in_ = false;
     recentred_ = false;
     bumps_on_the_way_ = 0;
+    retreats_ = 0;
+    field_seen_ = false;
     start_sweep();
   } else if (driving() && ctx.now - last_seen_ > seconds(s_.lost_after_s)) {
     if (phase_ != Phase::cross || closed_in_) {
@@ -56,7 +64,7 @@ std::optional<Proposal> Lineup::step(const Context& ctx) {
     last_seen_ = ctx.now;
     phase_ = Phase::turn_back;
   }
-  if (phase_ == Phase::sweep && sweeps_ > s_.max_sweeps) return rest(ctx);
+  if (phase_ == Phase::sweep && sweeps_ > s_.max_sweeps) return out_of_sweeps(ctx);
   // A cliff is met like a bump (docking is the highest priority: nothing else would back
   // it off a stair edge): back off, then plan again from a sweep.
   if ((f.any_bump() || f.any_cliff()) && phase_ != Phase::back_off) on_bump(f);
@@ -67,6 +75,22 @@ std::optional<Proposal> Lineup::rest(const Context& ctx) {
   phase_ = Phase::rest;
   rest_until_ = ctx.now + seconds(s_.rest_s);
   return std::nullopt;
+}
+
+std::optional<Proposal> Lineup::out_of_sweeps(const Context& ctx) {
+  if (!field_seen_ || retreats_ >= s_.max_retreats) return rest(ctx);
+  ++retreats_;
+  sweeps_ = 0;
+  field_seen_ = false;
+  // Facing away from the dock: the bearing the last sweep found, turned round.
+  bearing_ = heading() + wrap_rad(bearing_ + std::numbers::pi - heading());
+  phase_ = Phase::retreat_turn;
+  return turn_then(bearing_, Phase::retreat, "retreat_from_dock");
+}
+
+std::optional<Proposal> Lineup::retreat() {
+  if (travelled() - phase_from_mm_ >= s_.retreat_mm) return sweep_again("retreat_from_dock");
+  return hold_heading(bearing_, s_.cross_mm_s, "retreat_from_dock");
 }
 
 Proposal Lineup::sweep_again(Label action) {
@@ -133,6 +157,10 @@ std::optional<Proposal> Lineup::act(const Context& ctx) {
       return turn_then(detour_heading_, Phase::detour, "detour");
     case Phase::detour:
       return detour();
+    case Phase::retreat_turn:
+      return turn_then(bearing_, Phase::retreat, "retreat_from_dock");
+    case Phase::retreat:
+      return retreat();
     case Phase::idle:
     case Phase::rest:
       break;
@@ -228,6 +256,9 @@ std::optional<Proposal> Lineup::sample() {
     crossing_.in_strip = false;
     crossing_.off_strip_ticks = 0;
   } else {
+    // Round the dock, starting away from a wall beside the robot (the dock's own wall, met
+    // coming along it), not into it.
+    if (wall_left_ != wall_right_) orbit_dir_ = wall_left_ ? -1.0 : 1.0;
     crossing_.dir = orbit_dir_;
     crossing_.to_line = false;
     orbit_until_mm_ = -1.0;
@@ -304,6 +335,7 @@ std::optional<Proposal> Lineup::recentre() {
   const double to_go_mm = crossing_.recentre_to_mm - travelled();
   if (std::abs(to_go_mm) < lineup_tuning::recentre_done_mm) {
     recentred_ = true;
+    sweeps_ = 0;  // on the line: the sweeps so far were not wasted
     return sweep_again("centre_on_line");
   }
   const double v =

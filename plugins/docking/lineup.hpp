@@ -58,6 +58,12 @@ struct LineupSettings {
   double rest_s = 5.0;               // rest_s: after a sweep that found no bearing
   int samples = 3;                   // samples: omni characters fused for the colour
   int max_sweeps = 4;                // max_sweeps: sweeps without reaching the line, then rest
+  // retreat_mm: after max_sweeps close to the dock (its force field seen), back out this far
+  // from it along the bearing and start afresh, where the beams are wider apart, rather
+  // than rest there (wall following would drive it on past the dock); max_retreats per
+  // attempt, then rest.
+  double retreat_mm = 700.0;
+  int max_retreats = 2;
 };
 
 class Lineup {
@@ -85,7 +91,9 @@ class Lineup {
     orbit,
     back_off,
     detour_turn,
-    detour
+    detour,
+    retreat_turn,
+    retreat
   };
 
   double heading() const { return odometry_.heading_rad(); }
@@ -128,6 +136,9 @@ class Lineup {
 
   std::optional<Proposal> back_off();
   std::optional<Proposal> detour();
+  std::optional<Proposal> retreat();
+  // Out of sweeps: near the dock, back out and start afresh; farther, rest.
+  std::optional<Proposal> out_of_sweeps(const Context& ctx);
 
   // Drives at `v` (negative: backwards) steering to `target` heading.
   Proposal hold_heading(double target, double v, Label action) const;
@@ -142,6 +153,11 @@ class Lineup {
   int sweeps_ = 0;              // since the attempt began or the robot was last on the line
   bool closed_in_ = false;      // closing in along the beam is tried once per attempt
   bool recentred_ = false;      // crossed onto the line once in this attempt
+  int retreats_ = 0;            // in this attempt
+  bool field_seen_ = false;     // the force field, since the attempt (or retreat) began
+  // A wall beside the robot (its light bumps), on the left and on the right: an orbit
+  // round the dock starts away from it, not into it.
+  bool wall_left_ = false, wall_right_ = false;
   // sweep: where it began, and the sums of the unit headings at which each receiver saw
   // the dock (an arc's middle is their mean direction)
   struct SweepArcs {

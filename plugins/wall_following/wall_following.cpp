@@ -10,6 +10,7 @@
 
 #include "../common/encoder_odometry.hpp"
 #include "../common/units.hpp"
+#include "../common/visit_map.hpp"
 #include "behave/geometry.hpp"
 #include "behave/param_binder.hpp"
 #include "behave/plugin.hpp"
@@ -69,6 +70,17 @@ struct Settings {
   double leave_after_s = 120.0;
   double leave_min_deg = 60.0;
   double leave_max_deg = 150.0;
+  // A loop of several walls (between a stair edge and the furniture, round a table and its
+  // chairs) is no island to one stretch of following: when loop_share of the path's last
+  // 16 samples (one every 400 mm) fell where it had been before, and it has gone
+  // loop_min_mm since it last left a wall, leave this one. Leaving, of leave_choices
+  // random angles take the one whose next look_ahead_mm it knows least.
+  double loop_share = 0.8;
+  double cliff_clear_deg = 20.0;  // cliff_clear_deg: leave a cliff's edge this far off parallel
+  bool reverse_at_cliff = true;   // reverse_at_cliff: a wall that ends in a drop is followed back
+  double loop_min_mm = 3000.0;
+  int leave_choices = 8;
+  double look_ahead_mm = 2400.0;
   // corner_bumps, corner_window_s: this many bumps this soon is a corner to escape;
   // corner_escape_deg: how far to turn away from the wall then.
   int corner_bumps = 3;
@@ -125,6 +137,12 @@ class WallFollowing : public behave::Behaviour {
         .number("corner_escape_deg", s_.corner_escape_deg, {.above = 0, .max = 360})
         .number("leave_min_deg", s_.leave_min_deg, {.above = 0, .max = 360})
         .number("leave_max_deg", s_.leave_max_deg, {.above = 0, .max = 360})
+        .number("loop_share", s_.loop_share, {.above = 0, .max = 1})
+        .number("cliff_clear_deg", s_.cliff_clear_deg, {.min = 0, .max = 80})
+        .flag("reverse_at_cliff", s_.reverse_at_cliff)
+        .number("loop_min_mm", s_.loop_min_mm, {.min = 0, .max = 1e6})
+        .integer("leave_choices", s_.leave_choices, 1, 32)
+        .number("look_ahead_mm", s_.look_ahead_mm, {.min = 0, .max = 20000})
         .require(s_.leave_min_deg <= s_.leave_max_deg, "leave_min_deg must be <= leave_max_deg");
     if (const auto status = bind.status(); !status) return status;
     s_.left_side = side == "left";
@@ -139,7 +157,9 @@ class WallFollowing : public behave::Behaviour {
   // on top of it, and following is the default.
   std::optional<Proposal> step(const Context& ctx) override {
     const auto& f = ctx.frame;
+    ctx_now_ = ctx.now;
     odometry_.update(f);
+    visits_.visit(odometry_.x_mm(), odometry_.y_mm());
     remember_cliff(f);
     note_bump(f.any_bump(), ctx.now);
     if (ctx.preempted) reset();  // a higher behaviour took over: start afresh
@@ -152,17 +172,18 @@ class WallFollowing : public behave::Behaviour {
       return turn_away_and_seek(ctx, s_.corner_escape_deg);
     }
     if (phase_ == Phase::cliff_turn) return turn_along_cliff();
-    if (ctx.now < escape_until_)
-      return turn(-toward() * spot_turn_rad_s(), 0.0,
-                  phase_ == Phase::leave ? "leave_wall" : "escape_corner");
+    if (ctx.now < escape_until_) return turn(escape_sign_ * spot_turn_rad_s(), 0.0, escape_label_);
     if (auto seek = find_wall(ctx, sides)) return seek;
-    if (went_round_an_island() ||
+    if (went_round_an_island() || in_a_loop() ||
         (s_.leave_after_s > 0 && ctx.now - following_since_ > seconds(s_.leave_after_s)))
       return leave_wall(ctx);
     if (leave_when_back_ && ctx.won_last_tick && !f.any_cliff()) {
-      // Treat the cliff as a wall ahead, which the light bumps cannot see: face 90° away
-      // from the followed side of the heading it was hit at, then seek along its edge.
       leave_when_back_ = false;
+      // The wall followed ran into a drop, which ends it: go back along it the other way
+      // (the wall on the other side), to whatever its other end leads to.
+      if (cliff_ended_the_wall_ && s_.reverse_at_cliff) return reverse_along_wall(ctx);
+      // Met while seeking: treat the cliff as a wall ahead, which the light bumps cannot
+      // see: face away from it, along its edge, and seek.
       phase_ = Phase::cliff_turn;
       return turn_along_cliff();
     }
@@ -200,6 +221,7 @@ class WallFollowing : public behave::Behaviour {
   void remember_cliff(const behave::SensorFrame& f) {
     if (f.any_cliff() && !leave_when_back_) {
       leave_when_back_ = true;
+      cliff_ended_the_wall_ = phase_ == Phase::follow && ctx_now_ - last_wall_ < seconds(1.0);
       cliff_heading_rad_ = odometry_.heading_rad();
     }
   }
@@ -246,7 +268,7 @@ class WallFollowing : public behave::Behaviour {
     if (v.far_side > s_.narrow_signal && v.side > s_.wall_seen)
       return turn(-toward() * spot_turn_rad_s(), 0.0, "turn_in_narrows");
     if (detect_oscillation(omega, ctx.now)) {
-      escape_until_ = ctx.now + turn_time(radians(s_.escape_deg), spot_turn_rad_s());
+      timed_turn(ctx, s_.escape_deg, -toward(), "escape_corner");
       return turn(-toward() * spot_turn_rad_s(), 0.0, "escape_corner");
     }
     // Slow down in proportion to how hard it turns, so tight corners stay tight; with a wall
@@ -279,8 +301,11 @@ class WallFollowing : public behave::Behaviour {
     return drive({v_mm_s - half, v_mm_s + half}, action);
   }
 
+  // Along the edge, and a little away from it: straight along it, one cliff sensor runs a
+  // few centimetres from the drop, and a few degrees of odometry error put it over again.
   std::optional<Proposal> turn_along_cliff() {
-    const double target = cliff_heading_rad_ - toward() * std::numbers::pi / 2.0;
+    const double target =
+        cliff_heading_rad_ - toward() * (std::numbers::pi / 2.0 + radians(s_.cliff_clear_deg));
     const double error = wrap_rad(target - odometry_.heading_rad());
     if (std::abs(error) < cliff_heading_done_rad) {
       phase_ = Phase::leave;
@@ -307,16 +332,56 @@ class WallFollowing : public behave::Behaviour {
            s_.island_closes_mm;
   }
 
-  // Turns away from the wall by a random angle, then seeks straight until another wall.
+  // A turn on the spot for `angle_deg`, timed from in-place kinematics, in `sign`'s sense.
+  void timed_turn(const Context& ctx, double angle_deg, double sign, behave::Label label) {
+    escape_until_ = ctx.now + turn_time(radians(angle_deg), spot_turn_rad_s());
+    escape_sign_ = sign;
+    escape_label_ = label;
+  }
+
+  // Follows the same wall back the other way: it is on the other side once turned round.
+  std::optional<Proposal> reverse_along_wall(const Context& ctx) {
+    s_.left_side = !s_.left_side;
+    reset_controllers();
+    phase_ = Phase::follow;
+    timed_turn(ctx, 180.0, toward(), "reverse_along_wall");  // turning away from the wall
+    start_following(ctx.now);
+    return turn(escape_sign_ * spot_turn_rad_s(), 0.0, escape_label_);
+  }
+
+  // Going round the same ground again: the path's recent samples nearly all fell where it
+  // had been, some way after it last left a wall.
+  bool in_a_loop() const {
+    return phase_ == Phase::follow && visits_.revisit_share() >= s_.loop_share &&
+           odometry_.travelled_mm() - left_at_mm_ >= s_.loop_min_mm;
+  }
+
+  // Turns away from the wall by a random angle, towards the least known ground of a few
+  // drawn, then seeks straight until another wall.
   std::optional<Proposal> leave_wall(const Context& ctx) {
-    const double angle_deg =
-        std::uniform_real_distribution<double>(s_.leave_min_deg, s_.leave_max_deg)(ctx.rng);
-    return turn_away_and_seek(ctx, angle_deg);
+    std::uniform_real_distribution<double> draw(s_.leave_min_deg, s_.leave_max_deg);
+    double best_deg = draw(ctx.rng);
+    int best_known = known_after_turning(best_deg);
+    for (int i = 1; i < s_.leave_choices; ++i) {
+      const double angle_deg = draw(ctx.rng);
+      const int known = known_after_turning(angle_deg);
+      if (known < best_known) {
+        best_deg = angle_deg;
+        best_known = known;
+      }
+    }
+    return turn_away_and_seek(ctx, best_deg);
+  }
+  // How well the path knows the ground ahead once turned `angle_deg` away from the wall.
+  int known_after_turning(double angle_deg) const {
+    const double heading = odometry_.heading_rad() - toward() * radians(angle_deg);
+    return visits_.known_along(odometry_.x_mm(), odometry_.y_mm(), heading, s_.look_ahead_mm);
   }
   std::optional<Proposal> turn_away_and_seek(const Context& ctx, double angle_deg) {
-    escape_until_ = ctx.now + turn_time(radians(angle_deg), spot_turn_rad_s());
+    timed_turn(ctx, angle_deg, -toward(), "leave_wall");
     if (phase_ != Phase::cliff_turn) phase_ = Phase::leave;  // a cliff turn leaves when done
     lost_old_wall_ = false;
+    left_at_mm_ = odometry_.travelled_mm();
     start_following(ctx.now);
     return turn(-toward() * spot_turn_rad_s(), 0.0, "leave_wall");
   }
@@ -374,17 +439,23 @@ class WallFollowing : public behave::Behaviour {
   Pid side_pid_, front_pid_;
   TimePoint last_wall_{};
   TimePoint escape_until_{};
+  double escape_sign_ = 1.0;  // the timed turn's sense (CCW positive)
+  behave::Label escape_label_ = "escape_corner";
+  TimePoint ctx_now_{};  // this tick's time, for the helpers that read no context
   TimePoint following_since_{};
   double search_from_rad_ = 0.0;
   double loop_x_mm_ = 0.0, loop_y_mm_ = 0.0, loop_from_mm_ = 0.0;
   Phase phase_ = Phase::follow;
   bool leave_when_back_ = false;  // a cliff was met: leave along its edge once in control
+  bool cliff_ended_the_wall_ = false;  // ... while following a wall
   bool lost_old_wall_ = false;    // leaving: the wall left behind is out of sight
   bool corner_escape_pending_ = false, bumped_ = false;
   std::array<TimePoint, 8> bump_times_{};
   std::size_t bump_count_ = 0;
   double cliff_heading_rad_ = 0.0;
   behave::plugins::EncoderOdometry odometry_;
+  behave::plugins::VisitMap visits_;
+  double left_at_mm_ = 0.0;  // odometry's travel when it last left a wall
   LightBumps lights_;
   std::array<TimePoint, 16> flips_{};
   std::size_t flip_count_ = 0;
