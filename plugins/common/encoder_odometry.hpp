@@ -25,6 +25,7 @@ class EncoderOdometry {
       y_mm_ += forward_mm * std::sin(mid_heading);
       heading_rad_ += turn_rad;
       travelled_mm_ += forward_mm;
+      driven_mm_ += std::abs(forward_mm);
     }
     left_ = f.left_encoder_counts;
     right_ = f.right_encoder_counts;
@@ -32,13 +33,14 @@ class EncoderOdometry {
   }
   double heading_rad() const { return heading_rad_; }    // unwrapped: counts whole turns
   double travelled_mm() const { return travelled_mm_; }  // signed: backwards subtracts
+  double driven_mm() const { return driven_mm_; }        // either way: only grows
   double x_mm() const { return x_mm_; }                  // from where the odometry started
   double y_mm() const { return y_mm_; }
 
  private:
   bool started_ = false;
   std::uint16_t left_ = 0, right_ = 0;
-  double heading_rad_ = 0.0, travelled_mm_ = 0.0, x_mm_ = 0.0, y_mm_ = 0.0;
+  double heading_rad_ = 0.0, travelled_mm_ = 0.0, driven_mm_ = 0.0, x_mm_ = 0.0, y_mm_ = 0.0;
 };
 
 }  // namespace behave::plugins

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "../common/encoder_odometry.hpp"
+#include "../common/turn_history.hpp"
 #include "../common/units.hpp"
 #include "../common/visit_map.hpp"
 #include "behave/geometry.hpp"
@@ -43,6 +44,10 @@ constexpr double hard_turn_share = 0.4;
 // Turning along a cliff: heading gain (rad/s per rad) and when the heading is reached.
 constexpr double cliff_heading_gain = 3.0;
 constexpr double cliff_heading_done_rad = 0.05;
+// A wall lost this recently is rounded (a convex corner), not searched for.
+constexpr double round_within_s = 2.0;
+// A full turn towards the wall, less what odometry and the outline's own wiggles take off.
+constexpr double island_turns = 0.9;
 
 struct Settings {
   bool left_side = false;        // side: "right" (default) or "left"
@@ -56,6 +61,9 @@ struct Settings {
   double search_turn_rad = 5.0;  // search_turn_rad: turning this far for a lost wall: seek
   double max_turn_rad_s = 2.0;   // max_turn_rad_s
   double seek_after_s = 3.0;     // seek_after_s: no wall this long: drive straight to find one
+  double round_mm_s = 150.0;       // round_mm_s: speed round a convex corner
+  double round_radius_mm = 240.0;  // round_radius_mm: its radius (robot radius + the gap)
+  double round_after_mm = 90.0;    // round_after_mm: driven on past the wall's end first
   PidGains side{1.2, 0.3, 0.08, 1.0, 2.0};   // kp, ki, kd on the normalised side signal
   PidGains front{2.5, 0.0, 0.15, 0.0, 2.0};  // kp, kd on the normalised front signal
   int oscillation_flips = 6;                 // oscillation_flips: this many turn reversals ...
@@ -67,6 +75,7 @@ struct Settings {
   // leave_max_deg] and seek another wall, so the rest of the room gets explored.
   double island_min_mm = 2000.0;
   double island_closes_mm = 400.0;
+  double island_within_mm = 20000.0;  // island_within_mm: the full turn counts within this
   double leave_after_s = 120.0;
   double leave_min_deg = 60.0;
   double leave_max_deg = 150.0;
@@ -121,6 +130,9 @@ class WallFollowing : public behave::Behaviour {
         .number("search_turn_rad", s_.search_turn_rad, {.above = 0, .max = 100})
         .number("max_turn_rad_s", s_.max_turn_rad_s, {.above = 0, .max = 10})
         .number("seek_after_s", s_.seek_after_s, {.min = 0, .max = 3600})
+        .number("round_mm_s", s_.round_mm_s, {.above = 0, .max = 500})
+        .number("round_radius_mm", s_.round_radius_mm, {.above = 0, .max = 5000})
+        .number("round_after_mm", s_.round_after_mm, {.min = 0, .max = 1000})
         .number("kp", s_.side.kp, {.min = 0, .max = 100})
         .number("ki", s_.side.ki, {.min = 0, .max = 100})
         .number("kd", s_.side.kd, {.min = 0, .max = 100})
@@ -132,6 +144,7 @@ class WallFollowing : public behave::Behaviour {
         .number("leave_after_s", s_.leave_after_s, {.min = 0, .max = 86400})
         .number("island_min_mm", s_.island_min_mm, {.min = 0, .max = 1e6})
         .number("island_closes_mm", s_.island_closes_mm, {.min = 0, .max = 1e5})
+        .number("island_within_mm", s_.island_within_mm, {.min = 0, .max = 1e6})
         .integer("corner_bumps", s_.corner_bumps, 2, 8)
         .number("corner_window_s", s_.corner_window_s, {.above = 0, .max = 600})
         .number("corner_escape_deg", s_.corner_escape_deg, {.above = 0, .max = 360})
@@ -160,6 +173,7 @@ class WallFollowing : public behave::Behaviour {
     ctx_now_ = ctx.now;
     odometry_.update(f);
     visits_.visit(odometry_.x_mm(), odometry_.y_mm());
+    turns_.update(odometry_.driven_mm(), odometry_.heading_rad());
     remember_cliff(f);
     note_bump(f.any_bump(), ctx.now);
     if (ctx.preempted) reset();  // a higher behaviour took over: start afresh
@@ -253,8 +267,23 @@ class WallFollowing : public behave::Behaviour {
   // oscillation turn on the spot.
   std::optional<Proposal> follow(const Context& ctx, const Sides& v) {
     const double dt = std::chrono::duration<double>(ctx.period).count();
-    double omega = toward() * side_pid_.update(1.0, v.side / s_.setpoint, dt);
+    if (v.near) {
+      last_near_ = ctx.now;
+      near_at_mm_ = odometry_.driven_mm();
+    }
     if (gave_up_the_search(v)) return drive(DriveCommand::straight(s_.speed_mm_s), "seek_wall");
+    // The wall just ended beside the robot (a convex corner, a door jamb, a partition's
+    // end): arc round it at the followed distance. The PID would saturate into a spin on
+    // the spot, face the end, turn away from it and take the flips for the corner
+    // oscillation. The side light bump looks ahead of the centre (it is at 70°), so the
+    // end is still beside the robot when the wall is lost: first drive on past it.
+    if (!v.wall && ctx.now - last_near_ < seconds(round_within_s)) {
+      side_pid_.reset();
+      if (odometry_.driven_mm() - near_at_mm_ < s_.round_after_mm)
+        return drive(DriveCommand::straight(s_.round_mm_s), "round_corner");
+      return turn(toward() * s_.round_mm_s / s_.round_radius_mm, s_.round_mm_s, "round_corner");
+    }
+    double omega = toward() * side_pid_.update(1.0, v.side / s_.setpoint, dt);
     const char* action = "follow_wall";
     if (v.front > s_.front_seen) {
       const double turn_away = std::max(0.0, front_pid_.update(0.0, -v.front / s_.setpoint, dt));
@@ -326,7 +355,13 @@ class WallFollowing : public behave::Behaviour {
   }
   // Back where this stretch of wall following began, after going some way: the wall is an
   // island (a sofa in the middle of the room), which following will only circle again.
+  // Or it has turned a full turn towards the wall within island_within_mm (the island's
+  // outline, however the stretches of following round it were broken up, and wherever the
+  // odometry's position has drifted).
   bool went_round_an_island() const {
+    if (turns_.turned(toward(), island_turns, s_.island_within_mm, odometry_.driven_mm(),
+                      odometry_.heading_rad()))
+      return true;
     if (odometry_.travelled_mm() - loop_from_mm_ < s_.island_min_mm) return false;
     return std::hypot(odometry_.x_mm() - loop_x_mm_, odometry_.y_mm() - loop_y_mm_) <
            s_.island_closes_mm;
@@ -342,6 +377,7 @@ class WallFollowing : public behave::Behaviour {
   // Follows the same wall back the other way: it is on the other side once turned round.
   std::optional<Proposal> reverse_along_wall(const Context& ctx) {
     s_.left_side = !s_.left_side;
+    turns_.clear();  // towards the wall is the other way now
     reset_controllers();
     phase_ = Phase::follow;
     timed_turn(ctx, 180.0, toward(), "reverse_along_wall");  // turning away from the wall
@@ -382,6 +418,7 @@ class WallFollowing : public behave::Behaviour {
     if (phase_ != Phase::cliff_turn) phase_ = Phase::leave;  // a cliff turn leaves when done
     lost_old_wall_ = false;
     left_at_mm_ = odometry_.travelled_mm();
+    turns_.clear();  // the turn that led here is spent
     start_following(ctx.now);
     return turn(-toward() * spot_turn_rad_s(), 0.0, "leave_wall");
   }
@@ -438,6 +475,8 @@ class WallFollowing : public behave::Behaviour {
   Settings s_;
   Pid side_pid_, front_pid_;
   TimePoint last_wall_{};
+  TimePoint last_near_{};  // a wall last within about the followed distance
+  double near_at_mm_ = 0.0;  // and the odometry's distance driven then
   TimePoint escape_until_{};
   double escape_sign_ = 1.0;  // the timed turn's sense (CCW positive)
   behave::Label escape_label_ = "escape_corner";
@@ -455,6 +494,7 @@ class WallFollowing : public behave::Behaviour {
   double cliff_heading_rad_ = 0.0;
   behave::plugins::EncoderOdometry odometry_;
   behave::plugins::VisitMap visits_;
+  behave::plugins::TurnHistory turns_;
   double left_at_mm_ = 0.0;  // odometry's travel when it last left a wall
   LightBumps lights_;
   std::array<TimePoint, 16> flips_{};
