@@ -2,10 +2,16 @@
 // random time between bounds derived from in-place rotation kinematics (ω = 2v/b); on a
 // wheel drop, stop and hold until the wheels are down. Repeated hits soon after one another
 // keep the turning direction and widen the turn, so an acute corner cannot trap the robot
-// between turning clockwise and counter-clockwise.
+// between turning clockwise and counter-clockwise. Pinned (hit after hit in one small
+// place: a pocket, a wedge between two contacts 136° apart, where every turn or back-off
+// drives into the other contact) it retraces the path it came in by, out of the pocket.
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <numbers>
 
+#include "../common/encoder_odometry.hpp"
+#include "../common/trail.hpp"
 #include "../common/units.hpp"
 #include "behave/geometry.hpp"
 #include "behave/param_binder.hpp"
@@ -23,7 +29,7 @@ using behave::plugins::turn_time;
 using std::chrono::nanoseconds;
 
 enum class Side { left, right, both };
-enum class Phase { idle, back_off, rotate };
+enum class Phase { idle, back_off, rotate, retrace };
 
 struct Settings {
   double back_off_speed_mm_s = 100.0;  // back_off_speed_mm_s
@@ -33,7 +39,23 @@ struct Settings {
   double max_turn_deg = 135.0;
   double widen_deg = 45.0;       // widen_deg: added per repeated hit, up to 180
   double repeat_window_s = 3.0;  // repeat_window_s: a hit this soon after the last repeats
+  // Pinned: pinned_hits hits within pinned_window_s, all within pinned_radius_mm of here.
+  // Then retrace the path back until retrace_mm (straight line) from here, at
+  // retrace_mm_s, for at most retrace_s.
+  int pinned_hits = 4;
+  double pinned_window_s = 20.0;
+  double pinned_radius_mm = 350.0;
+  double retrace_mm = 800.0;
+  double retrace_mm_s = 150.0;
+  double retrace_s = 15.0;
 };
+
+// Steering back along the trail: a point is reached within this; farther off the heading
+// than this, turn on the spot first; the gain and its limit while driving.
+constexpr double trail_reached_mm = 80.0;
+constexpr double spot_turn_above_rad = 0.5;
+constexpr double retrace_gain = 2.5;
+constexpr double retrace_max_omega_rad_s = 1.2;
 
 // Which side the hazard is on, if any.
 std::optional<Side> hazard_side(const behave::SensorFrame& f) {
@@ -56,6 +78,12 @@ class ObstacleAvoidance : public behave::Behaviour {
         .number("max_turn_deg", s_.max_turn_deg, {.above = 0, .max = 360})
         .number("widen_deg", s_.widen_deg, {.min = 0, .max = 180})
         .number("repeat_window_s", s_.repeat_window_s, {.min = 0, .max = 60})
+        .integer("pinned_hits", s_.pinned_hits, 2, static_cast<int>(hits_.size()))
+        .number("pinned_window_s", s_.pinned_window_s, {.above = 0, .max = 600})
+        .number("pinned_radius_mm", s_.pinned_radius_mm, {.min = 0, .max = 5000})
+        .number("retrace_mm", s_.retrace_mm, {.min = 0, .max = 5000})
+        .number("retrace_mm_s", s_.retrace_mm_s, {.above = 0, .max = 500})
+        .number("retrace_s", s_.retrace_s, {.min = 0, .max = 600})
         .require(s_.min_turn_deg <= s_.max_turn_deg, "min_turn_deg must be <= max_turn_deg");
     return bind.status();
   }
@@ -68,7 +96,18 @@ class ObstacleAvoidance : public behave::Behaviour {
       return propose(DriveCommand::stop(), "hold_wheel_drop");
     }
     if (preempted) phase_ = Phase::idle;  // a higher behaviour took over: start afresh
+    odometry_.update(ctx.frame);
+    if (phase_ != Phase::retrace) trail_.add(odometry_.x_mm(), odometry_.y_mm());
     const auto side = hazard_side(ctx.frame);
+    if (phase_ == Phase::retrace) {
+      if (!side || hazard_last_) {
+        hazard_last_ = side.has_value();
+        if (auto p = retrace(ctx)) return p;
+      } else {
+        phase_ = Phase::idle;  // a new hit on the way out: deal with it as any other
+        hits_in_a_row_ = 0;
+      }
+    }
     if (phase_ == Phase::back_off && ctx.now >= phase_end_) {
       // Still pressed after backing off: pinched (a wedge narrower behind than ahead), so
       // the next back-off goes the other way.
@@ -87,6 +126,7 @@ class ObstacleAvoidance : public behave::Behaviour {
     // what moves the contact off the bumper.
     if (side && (phase_ == Phase::idle || !hazard_last_)) {
       if (phase_ != Phase::back_off) start(*side, ctx);
+      if (pinned(ctx.now)) start_retrace(ctx);
     }
     hazard_last_ = side.has_value();
     switch (phase_) {
@@ -96,9 +136,11 @@ class ObstacleAvoidance : public behave::Behaviour {
       case Phase::rotate:
         return propose(DriveCommand::spin(turn_sign_ * s_.spin_speed_mm_s),
                        turn_sign_ > 0 ? "rotate_ccw" : "rotate_cw");
+      case Phase::retrace:
       case Phase::idle:
         break;
     }
+    if (phase_ == Phase::retrace) return retrace(ctx);
     return std::nullopt;
   }
 
@@ -124,11 +166,76 @@ class ObstacleAvoidance : public behave::Behaviour {
     const double turn_deg = std::min(180.0, angle(ctx.rng) + repeats_ * s_.widen_deg);
     const double omega = behave::create2::spin_rate_rad_s(s_.spin_speed_mm_s);
     rotate_time_ = turn_time(radians(turn_deg), omega);
+    note_hit(ctx.now);
     phase_ = Phase::back_off;
     phase_end_ = ctx.now + seconds(s_.back_off_mm / s_.back_off_speed_mm_s);
   }
 
+  // Pinned: the last pinned_hits hits came within the window, all near here.
+  bool pinned(TimePoint now) const {
+    const auto n = static_cast<std::size_t>(s_.pinned_hits);
+    if (hits_in_a_row_ < n) return false;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Hit& h = hits_[(hit_count_ + hits_.size() - 1 - i) % hits_.size()];
+      if (now - h.at > seconds(s_.pinned_window_s)) return false;
+      if (std::hypot(h.x_mm - odometry_.x_mm(), h.y_mm - odometry_.y_mm()) > s_.pinned_radius_mm)
+        return false;
+    }
+    return true;
+  }
+  void note_hit(TimePoint now) {
+    hits_[hit_count_++ % hits_.size()] = {now, odometry_.x_mm(), odometry_.y_mm()};
+    ++hits_in_a_row_;
+  }
+
+  void start_retrace(const Context& ctx) {
+    const auto end = trail_.first_beyond(odometry_.x_mm(), odometry_.y_mm(), s_.retrace_mm);
+    if (!end) return;  // the whole trail is in here: turning it is
+    phase_ = Phase::retrace;
+    retrace_to_ = *end;
+    retrace_at_ = 0;
+    phase_end_ = ctx.now + seconds(s_.retrace_s);
+    hits_in_a_row_ = 0;
+  }
+
+  // Back along the trail, point by point, facing each: the way the robot came in.
+  std::optional<Proposal> retrace(const Context& ctx) {
+    while (retrace_at_ <= retrace_to_ && retrace_at_ < trail_.size()) {
+      const auto& p = trail_.at(retrace_at_);
+      if (std::hypot(p.x_mm - odometry_.x_mm(), p.y_mm - odometry_.y_mm()) > trail_reached_mm)
+        break;
+      ++retrace_at_;
+    }
+    if (retrace_at_ > retrace_to_ || retrace_at_ >= trail_.size() || ctx.now >= phase_end_) {
+      phase_ = Phase::idle;
+      last_end_ = ctx.now;
+      trail_.clear();  // the way out is behind it now; the pocket is not the way on
+      return std::nullopt;
+    }
+    const auto& p = trail_.at(retrace_at_);
+    const double bearing = std::atan2(p.y_mm - odometry_.y_mm(), p.x_mm - odometry_.x_mm());
+    const double error = behave::plugins::wrap_rad(bearing - odometry_.heading_rad());
+    if (std::abs(error) > spot_turn_above_rad)
+      return propose(DriveCommand::spin(error > 0 ? s_.spin_speed_mm_s : -s_.spin_speed_mm_s),
+                     "retrace");
+    const double omega =
+        std::clamp(retrace_gain * error, -retrace_max_omega_rad_s, retrace_max_omega_rad_s);
+    const double half = omega * behave::create2::wheelbase_mm / 2.0;
+    return propose({s_.retrace_mm_s - half, s_.retrace_mm_s + half}, "retrace");
+  }
+
+  struct Hit {
+    TimePoint at{};
+    double x_mm = 0.0, y_mm = 0.0;
+  };
+
   Settings s_;
+  behave::plugins::EncoderOdometry odometry_;
+  behave::plugins::Trail trail_;
+  std::array<Hit, 8> hits_{};
+  std::size_t hit_count_ = 0;
+  std::size_t hits_in_a_row_ = 0;  // since the last retrace
+  std::size_t retrace_to_ = 0, retrace_at_ = 0;
   Phase phase_ = Phase::idle;
   TimePoint phase_end_{};
   TimePoint last_end_{};
