@@ -157,6 +157,7 @@ class Docking : public behave::Behaviour {
         .number("back_off_mm", l.back_off_mm, distance)
         .number("detour_mm", l.detour_mm, {.min = 0, .max = 10000})
         .number("detour_deg", l.detour_deg, {.min = 0, .max = 120})
+        .number("detour_pass_mm", l.detour_pass_mm, {.min = 0, .max = 10000})
         .number("orbit_mm", l.orbit_mm, distance)
         .number("orbit_radius_mm", l.orbit_radius_mm, distance)
         .number("max_cross_mm", l.max_cross_mm, distance)

@@ -110,7 +110,8 @@ void Lineup::on_bump(const SensorFrame& f) {
   // Met on the way in, outside the force field, an obstacle is not the dock: go round it.
   // Inside the field it most likely is the dock, and near a cliff forward is no way out.
   const bool on_the_way = phase_ == Phase::approach || phase_ == Phase::close_in ||
-                          phase_ == Phase::cross || phase_ == Phase::detour;
+                          phase_ == Phase::cross || phase_ == Phase::detour ||
+                          phase_ == Phase::detour_pass;
   const bool near_dock = omni_.force_field || left_.force_field || right_.force_field;
   detour_after_back_off_ = on_the_way && !near_dock && f.any_bump() && !f.any_cliff();
   if (detour_after_back_off_) {
@@ -120,6 +121,7 @@ void Lineup::on_bump(const SensorFrame& f) {
     } else {
       detour_dir_ = -detour_dir_;
     }
+    detour_from_heading_ = heading();
     detour_heading_ = heading() + detour_dir_ * radians(s_.detour_deg);
   }
   phase_ = Phase::back_off;
@@ -157,6 +159,10 @@ std::optional<Proposal> Lineup::act(const Context& ctx) {
       return turn_then(detour_heading_, Phase::detour, "detour");
     case Phase::detour:
       return detour();
+    case Phase::detour_turn_back:
+      return turn_then(detour_from_heading_, Phase::detour_pass, "detour");
+    case Phase::detour_pass:
+      return detour_pass();
     case Phase::retreat_turn:
       return turn_then(bearing_, Phase::retreat, "retreat_from_dock");
     case Phase::retreat:
@@ -382,9 +388,20 @@ std::optional<Proposal> Lineup::back_off() {
   return Proposal{DriveCommand::straight(-s_.back_mm_s), "drive_back"};
 }
 
+// Aside, then on past the obstacle on the old heading (a leg of a rectangle round it), so
+// that the next sweep starts beside it and nearer the dock, not behind it on the same line.
 std::optional<Proposal> Lineup::detour() {
-  if (travelled() - phase_from_mm_ >= s_.detour_mm) return sweep_again("detour");
+  if (travelled() - phase_from_mm_ >= s_.detour_mm) {
+    if (s_.detour_pass_mm <= 0) return sweep_again("detour");
+    phase_ = Phase::detour_turn_back;
+    return turn_then(detour_from_heading_, Phase::detour_pass, "detour");
+  }
   return hold_heading(detour_heading_, s_.forward_mm_s, "detour");
+}
+
+std::optional<Proposal> Lineup::detour_pass() {
+  if (travelled() - phase_from_mm_ >= s_.detour_pass_mm) return sweep_again("detour");
+  return hold_heading(detour_from_heading_, s_.forward_mm_s, "detour");
 }
 
 Proposal Lineup::hold_heading(double target, double v, Label action) const {

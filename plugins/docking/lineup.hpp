@@ -22,8 +22,10 @@
 //   detour    after a bump on the way in, outside the dock's force field (a chair leg, a
 //             table): back off (further with each such bump in the attempt, out of a
 //             pocket or from under a chair the way it came), turn detour_deg away from the
-//             bumped side and drive detour_mm, then sweep again, so that the next approach
-//             starts to one side of the obstacle instead of meeting it on the same bearing
+//             bumped side and drive detour_mm, turn back to the old heading and drive
+//             detour_pass_mm past the obstacle, then sweep again, so that the next approach
+//             starts beside the obstacle and nearer the dock instead of behind it on the
+//             same bearing
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -43,8 +45,9 @@ struct LineupSettings {
   double close_forward_mm_s = 60.0;  // close_forward_mm_s: inside the force field
   double back_mm_s = 100.0;          // back_mm_s
   double back_off_mm = 150.0;        // back_off_mm: after a bump
-  double detour_mm = 350.0;          // detour_mm: round an obstacle met on the way
-  double detour_deg = 60.0;          // detour_deg: turned away from the bumped side first
+  double detour_mm = 450.0;          // detour_mm: aside, round an obstacle met on the way
+  double detour_deg = 90.0;          // detour_deg: turned away from the bumped side first
+  double detour_pass_mm = 500.0;     // detour_pass_mm: then on past it on the old heading
   double orbit_mm = 1200.0;          // orbit_mm: at most this far round the dock per sweep
   double orbit_radius_mm = 550.0;    // orbit_radius_mm: about the force field's radius
   double max_cross_mm = 1500.0;      // max_cross_mm: no centre strip by then: start again
@@ -92,6 +95,8 @@ class Lineup {
     back_off,
     detour_turn,
     detour,
+    detour_turn_back,
+    detour_pass,
     retreat_turn,
     retreat
   };
@@ -136,6 +141,7 @@ class Lineup {
 
   std::optional<Proposal> back_off();
   std::optional<Proposal> detour();
+  std::optional<Proposal> detour_pass();
   std::optional<Proposal> retreat();
   // Out of sweeps: near the dock, back out and start afresh; farther, rest.
   std::optional<Proposal> out_of_sweeps(const Context& ctx);
@@ -185,6 +191,7 @@ class Lineup {
   bool detour_after_back_off_ = false;
   int bumps_on_the_way_ = 0;  // in this attempt: each backs off further, out of a trap
   double detour_heading_ = 0.0;
+  double detour_from_heading_ = 0.0;  // the heading the obstacle was met on
   double detour_dir_ = 1.0;
 };
 
