@@ -44,8 +44,10 @@ constexpr double hard_turn_share = 0.4;
 // Turning along a cliff: heading gain (rad/s per rad) and when the heading is reached.
 constexpr double cliff_heading_gain = 3.0;
 constexpr double cliff_heading_done_rad = 0.05;
-// A wall lost this recently is rounded (a convex corner), not searched for.
-constexpr double round_within_s = 2.0;
+// A wall lost this recently is rounded (a convex corner), not searched for, for at most
+// this much turn.
+constexpr double round_within_s = 1.0;
+constexpr double round_max_deg = 300.0;
 // A full turn towards the wall, less what odometry and the outline's own wiggles take off.
 constexpr double island_turns = 0.9;
 
@@ -277,12 +279,21 @@ class WallFollowing : public behave::Behaviour {
     // the spot, face the end, turn away from it and take the flips for the corner
     // oscillation. The side light bump looks ahead of the centre (it is at 70°), so the
     // end is still beside the robot when the wall is lost: first drive on past it.
-    if (!v.wall && ctx.now - last_near_ < seconds(round_within_s)) {
+    if (v.wall) rounding_ = false;
+    if (!v.wall && !rounding_ && ctx.now - last_near_ < seconds(round_within_s)) {
+      rounding_ = true;
+      round_from_rad_ = odometry_.heading_rad();
+    }
+    // Round until the wall is seen again, or most of a full turn without it (then seek).
+    if (rounding_ && std::abs(odometry_.heading_rad() - round_from_rad_) < radians(round_max_deg)) {
       side_pid_.reset();
+      last_wall_ = ctx.now;  // still following: no seek meanwhile
+      search_from_rad_ = odometry_.heading_rad();
       if (odometry_.driven_mm() - near_at_mm_ < s_.round_after_mm)
         return drive(DriveCommand::straight(s_.round_mm_s), "round_corner");
       return turn(toward() * s_.round_mm_s / s_.round_radius_mm, s_.round_mm_s, "round_corner");
     }
+    rounding_ = false;
     double omega = toward() * side_pid_.update(1.0, v.side / s_.setpoint, dt);
     const char* action = "follow_wall";
     if (v.front > s_.front_seen) {
@@ -467,6 +478,7 @@ class WallFollowing : public behave::Behaviour {
   }
   void reset() {
     reset_controllers();
+    rounding_ = false;
     phase_ = Phase::follow;
     flip_count_ = 0;
     last_sign_ = 0;
@@ -477,6 +489,8 @@ class WallFollowing : public behave::Behaviour {
   TimePoint last_wall_{};
   TimePoint last_near_{};  // a wall last within about the followed distance
   double near_at_mm_ = 0.0;  // and the odometry's distance driven then
+  bool rounding_ = false;    // round a wall's end, from this heading
+  double round_from_rad_ = 0.0;
   TimePoint escape_until_{};
   double escape_sign_ = 1.0;  // the timed turn's sense (CCW positive)
   behave::Label escape_label_ = "escape_corner";
