@@ -52,17 +52,17 @@ constexpr double round_max_deg = 300.0;
 constexpr double island_turns = 0.9;
 
 struct Settings {
-  bool left_side = false;        // side: "right" (default) or "left"
-  double speed_mm_s = 200.0;     // speed_mm_s: along a straight wall
-  double setpoint = 700.0;       // setpoint: side signal to hold (≈ 50 mm in the default sim)
-  double wall_seen = 40.0;       // wall_seen: a side signal above this is a wall
-  double front_seen = 150.0;     // front_seen: a front signal above this is a wall ahead
-  double front_stop = 1500.0;    // front_stop: above this, turn on the spot (≈ 30 mm away)
-  double signal_filter = 0.5;    // signal_filter: weight of each new light-bump reading
-  double narrow_signal = 700.0;  // narrow_signal: the far side this close too: narrows
-  double search_turn_rad = 5.0;  // search_turn_rad: turning this far for a lost wall: seek
-  double max_turn_rad_s = 2.0;   // max_turn_rad_s
-  double seek_after_s = 3.0;     // seek_after_s: no wall this long: drive straight to find one
+  bool left_side = false;          // side: "right" (default) or "left"
+  double speed_mm_s = 200.0;       // speed_mm_s: along a straight wall
+  double setpoint = 700.0;         // setpoint: side signal to hold (≈ 50 mm in the default sim)
+  double wall_seen = 40.0;         // wall_seen: a side signal above this is a wall
+  double front_seen = 150.0;       // front_seen: a front signal above this is a wall ahead
+  double front_stop = 1500.0;      // front_stop: above this, turn on the spot (≈ 30 mm away)
+  double signal_filter = 0.5;      // signal_filter: weight of each new light-bump reading
+  double narrow_signal = 700.0;    // narrow_signal: the far side this close too: narrows
+  double search_turn_rad = 5.0;    // search_turn_rad: turning this far for a lost wall: seek
+  double max_turn_rad_s = 2.0;     // max_turn_rad_s
+  double seek_after_s = 3.0;       // seek_after_s: no wall this long: drive straight to find one
   double round_mm_s = 150.0;       // round_mm_s: speed round a convex corner
   double round_radius_mm = 240.0;  // round_radius_mm: its radius (robot radius + the gap)
   double round_after_mm = 90.0;    // round_after_mm: driven on past the wall's end first
@@ -189,10 +189,6 @@ class WallFollowing : public behave::Behaviour {
     }
     if (phase_ == Phase::cliff_turn) return turn_along_cliff();
     if (ctx.now < escape_until_) return turn(escape_sign_ * spot_turn_rad_s(), 0.0, escape_label_);
-    if (auto seek = find_wall(ctx, sides)) return seek;
-    if (went_round_an_island() || in_a_loop() ||
-        (s_.leave_after_s > 0 && ctx.now - following_since_ > seconds(s_.leave_after_s)))
-      return leave_wall(ctx);
     if (leave_when_back_ && ctx.won_last_tick && !f.any_cliff()) {
       leave_when_back_ = false;
       // The wall followed ran into a drop, which ends it: go back along it the other way
@@ -203,6 +199,10 @@ class WallFollowing : public behave::Behaviour {
       phase_ = Phase::cliff_turn;
       return turn_along_cliff();
     }
+    if (auto seek = find_wall(ctx, sides)) return seek;
+    if (went_round_an_island() || in_a_loop() ||
+        (s_.leave_after_s > 0 && ctx.now - following_since_ > seconds(s_.leave_after_s)))
+      return leave_wall(ctx);
     return follow(ctx, sides);
   }
 
@@ -487,7 +487,7 @@ class WallFollowing : public behave::Behaviour {
   Settings s_;
   Pid side_pid_, front_pid_;
   TimePoint last_wall_{};
-  TimePoint last_near_{};  // a wall last within about the followed distance
+  TimePoint last_near_{};    // a wall last within about the followed distance
   double near_at_mm_ = 0.0;  // and the odometry's distance driven then
   bool rounding_ = false;    // round a wall's end, from this heading
   double round_from_rad_ = 0.0;
@@ -499,9 +499,9 @@ class WallFollowing : public behave::Behaviour {
   double search_from_rad_ = 0.0;
   double loop_x_mm_ = 0.0, loop_y_mm_ = 0.0, loop_from_mm_ = 0.0;
   Phase phase_ = Phase::follow;
-  bool leave_when_back_ = false;  // a cliff was met: leave along its edge once in control
+  bool leave_when_back_ = false;       // a cliff was met: leave along its edge once in control
   bool cliff_ended_the_wall_ = false;  // ... while following a wall
-  bool lost_old_wall_ = false;    // leaving: the wall left behind is out of sight
+  bool lost_old_wall_ = false;         // leaving: the wall left behind is out of sight
   bool corner_escape_pending_ = false, bumped_ = false;
   std::array<TimePoint, 8> bump_times_{};
   std::size_t bump_count_ = 0;

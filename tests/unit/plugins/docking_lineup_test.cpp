@@ -33,8 +33,9 @@ struct FakeDock {
   double left_mm = 0.0, right_mm = 0.0;  // wheel travel, for the encoders
   bool sides_see = true;                 // false: the side receivers are out of range
   bool charging = false;
-  double omni_lead_mm = omni_forward_mm;  // where the omni receiver really is
-  double strip_half_deg = 5.0;            // half the centre strip (red and green overlap)
+  double omni_lead_mm = omni_forward_mm;        // where the omni receiver really is
+  double strip_half_deg = 5.0;                  // half the centre strip (red and green overlap)
+  std::uint16_t wall_left = 0, wall_right = 0;  // the side light bumps' signals
 
   // What a receiver at (px, py) looking along `facing` (± fov/2) receives.
   DockBeams beams_at(double px, double py, double facing, double fov_rad) const {
@@ -72,6 +73,8 @@ struct FakeDock {
     f.left_encoder_counts = counts(left_mm);
     f.right_encoder_counts = counts(right_mm);
     if (charging) f.charging_state = ChargingState::full_charging;
+    f.light_bump_left_signal = wall_left;
+    f.light_bump_right_signal = wall_right;
     return f;
   }
 
@@ -207,22 +210,32 @@ TEST(DockingLineup, ABumpNearTheDockBacksOffItsDistanceThenSweepsAgain) {
   EXPECT_NEAR(robot.x_mm - from_x, 150.0, 10.0);  // backed away from the dock
 }
 
-// Outside it, an obstacle on the way: back off, turn detour_deg away from the bumped side,
-// drive detour_mm, then sweep again.
-TEST(DockingLineup, ABumpOnTheWayBacksOffThenDetoursAwayFromTheBumpedSide) {
+// Outside it, an obstacle on the way: back off, turn detour_deg (90) away from the bumped
+// side, drive detour_mm (450) aside, turn back to the old heading and drive detour_pass_mm
+// (500) on past the obstacle, then sweep again: nearer the dock, beside the obstacle.
+TEST(DockingLineup, ABumpOnTheWayBacksOffThenGoesRoundTheObstacle) {
   PluginRig rig("docking");
-  FakeDock robot{900, 0, pi};
+  FakeDock robot{1500, 0, pi};
   ASSERT_EQ(approach_then(rig, robot, bump_left), "drive_back");
   const double from_x = robot.x_mm, from_heading = robot.heading_rad;
   ASSERT_TRUE(run_until(rig, robot, is("detour")));
   EXPECT_NEAR(robot.x_mm - from_x, 150.0, 10.0);
-  ASSERT_TRUE(run_until(rig, robot, [&](const auto& p) {
+  const auto driving = [](const auto& p) {
     return action(p) == "detour" && p.value().drive.forward_mm_s() > 0;
+  };
+  ASSERT_TRUE(run_until(rig, robot, driving));
+  EXPECT_NEAR(deg(wrap(robot.heading_rad - from_heading)), -90.0, 3.0);  // right: clockwise
+  const double aside_x = robot.x_mm, aside_y = robot.y_mm;
+  ASSERT_TRUE(run_until(rig, robot, [](const auto& p) {
+    return action(p) == "detour" && p.value().drive.forward_mm_s() == 0;  // turning back
   }));
-  EXPECT_NEAR(deg(wrap(robot.heading_rad - from_heading)), -60.0, 3.0);  // right: clockwise
-  const double turned_x = robot.x_mm, turned_y = robot.y_mm;
+  EXPECT_NEAR(std::hypot(robot.x_mm - aside_x, robot.y_mm - aside_y), 450.0, 15.0);
+  ASSERT_TRUE(run_until(rig, robot, driving));
+  EXPECT_NEAR(deg(wrap(robot.heading_rad - from_heading)), 0.0, 3.0);
+  const double pass_x = robot.x_mm;
   ASSERT_TRUE(run_until(rig, robot, is("sweep_for_dock")));
-  EXPECT_NEAR(std::hypot(robot.x_mm - turned_x, robot.y_mm - turned_y), 350.0, 15.0);
+  EXPECT_NEAR(pass_x - robot.x_mm, 500.0, 15.0);  // on towards the dock, past the obstacle
+  EXPECT_LT(robot.x_mm, from_x - 300.0);
 }
 
 // Met again on the way (a pocket, the far legs of a chair it drove under): each bump of
@@ -240,6 +253,38 @@ TEST(DockingLineup, EachFurtherBumpOnTheWayBacksOffFurther) {
       return action(p) == "detour" && p.value().drive.forward_mm_s() > 0;
     }));
   }
+}
+
+// Beside the dock along its wall (the light bumps see the wall on the left), the orbit
+// round the dock starts away from the wall, clockwise, not into it.
+TEST(DockingLineup, AnOrbitBesideAWallStartsAwayFromIt) {
+  for (const double wall_side : {1.0, -1.0}) {
+    PluginRig rig("docking");
+    FakeDock robot{250, -420 * wall_side, 0.0};
+    (wall_side > 0 ? robot.wall_left : robot.wall_right) = 900;
+    ASSERT_TRUE(run_until(rig, robot, is("turn_to_line")));
+    const double facing = robot.heading_rad;
+    ASSERT_TRUE(run_until(rig, robot, is("orbit_dock")));
+    const double turn = deg(wrap(robot.heading_rad - facing));
+    EXPECT_NEAR(std::abs(turn), 90.0, 5.0);
+    EXPECT_LT(turn * wall_side, 0.0) << "wall on the " << (wall_side > 0 ? "left" : "right");
+  }
+}
+
+// Out of sweeps close to the dock (its force field seen), it does not rest there, where
+// wall following would drive it on past the dock: it backs out retreat_mm from the dock
+// and starts afresh.
+TEST(DockingLineup, OutOfSweepsBesideTheDockItRetreatsInsteadOfResting) {
+  PluginRig rig("docking", {{"max_sweeps", std::int64_t{1}}});
+  FakeDock robot{250, 420, 0.0};  // the force field, no colour: an orbit, then sweeps
+  const auto from = [&] { return std::hypot(robot.x_mm - emitter_x_mm, robot.y_mm); };
+  ASSERT_TRUE(run_until(rig, robot, is("retreat_from_dock"), 120.0));
+  ASSERT_TRUE(run_until(rig, robot, [](const auto& p) {
+    return action(p) == "retreat_from_dock" && p.value().drive.forward_mm_s() > 0;
+  }));
+  const double start = from();
+  ASSERT_TRUE(run_until(rig, robot, is("sweep_for_dock")));
+  EXPECT_GT(from() - start, 500.0);  // away from the dock (along the bearing swept, ±)
 }
 
 // Docking, the highest priority, reads the cliffs itself: a cliff on the way backs off and

@@ -1,6 +1,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 
 #include "behave/geometry.hpp"
@@ -124,6 +125,79 @@ TEST(ObstacleAvoidance, ABumperStillPressedAfterBackingOffPushesOutForwardsNextT
   EXPECT_EQ(actions[0], "back_off");
   EXPECT_THAT(actions[1], ::testing::StartsWith("rotate_"));
   EXPECT_EQ(actions[2], "push_out");
+}
+
+// A robot whose pose and encoders follow the wheel commands exactly.
+struct Robot {
+  double x_mm = 0, y_mm = 0, heading_rad = 0, left_mm = 0, right_mm = 0;
+  SensorFrame frame(bool bump = false) const {
+    auto f = calm();
+    const auto counts = [](double mm) {
+      return static_cast<std::uint16_t>(
+          static_cast<long long>(std::llround(mm / create2::mm_per_encoder_count)) & 0xFFFF);
+    };
+    f.left_encoder_counts = counts(left_mm);
+    f.right_encoder_counts = counts(right_mm);
+    f.bump_left = f.bump_right = bump;
+    return f;
+  }
+  void drive(const DriveCommand& d, double dt_s = 0.015) {
+    const double mid = heading_rad + d.turn_rate_rad_s() * dt_s / 2.0;
+    x_mm += d.forward_mm_s() * dt_s * std::cos(mid);
+    y_mm += d.forward_mm_s() * dt_s * std::sin(mid);
+    heading_rad += d.turn_rate_rad_s() * dt_s;
+    left_mm += d.left_mm_s * dt_s;
+    right_mm += d.right_mm_s * dt_s;
+  }
+};
+
+// Hit after hit in one spot (a pocket whose every back-off and turn meets the other side)
+// is being pinned: it turns round and retraces the path it came in by, out of the pocket,
+// until it is retrace_mm (800) from where it was pinned, then leaves the robot to the rest.
+TEST(ObstacleAvoidance, PinnedInAPocketItRetracesTheWayItCameIn) {
+  PluginRig rig("obstacle_avoidance");
+  Robot robot;
+  for (int i = 0; i < 400; ++i) {  // driven (by another behaviour) 1.2 m east, then north
+    EXPECT_FALSE(rig.step(robot.frame()));
+    robot.drive(i < 200 ? DriveCommand::straight(400) : DriveCommand{420, 380});
+  }
+  std::optional<Proposal> p;
+  for (int hit = 0; hit < 4; ++hit) {
+    p = rig.step(robot.frame(true));
+    for (int i = 0; i < 400 && p && p.value().action.view() != "retrace"; ++i)
+      p = rig.step(robot.frame());  // the pocket: the manoeuvre moves it nowhere
+    if (p && p.value().action.view() == "retrace") break;
+    ASSERT_LT(hit, 3) << "no retrace after four hits in one place";
+  }
+  ASSERT_EQ(p.value().action.view(), "retrace");
+  const double pinned_x = robot.x_mm, pinned_y = robot.y_mm;
+  double furthest = 0;
+  for (int i = 0; i < 2000 && p; ++i) {
+    robot.drive(p.value().drive);
+    furthest = std::max(furthest, std::hypot(robot.x_mm - pinned_x, robot.y_mm - pinned_y));
+    p = rig.step(robot.frame());
+  }
+  EXPECT_FALSE(p);  // done: no opinion
+  EXPECT_GT(furthest, 700.0);
+  EXPECT_LT(furthest, 1000.0);
+  EXPECT_LT(std::abs(robot.y_mm), 150.0);  // back along the way in, which ran along y = 0
+}
+
+// Hits far apart are no pocket: no retrace.
+TEST(ObstacleAvoidance, HitsInDifferentPlacesAreNoPocket) {
+  PluginRig rig("obstacle_avoidance");
+  Robot robot;
+  for (int hit = 0; hit < 6; ++hit) {
+    auto p = rig.step(robot.frame(true));
+    for (int i = 0; i < 400 && p; ++i) {
+      EXPECT_NE(p.value().action.view(), "retrace");
+      p = rig.step(robot.frame());
+    }
+    for (int i = 0; i < 100; ++i) {  // 600 mm on to the next hit
+      robot.drive(DriveCommand::straight(400));
+      rig.step(robot.frame());
+    }
+  }
 }
 
 TEST(ObstacleAvoidance, RefusesImpossibleTurnBounds) {

@@ -75,7 +75,7 @@ TEST(WallFollowing, AWallAheadTurnsAwayFromTheFollowedSide) {
 
 TEST(WallFollowing, SeeksStraightAheadWhenNoWallIsSeenForLong) {
   PluginRig rig("wall_following", {{"seek_after_s", 2.0}});
-  rig.step(side_signal(700));
+  rig.step(side_signal(100));  // a wall glimpsed, never near (a near one would be rounded)
   std::optional<Proposal> p;
   for (int i = 0; i < 100; ++i)
     p = rig.step(side_signal(0));  // 1.5 s without a wall
@@ -138,26 +138,87 @@ struct Wheels {
   }
 };
 
-TEST(WallFollowing, ACliffIsTakenForAWallAheadFromTheHeadingItWasHitAt) {
-  PluginRig rig("wall_following");
+// Met while seeking (no wall beside it), a cliff is taken for a wall ahead: turn along its
+// edge and a little away (cliff_clear_deg, 20), then seek.
+TEST(WallFollowing, ACliffMetWhileSeekingIsTakenForAWallAheadFromTheHeadingItWasHitAt) {
+  PluginRig rig("wall_following", {{"seek_after_s", 0.5}});
   Wheels wheels;
-  rig.step(wheels.frame(side_signal(700)));
-  auto cliff = side_signal(700);
+  std::optional<Proposal> p;
+  for (int i = 0; i < 60; ++i)
+    p = rig.step(wheels.frame(side_signal(0)));
+  ASSERT_EQ(p.value().action.view(), "seek_wall");
+  auto cliff = side_signal(0);
   cliff.cliff_front_left = true;
   rig.step(wheels.frame(cliff), true);  // obstacle avoidance takes over ...
   wheels.left_mm -= 20;                 // ... and turns the robot about 10° CCW
   wheels.right_mm += 20;
   rig.step(wheels.frame(side_signal(0)), true);
   rig.step(wheels.frame(side_signal(0)));  // back in control, and it won that tick
-  std::optional<Proposal> p = rig.step(wheels.frame(side_signal(0)));
+  p = rig.step(wheels.frame(side_signal(0)));
   EXPECT_EQ(p.value().action.view(), "turn_along_cliff");
-  EXPECT_GT(p.value().drive.turn_rate_rad_s(), 0);  // to 90° CCW of the heading at the cliff
+  EXPECT_GT(p.value().drive.turn_rate_rad_s(), 0);  // to 110° CCW of the heading at the cliff
   for (int i = 0; i < 400 && p.value().action.view() == "turn_along_cliff"; ++i) {
     wheels.drive(p);
     p = rig.step(wheels.frame(side_signal(0)));
   }
   EXPECT_EQ(p.value().action.view(), "seek_wall");
-  EXPECT_NEAR(wheels.heading_deg(), 90.0, 5.0);
+  EXPECT_NEAR(wheels.heading_deg(), 110.0, 5.0);
+}
+
+// A wall followed into a drop ends there: once back in control, turn round (away from the
+// wall) and follow it back the other way, with the wall now on the left.
+TEST(WallFollowing, AWallThatEndsInADropIsFollowedBackOnTheOtherSide) {
+  PluginRig rig("wall_following");
+  Wheels wheels;
+  rig.step(wheels.frame(side_signal(700)));
+  auto cliff = side_signal(700);
+  cliff.cliff_front_right = true;
+  rig.step(wheels.frame(cliff), true);
+  rig.step(wheels.frame(side_signal(700)), true);
+  rig.step(wheels.frame(side_signal(700)));
+  auto p = rig.step(wheels.frame(side_signal(700)));
+  ASSERT_EQ(p.value().action.view(), "reverse_along_wall");
+  EXPECT_GT(p.value().drive.turn_rate_rad_s(), 0);  // counter-clockwise: away from the wall
+  for (int i = 0; i < 400 && p.value().action.view() == "reverse_along_wall"; ++i) {
+    wheels.drive(p);
+    p = rig.step(wheels.frame(side_signal(0, 700)));
+  }
+  EXPECT_NEAR(wheels.heading_deg(), 180.0, 8.0);
+  // The wall on the left, a little far: it turns towards it, counter-clockwise.
+  p = rig.step(wheels.frame(side_signal(0, 200)));
+  EXPECT_EQ(p.value().action.view(), "follow_wall");
+  EXPECT_GT(p.value().drive.turn_rate_rad_s(), 0);
+}
+
+// The wall ends beside the robot (a door jamb): it drives on past the end, then arcs round
+// it at round_radius_mm and round_mm_s, not spinning on the spot, until the wall is back.
+TEST(WallFollowing, TheEndOfAWallIsRoundedOnAnArc) {
+  PluginRig rig("wall_following");
+  Wheels wheels;
+  for (int i = 0; i < 10; ++i)
+    rig.step(wheels.frame(side_signal(700)));
+  auto p = rig.step(wheels.frame(side_signal(0)));
+  for (int i = 0; i < 10 && p.value().action.view() != "round_corner"; ++i) {
+    wheels.drive(p);
+    p = rig.step(wheels.frame(side_signal(0)));  // the filtered signal fading
+  }
+  ASSERT_EQ(p.value().action.view(), "round_corner");
+  EXPECT_DOUBLE_EQ(p.value().drive.turn_rate_rad_s(), 0.0);  // on past the end first
+  for (int i = 0; i < 60 && p.value().drive.turn_rate_rad_s() == 0.0; ++i) {
+    wheels.drive(p);
+    p = rig.step(wheels.frame(side_signal(0)));
+  }
+  EXPECT_EQ(p.value().action.view(), "round_corner");
+  EXPECT_NEAR(p.value().drive.forward_mm_s(), 150.0, 1e-9);
+  EXPECT_NEAR(p.value().drive.turn_rate_rad_s(), -150.0 / 240.0, 1e-9);  // clockwise
+  // Half way round (a jamb's other face) the wall is back, and it follows again.
+  for (int i = 0; i < 1000 && wheels.heading_deg() > -180.0; ++i) {
+    wheels.drive(p);
+    p = rig.step(wheels.frame(side_signal(0)));
+    ASSERT_EQ(p.value().action.view(), "round_corner") << "at " << wheels.heading_deg() << "°";
+  }
+  p = rig.step(wheels.frame(side_signal(600)));
+  EXPECT_EQ(p.value().action.view(), "follow_wall");
 }
 
 TEST(WallFollowing, BumpsComingFastLeaveTheCornerOnceBackInControl) {
@@ -199,6 +260,31 @@ TEST(WallFollowing, OnceRoundAnIslandItLeavesIt) {
   const double round_mm = 2 * std::numbers::pi * 700;
   EXPECT_GT(travelled_mm, round_mm - 450);
   EXPECT_LT(travelled_mm, round_mm);
+}
+
+// Round something that is no circle (the path ends 800 mm out from where it began, as a
+// table and its chairs, or odometry that drifted, would make it): a full turn towards the
+// wall is an island all the same.
+TEST(WallFollowing, AFullTurnTowardsTheWallIsAnIslandWhereverThePathEnds) {
+  PluginRig rig("wall_following");
+  Wheels wheels;
+  const double v = 200;
+  double travelled_mm = 0, turned_rad = 0;
+  std::optional<Proposal> p;
+  while (turned_rad < 2.2 * std::numbers::pi) {
+    p = rig.step(wheels.frame(side_signal(700)));
+    ASSERT_TRUE(p);
+    if (p.value().action.view() == "leave_wall") break;
+    const double radius = 700.0 + 800.0 * turned_rad / (2 * std::numbers::pi);  // a spiral
+    const double omega = -v / radius;
+    wheels.left_mm += (v - omega * create2::wheelbase_mm / 2) * 0.015;
+    wheels.right_mm += (v + omega * create2::wheelbase_mm / 2) * 0.015;
+    travelled_mm += v * 0.015;
+    turned_rad += -omega * 0.015;
+  }
+  EXPECT_EQ(p.value().action.view(), "leave_wall");
+  EXPECT_GT(turned_rad, 0.85 * 2 * std::numbers::pi);
+  EXPECT_LT(turned_rad, 2 * std::numbers::pi);
 }
 
 TEST(WallFollowing, TurningForALostWallThatNeverComesBackGivesWayToSeeking) {

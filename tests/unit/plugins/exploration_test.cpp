@@ -1,0 +1,96 @@
+// What the behaviours remember of where the robot has been: the visit map, the turn
+// history and the trail (plugins/common).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "../../plugins/common/trail.hpp"
+#include "../../plugins/common/turn_history.hpp"
+#include "../../plugins/common/visit_map.hpp"
+
+namespace behave::plugins {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+TEST(VisitMap, SamplesThePathEveryCellDrivenNotEveryCall) {
+  VisitMap map(400.0);
+  for (int i = 0; i < 100; ++i)
+    map.visit(10.0 * (i % 3), 0.0);  // jitter on one spot
+  EXPECT_EQ(map.samples(), 1U);
+  map.visit(450.0, 0.0);
+  EXPECT_EQ(map.samples(), 2U);
+  EXPECT_EQ(map.visits(0.0, 0.0), 1);
+  EXPECT_EQ(map.visits(450.0, 0.0), 1);
+  EXPECT_EQ(map.visits(2000.0, 0.0), 0);
+}
+
+// Twice along the same 8 m: the second time every sample falls where it had been.
+TEST(VisitMap, GoingOverTheSameGroundAgainIsARevisitNewGroundIsNot) {
+  VisitMap map(400.0);
+  for (double x = 0; x <= 8000; x += 100)
+    map.visit(x, 0.0);
+  EXPECT_DOUBLE_EQ(map.revisit_share(), 0.0);
+  for (double x = 8000; x >= 0; x -= 100)
+    map.visit(x, 0.0);
+  EXPECT_DOUBLE_EQ(map.revisit_share(), 1.0);
+  for (double y = 400; y <= 8000; y += 100)
+    map.visit(0.0, y);
+  EXPECT_DOUBLE_EQ(map.revisit_share(), 0.0);
+}
+
+TEST(VisitMap, KnownAlongARayCountsTheVisitsThatWay) {
+  VisitMap map(400.0);
+  for (double x = 0; x <= 3000; x += 100)
+    map.visit(x, 0.0);
+  EXPECT_GT(map.known_along(0, 0, 0.0, 2400), 4);  // east: where it has been
+  EXPECT_EQ(map.known_along(0, 0, pi / 2, 2400), 0);
+  EXPECT_EQ(map.known_along(0, 0, pi, 2400), 0);
+}
+
+// Hours of running: the counts halve every so many samples, so old ground fades.
+TEST(VisitMap, OldVisitsFade) {
+  VisitMap map(400.0, 8);
+  map.visit(0, 0);
+  map.visit(0, 0);
+  for (int i = 1; i <= 7; ++i)
+    map.visit(1000.0 * i, 5000.0);
+  EXPECT_EQ(map.visits(0, 0), 0);  // 1, halved once at the eighth sample
+  EXPECT_EQ(map.visits(7000, 5000), 0);
+}
+
+TEST(TurnHistory, AFullTurnOneWayWithinTheDistanceIsSeenTheOtherWayIsNot) {
+  TurnHistory turns(200.0);
+  double driven = 0, heading = 0;
+  // Round a 700 mm circle clockwise.
+  for (int i = 0; i <= 220; ++i) {
+    turns.update(driven, heading);
+    driven += 20.0;
+    heading -= 20.0 / 700.0;
+  }
+  EXPECT_TRUE(turns.turned(-1.0, 0.9, 20000, driven, heading));
+  EXPECT_FALSE(turns.turned(+1.0, 0.9, 20000, driven, heading));
+  EXPECT_FALSE(turns.turned(-1.0, 0.9, 2000, driven, heading));  // not within 2 m
+  turns.clear();
+  EXPECT_FALSE(turns.turned(-1.0, 0.9, 20000, driven, heading));
+}
+
+TEST(Trail, KeepsAPointEverySpacingAndFindsWhereItLeftAPlace) {
+  Trail trail(100.0);
+  for (double x = 0; x <= 2000; x += 10)
+    trail.add(x, 0.0);
+  EXPECT_EQ(trail.size(), 21U);
+  EXPECT_DOUBLE_EQ(trail.at(0).x_mm, 2000.0);
+  EXPECT_DOUBLE_EQ(trail.at(3).x_mm, 1700.0);
+  const auto out = trail.first_beyond(2000.0, 0.0, 800.0);
+  ASSERT_TRUE(out);
+  EXPECT_EQ(*out, 8U);
+  EXPECT_FALSE(trail.first_beyond(1000.0, 0.0, 1500.0));
+  for (int i = 0; i < 500; ++i)
+    trail.add(3000.0 + 100.0 * i, 0.0);
+  EXPECT_EQ(trail.size(), Trail::capacity);  // bounded
+}
+
+}  // namespace
+}  // namespace behave::plugins
