@@ -39,7 +39,8 @@ struct Settings {
   double max_turn_deg = 135.0;
   double widen_deg = 45.0;       // widen_deg: added per repeated hit, up to 180
   double repeat_window_s = 3.0;  // repeat_window_s: a hit this soon after the last repeats
-  // Pinned: pinned_hits hits within pinned_window_s, all within pinned_radius_mm of here.
+  // Pinned: pinned_hits bumps (not cliffs) within pinned_window_s, all within
+  // pinned_radius_mm of here.
   // Then retrace the path back until retrace_mm (straight line) from here, at
   // retrace_mm_s, for at most retrace_s.
   int pinned_hits = 4;
@@ -48,6 +49,10 @@ struct Settings {
   double retrace_mm = 800.0;
   double retrace_mm_s = 150.0;
   double retrace_s = 15.0;
+  // A drop seen within drop_memory_mm of here in the last drop_memory_s decides which way
+  // a turn goes: away from it.
+  double drop_memory_mm = 400.0;
+  double drop_memory_s = 10.0;
 };
 
 // Steering back along the trail: a point is reached within this; farther off the heading
@@ -84,6 +89,8 @@ class ObstacleAvoidance : public behave::Behaviour {
         .number("retrace_mm", s_.retrace_mm, {.min = 0, .max = 5000})
         .number("retrace_mm_s", s_.retrace_mm_s, {.above = 0, .max = 500})
         .number("retrace_s", s_.retrace_s, {.min = 0, .max = 600})
+        .number("drop_memory_mm", s_.drop_memory_mm, {.min = 0, .max = 5000})
+        .number("drop_memory_s", s_.drop_memory_s, {.min = 0, .max = 600})
         .require(s_.min_turn_deg <= s_.max_turn_deg, "min_turn_deg must be <= max_turn_deg");
     return bind.status();
   }
@@ -97,10 +104,12 @@ class ObstacleAvoidance : public behave::Behaviour {
     }
     if (preempted) phase_ = Phase::idle;  // a higher behaviour took over: start afresh
     odometry_.update(ctx.frame);
+    remember_drops(ctx.frame, ctx.now);
     if (phase_ != Phase::retrace) trail_.add(odometry_.x_mm(), odometry_.y_mm());
     const auto side = hazard_side(ctx.frame);
     if (phase_ == Phase::retrace) {
-      if (!side || hazard_last_) {
+      // A drop on the way out ends it: backing off and turning away is the only move there.
+      if (!ctx.frame.any_cliff() && (!side || hazard_last_)) {
         hazard_last_ = side.has_value();
         if (auto p = retrace(ctx)) return p;
       } else {
@@ -162,11 +171,16 @@ class ObstacleAvoidance : public behave::Behaviour {
                        ? 1.0
                        : (std::uniform_int_distribution<int>(0, 1)(ctx.rng) ? 1.0 : -1.0);
     }
+    // A drop met just now close by outranks the side hit: turning towards it sweeps the
+    // cliff sensors over it, and in a corner between a wall and a stair edge the robot would
+    // be left with the wall behind and the drop beside, where Safe mode lets nothing move.
+    if (const auto away = away_from_a_drop_near(ctx.now)) turn_sign_ = *away;
     std::uniform_real_distribution<double> angle(s_.min_turn_deg, s_.max_turn_deg);
     const double turn_deg = std::min(180.0, angle(ctx.rng) + repeats_ * s_.widen_deg);
     const double omega = behave::create2::spin_rate_rad_s(s_.spin_speed_mm_s);
     rotate_time_ = turn_time(radians(turn_deg), omega);
-    note_hit(ctx.now);
+    // Pinned by contacts, not drops: beside a stair edge the way back may run along it.
+    if (!ctx.frame.any_cliff()) note_hit(ctx.now);
     phase_ = Phase::back_off;
     phase_end_ = ctx.now + seconds(s_.back_off_mm / s_.back_off_speed_mm_s);
   }
@@ -224,10 +238,44 @@ class ObstacleAvoidance : public behave::Behaviour {
     return propose({s_.retrace_mm_s - half, s_.retrace_mm_s + half}, "retrace");
   }
 
+  // Where the cliff sensors saw a drop (odometry coordinates), and when.
+  void remember_drops(const behave::SensorFrame& f, TimePoint now) {
+    static constexpr std::array<std::array<double, 2>, 4> at{
+        {{70.0, 140.0}, {150.0, 40.0}, {150.0, -40.0}, {70.0, -140.0}}};  // L, FL, FR, R
+    const std::array<bool, 4> seen{f.cliff_left, f.cliff_front_left, f.cliff_front_right,
+                                   f.cliff_right};
+    const double h = odometry_.heading_rad(), c = std::cos(h), sn = std::sin(h);
+    for (std::size_t i = 0; i < at.size(); ++i) {
+      if (!seen[i]) continue;
+      drops_[drop_count_++ % drops_.size()] = {now, odometry_.x_mm() + c * at[i][0] - sn * at[i][1],
+                                               odometry_.y_mm() + sn * at[i][0] + c * at[i][1]};
+    }
+  }
+  // The turn (+1 CCW, -1 CW) that swings the nose away from a drop seen within
+  // drop_memory_s and drop_memory_mm of here, if there is one.
+  std::optional<double> away_from_a_drop_near(TimePoint now) const {
+    double nearest = s_.drop_memory_mm;
+    std::optional<double> away;
+    const double h = odometry_.heading_rad();
+    for (std::size_t i = 0; i < std::min(drop_count_, drops_.size()); ++i) {
+      const Hit& d = drops_[i];
+      if (now - d.at > seconds(s_.drop_memory_s)) continue;
+      const double dx = d.x_mm - odometry_.x_mm(), dy = d.y_mm - odometry_.y_mm();
+      const double distance = std::hypot(dx, dy);
+      if (distance >= nearest) continue;
+      nearest = distance;
+      const double left_of_heading = std::cos(h) * dy - std::sin(h) * dx;
+      away = left_of_heading > 0 ? -1.0 : 1.0;
+    }
+    return away;
+  }
+
   struct Hit {
     TimePoint at{};
     double x_mm = 0.0, y_mm = 0.0;
   };
+  std::array<Hit, 8> drops_{};
+  std::size_t drop_count_ = 0;
 
   Settings s_;
   behave::plugins::EncoderOdometry odometry_;

@@ -53,7 +53,7 @@ constexpr double island_turns = 0.9;
 
 struct Settings {
   bool left_side = false;          // side: "right" (default) or "left"
-  double speed_mm_s = 200.0;       // speed_mm_s: along a straight wall
+  double speed_mm_s = 300.0;       // speed_mm_s: along a straight wall
   double setpoint = 700.0;         // setpoint: side signal to hold (≈ 50 mm in the default sim)
   double wall_seen = 40.0;         // wall_seen: a side signal above this is a wall
   double front_seen = 150.0;       // front_seen: a front signal above this is a wall ahead

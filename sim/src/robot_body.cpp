@@ -131,9 +131,17 @@ void RobotBody::step(double dt_s, std::mt19937_64& rng) {
   double clearance_next = at_next.distance_mm;
   if (!allowed(clearance_next)) {
     const double into = step.dot(at_next.away);
-    // The bumper's shell slides along what it meets; the bare back does not.
-    const bool slides = !(world_.bumper.rear_blocks && behind_bumper(-at_next.away));
-    moved = into < 0 ? (slides ? Vec2(step - into * at_next.away) : Vec2(Vec2::Zero())) : step;
+    // The bumper's shell slides freely along what it meets; the bare back drags (Coulomb
+    // friction: the slide loses rear_friction times the push into the wall).
+    moved = step;
+    if (into < 0) {
+      Vec2 along = step - into * at_next.away;
+      if (behind_bumper(-at_next.away) && along.norm() > 0) {
+        const double kept = std::max(0.0, along.norm() + world_.bumper.rear_friction * into);
+        along *= kept / along.norm();
+      }
+      moved = along;
+    }
     clearance_next = nearest_solid_mm(pose_.position_mm + moved);
   }
   const bool moves = allowed(clearance_next);
@@ -179,16 +187,33 @@ double RobotBody::ground_speed_factor(bool left_wheel) const {
   return factor;
 }
 
-// Over a drop the robot falls: its centre, or (the wheels being at its sides, behind the
-// cliff sensors) a drive wheel, which tips it over the edge.
+namespace {
+
+// How far inside the region p is: its distance to the nearest edge (p inside it).
+double depth_inside(const Polygon& region, const Vec2& p) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const auto& e : edges(region.points, true))
+    nearest = std::min(nearest, (closest_point(e, p) - p).norm());
+  return nearest;
+}
+
+}  // namespace
+
+// Over a drop the robot falls: its centre, or a drive wheel well over the edge (the wheels
+// are at its sides, behind the cliff sensors), which tips it over. A wheel just over the
+// edge hangs there: its drop switch opens and the robot rests on the edge.
 void RobotBody::check_cliffs_and_bumper() {
   const double half_track = create2::wheelbase_mm / 2.0;
+  hanging_left_ = hanging_right_ = false;
   for (const auto& cliff : world_.cliffs) {
     if (!near_box(cliff, pose_.position_mm, half_track)) continue;
     if (inside_polygon(cliff.points, pose_.position_mm)) fell_ = true;
     if (!world_.wheel_over_edge_falls) continue;
-    for (const double side : {1.0, -1.0}) {
-      if (inside_polygon(cliff.points, pose_.to_world(Vec2(0, side * half_track)))) fell_ = true;
+    for (const bool left : {true, false}) {
+      const Vec2 wheel = pose_.to_world(Vec2(0, (left ? 1.0 : -1.0) * half_track));
+      if (!inside_polygon(cliff.points, wheel)) continue;
+      (left ? hanging_left_ : hanging_right_) = true;
+      if (depth_inside(cliff, wheel) > world_.wheel_tip_mm) fell_ = true;
     }
   }
   update_bumper();

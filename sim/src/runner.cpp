@@ -78,7 +78,9 @@ void write_trace(std::ostream& out, const Simulation& sim, const std::string& wh
   out << seconds(sim.now()) << ' ' << pose.position_mm.x() << ' ' << pose.position_mm.y() << ' '
       << pose.heading_rad * 180.0 / std::numbers::pi << ' ' << who << ' ' << action
       << " omni=" << int(f.ir_omni.code) << " left=" << int(f.ir_left.code)
-      << " right=" << int(f.ir_right.code) << " bump=" << f.any_bump() << '\n';
+      << " right=" << int(f.ir_right.code) << " bump=" << f.any_bump() << " cliff=" << f.any_cliff()
+      << " drop=" << f.any_wheel_drop() << " wheels=" << sim.oi().wheels().left_mm_s << ','
+      << sim.oi().wheels().right_mm_s << " oi=" << name(sim.oi().mode()) << '\n';
 }
 
 }  // namespace

@@ -113,7 +113,7 @@ CliffReading read_cliffs(const World& world, const Pose& pose, std::mt19937_64& 
 }
 
 bool wheel_dropped(const World& world, const RobotBody& body, bool left_wheel) {
-  if (body.lifted() || body.fell()) return true;
+  if (body.lifted() || body.fell() || body.wheel_hanging(left_wheel)) return true;
   if (world.wheel_drop_regions.empty()) return false;
   const double y = (left_wheel ? 1.0 : -1.0) * create2::wheelbase_mm / 2.0;
   const Vec2 wheel = body.pose().to_world(Vec2(0, y));

@@ -369,8 +369,10 @@ void Simulation::check_hazards() {
   last_cliff_ = cliff;
   if (cliff && oi_.cliff_trips_now() && oi_.trip(SafetyTrip::cliff)) record(EventKind::safety_trip);
   const bool drop = wheel_dropped(world_, body_, true) || wheel_dropped(world_, body_, false);
-  if (drop && !last_drop_) record(body_.fell() ? EventKind::fell : EventKind::wheel_drop);
+  if (drop && !last_drop_ && !body_.fell()) record(EventKind::wheel_drop);
+  if (body_.fell() && !last_fell_) record(EventKind::fell);  // hanging first, or at once
   last_drop_ = drop;
+  last_fell_ = body_.fell();
   if (drop && oi_.trip(SafetyTrip::wheel_drop)) record(EventKind::safety_trip);
   const bool contact = read_dock_contact(world_, body_.pose()).touching;
   if (contact != contact_) {

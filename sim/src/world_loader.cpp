@@ -149,7 +149,7 @@ void read_models(TomlFields& f, World& w) {
     b.read_in("both_within_deg", w.bumper.both_within_deg, 0, 90)
         .read_in("side_to_deg", w.bumper.side_to_deg, 0, 180)
         .read_in("press_mm_s", w.bumper.press_mm_s, 0, 500)
-        .read("rear_blocks", w.bumper.rear_blocks);
+        .read_in("rear_friction", w.bumper.rear_friction, 0, 10);
   });
   read_table(f, "noise", [&](TomlFields& n) {
     n.read_in("light_bump_sd", w.noise.light_bump_sd, 0, 1000)
@@ -171,7 +171,8 @@ void read_models(TomlFields& f, World& w) {
         .read_in("cliff_drop_signal", w.cliff_drop_signal, 0, 4095)
         .read_in("cliff_dark_floor_signal", w.cliff_dark_floor_signal, 0, 4095)
         .read_in("max_acceleration_mm_s2", w.max_acceleration_mm_s2, 10, 100000)
-        .read("wheel_over_edge_falls", w.wheel_over_edge_falls);
+        .read("wheel_over_edge_falls", w.wheel_over_edge_falls)
+        .read_in("wheel_tip_mm", w.wheel_tip_mm, 0, 200);
   });
 }
 

@@ -1,6 +1,7 @@
 // Kinematics, collisions and encoders of the simulated Create 2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -124,49 +125,72 @@ TEST(Bumper, ReleasesWhenTheRobotStopsPushing) {
   EXPECT_NEAR(host.sim.body().pose().position_mm.x(), 6000 - robot_radius_mm, 1.0);
 }
 
-// The back has no bumper: reversing into a wall at a slant stops the robot where it meets
-// the wall (its wheels slip), with no bump bit and no sliding along the wall.
-TEST(Physics, ReversingIntoAWallStopsWithoutSlidingOrABump) {
-  // Facing north-east, backing towards the west wall at 45°.
-  SimHost host(instant_world({Vec2(400, 3000), degrees_to_radians(45)}));
-  host.start();
-  host.send(oi::encode_drive_direct({-200, -200}));
+// The back has no bumper: reversing straight into a wall stops the robot there (its wheels
+// slip), with no bump; at a slant it drags along the wall, slower than the bumper's
+// frictionless slide would take it.
+TEST(Physics, ReversingIntoAWallDragsAlongItWithoutABump) {
+  SimHost square(instant_world({Vec2(400, 3000), 0.0}));  // backing west, square to the wall
+  square.start();
+  square.send(oi::encode_drive_direct({-200, -200}));
   bool bumped = false;
-  for (const auto& f : host.run(3s))
+  for (const auto& f : square.run(3s))
     bumped = bumped || f.any_bump();
-  const Vec2 at = host.sim.body().pose().position_mm;
   EXPECT_FALSE(bumped);
-  EXPECT_NEAR(at.x(), robot_radius_mm, 2.0);
-  const double y_at_contact = 3000 - (400 - robot_radius_mm);  // 45°: as far down as across
-  EXPECT_NEAR(at.y(), y_at_contact, 3.0);
-  host.run(2s);
-  EXPECT_NEAR(host.sim.body().pose().position_mm.y(), y_at_contact, 3.0);  // and stays
-  EXPECT_FALSE(host.latest().stasis.forward_progress);
+  EXPECT_NEAR(square.sim.body().pose().position_mm.x(), robot_radius_mm, 2.0);
+  EXPECT_NEAR(square.sim.body().pose().position_mm.y(), 3000.0, 1.0);
+  EXPECT_FALSE(square.latest().stasis.forward_progress);
+
+  // Facing north-east, backing towards the west wall at 45°: once at the wall, 2 s at
+  // 200 mm/s slide it 141 mm south (200·cos 45° less 0.5 of 200·sin 45°), not 283.
+  SimHost slant(instant_world({Vec2(400, 3000), degrees_to_radians(45)}));
+  slant.start();
+  slant.send(oi::encode_drive_direct({-200, -200}));
+  slant.run(1700ms);  // 226 mm back along the diagonal to the wall
+  ASSERT_NEAR(slant.sim.body().pose().position_mm.x(), robot_radius_mm, 2.0);
+  const double at_wall_y = slant.sim.body().pose().position_mm.y();
+  slant.run(2s);
+  EXPECT_NEAR(at_wall_y - slant.sim.body().pose().position_mm.y(), 141.4, 8.0);
+  EXPECT_FALSE(slant.latest().any_bump());
 }
 
 // A wheel is at the robot's side, behind the cliff sensors: driving along a drop with one
-// wheel over it tips the robot over the edge, though its centre is on the floor.
-TEST(Physics, AWheelOverADropTipsTheRobotOverTheEdge) {
-  World w = instant_world({Vec2(3000, 3000), 0.0});
-  // The drop begins 80 mm to the robot's right, under its right wheel (117.5 mm out).
-  w.cliffs.push_back({{Vec2(2000, 2000), Vec2(4000, 2000), Vec2(4000, 2920), Vec2(2000, 2920)}});
-  SimHost host(std::move(w));
-  host.start(oi::encode_full());
-  host.send(oi::encode_drive_direct({100, 100}));
-  host.run(200ms);
-  EXPECT_TRUE(host.sim.body().fell());
-  EXPECT_TRUE(host.latest().wheel_drop_right);
-  World no_tip = instant_world({Vec2(3000, 3000), 0.0});
+// wheel well over it tips the robot over the edge, though its centre is on the floor; one
+// just over the edge hangs there, its drop switch open.
+TEST(Physics, AWheelOverADropHangsAndWellOverItTipsTheRobot) {
+  const auto drop_to = [](double edge_y) {  // the drop south of this line, under the right wheel
+    World w = instant_world({Vec2(3000, 3000), 0.0});
+    w.cliffs.push_back(
+        {{Vec2(2000, 2000), Vec2(4000, 2000), Vec2(4000, edge_y), Vec2(2000, edge_y)}});
+    return w;
+  };
+  SimHost tipped(drop_to(2940));  // the right wheel (117.5 mm out) 57.5 mm past the edge
+  tipped.start(oi::encode_full());
+  tipped.send(oi::encode_drive_direct({100, 100}));
+  tipped.run(200ms);
+  EXPECT_TRUE(tipped.sim.body().fell());
+  EXPECT_TRUE(tipped.latest().wheel_drop_right);
+  SimHost hanging(drop_to(2900));  // 17.5 mm past it
+  hanging.start(oi::encode_full());
+  hanging.run(200ms);
+  EXPECT_FALSE(hanging.sim.body().fell());
+  EXPECT_TRUE(hanging.latest().wheel_drop_right);
+  EXPECT_FALSE(hanging.latest().wheel_drop_left);
+  // Driven on over the edge from hanging, it tips: that is a fall, recorded as one.
+  hanging.send(oi::encode_drive_direct({100, 60}));  // veering right, over the drop
+  hanging.run(4s);
+  EXPECT_TRUE(hanging.sim.body().fell());
+  const auto& events = hanging.sim.events();
+  EXPECT_TRUE(std::any_of(events.begin(), events.end(),
+                          [](const SimEvent& e) { return e.kind == EventKind::fell; }));
+  World no_tip = drop_to(2940);
   no_tip.wheel_over_edge_falls = false;
-  no_tip.cliffs = {{{Vec2(2000, 2000), Vec2(4000, 2000), Vec2(4000, 2920), Vec2(2000, 2920)}}};
   SimHost old(std::move(no_tip));
   old.start(oi::encode_full());
   old.run(200ms);
   EXPECT_FALSE(old.sim.body().fell());
+  EXPECT_FALSE(old.latest().wheel_drop_right);
 }
 
-// A rug under both wheels: the wheels turn (and the encoders count) as commanded, the robot
-// covers its speed factor of that.
 TEST(Floor, OnARugTheRobotCoversLessGroundThanItsWheelsTurn) {
   World w = instant_world();
   w.floor_patches.push_back(

@@ -35,7 +35,9 @@ class RobotBody {
   double target_left_mm_s() const { return target_left_; }
   double target_right_mm_s() const { return target_right_; }
   const Bumper& bumper() const { return bumper_; }
-  bool fell() const { return fell_; }  // drove its centre over a cliff edge
+  bool fell() const { return fell_; }  // its centre, or a wheel well over, past a drop's edge
+  // A drive wheel just over a drop's edge: it hangs (its drop switch open).
+  bool wheel_hanging(bool left_wheel) const { return left_wheel ? hanging_left_ : hanging_right_; }
   bool blocked() const { return blocked_; }
 
   // Wheel travel in mm since the last call, as the wheels turned (for the encoders).
@@ -69,6 +71,7 @@ class RobotBody {
   Bumper bumper_;
   bool lifted_ = false;
   bool fell_ = false;
+  bool hanging_left_ = false, hanging_right_ = false;
   bool blocked_ = false;
 };
 

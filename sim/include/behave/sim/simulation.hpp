@@ -150,7 +150,7 @@ class Simulation {
   SimDuration contact_since_{};
   bool charging_ = false;
   Bumper last_bumper_;
-  bool last_cliff_ = false, last_drop_ = false;
+  bool last_cliff_ = false, last_drop_ = false, last_fell_ = false;
 
   std::vector<SimEvent> events_;
   std::vector<TracePoint> trace_;

@@ -72,9 +72,10 @@ struct BumperModel {
   // move into the obstacle at least this fast. A wall grazed while spinning on the spot
   // (the point moves along it) presses nothing. ⚠ a guess: a few mm/s of push.
   double press_mm_s = 5.0;
-  // Behind the bumper (the back, beyond side_to_deg) the robot does not slide along what it
-  // backs into: its wheels slip and it stays.
-  bool rear_blocks = true;
+  // Behind the bumper (the back, beyond side_to_deg) there is no switch, and the body drags
+  // along what it backs into: straight into a wall it stays (its wheels slip), at a slant
+  // it slides, losing this times the push into the wall. ⚠ plastic on paint, a guess.
+  double rear_friction = 0.5;
 };
 
 struct Noise {
@@ -125,8 +126,10 @@ struct World {
   // ⚠ After Reset (7) the robot boots for this long: its banner's lines come out over that
   // time, and it takes no command until it has booted.
   double reset_boot_s = 2.5;
-  // A drive wheel over a drop tips the robot over the edge (a fall), not only its centre.
+  // A drive wheel over a drop hangs there (its drop switch opens), and more than
+  // wheel_tip_mm past the edge tips the robot over it (a fall), as its centre does.
   bool wheel_over_edge_falls = true;
+  double wheel_tip_mm = 40.0;  // ⚠ about where the body's own edge stops resting on the step
 };
 
 }  // namespace behave::sim
