@@ -8,13 +8,18 @@
 #   robustness: seed-arena and room with each uncertain (⚠) dock and receiver value at the
 #     ends of its plausible range, with sensor noise on, and with everything at its worst;
 #   wall following: corners, both sides.
+#   held-out homes (config/worlds/homes, written after the behaviours and never tuned on
+#     before they were measured): each with the shipped defaults, with all the worst beam
+#     and receiver ends and noise at once, and the original decision table beside;
 # Prints markdown tables. Usage: bench/behaviours.sh [TRIALS] [BUILD_DIR] [SECTIONS]
-# SECTIONS: any of docking, robustness, walls (default all three); JOBS threads (default 2).
+# SECTIONS: any of docking, homes, robustness, walls (default all); JOBS threads (default 2);
+# ROBUST_TRIALS for the robustness and worst-at-once rows (default TRIALS).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 trials=${1:-500}
 build=${2:-build}
-sections=${3:-docking robustness walls}
+sections=${3:-docking homes robustness walls}
+robust_trials=${ROBUST_TRIALS:-$trials}
 jobs=${JOBS:-2}
 sim=$build/sim/behave-sim
 config=config/behaved.toml
@@ -22,12 +27,12 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 # "docked 99.6% (95% CI ...), median time to dock 33.2 s, 0 left ..., 0.01 bumps/m"
-docking_row() {  # docking_row LABEL WORLD [--set ...]
+docking_row() {  # docking_row LABEL WORLD [--set ...]; N= and CONFIG= override
   local label=$1 world=$2
   shift 2
   local out
-  out=$("$sim" run --world "config/worlds/$world.toml" --config "$config" --trials "$trials" \
-    --jobs "$jobs" --json "$@" | tail -1)
+  out=$("$sim" run --world "config/worlds/$world.toml" --config "${CONFIG:-$config}" \
+    --trials "${N:-$trials}" --jobs "$jobs" --json "$@" | tail -1)
   python3 - "$label" "$world" "$out" <<'PY'
 import json, sys
 label, world, s = sys.argv[1], sys.argv[2], json.loads(sys.argv[3])
@@ -65,6 +70,23 @@ worst=(--set dock.buoy_lobe_deg=25 --set dock.buoy_overlap_deg=6 --set dock.buoy
   --set dock.force_field_radius_mm=500 --set receivers.side_fov_deg=60
   --set receivers.omni_fov_deg=220 --set receivers.side_range_scale=0.7
   --set receivers.side_yaw_deg=20 --set receivers.omni_forward_mm=110 "${noise[@]}")
+
+if [[ " $sections " == *" homes "* ]]; then
+# The original table, with the lineup-only params taken out of the config.
+sed -e 's/^strategy = "lineup"/strategy = "seed"/' -e '/^# side_yaw_deg\|^# omni_forward_mm\|^# detour/d' \
+  "$config" >"$work/seed.toml"
+homes=$(cd config/worlds && ls homes/*.toml | sed 's/\.toml$//')
+echo
+echo "### Held-out homes, $trials trials per world (all the worst at once: $robust_trials)"
+echo
+docking_header
+for world in $homes; do
+  docking_row "shipped defaults" "$world"
+  N=$robust_trials docking_row "all of the worst ends at once, with noise" "$world" "${worst[@]}"
+  N=$robust_trials CONFIG="$work/seed.toml" docking_row "the original table (seed)" "$world"
+done
+fi
+
 if [[ " $sections " == *" robustness "* ]]; then
 echo
 echo "### Robustness, $trials trials per row"
@@ -77,11 +99,12 @@ for world in seed-arena room; do
       receivers.side_fov_deg=60 receivers.side_fov_deg=140 receivers.side_yaw_deg=20 \
       receivers.side_yaw_deg=50 receivers.omni_fov_deg=220 receivers.side_range_scale=0.7 \
       receivers.omni_forward_mm=110 receivers.omni_forward_mm=180; do
-    docking_row "\`$set\`" "$world" --set "$set"
+    N=$robust_trials docking_row "\`$set\`" "$world" --set "$set"
   done
-  docking_row "sensor noise on (IR dropout 10%, light-bump and cliff σ 30, wheel slip σ 5%)" \
+  N=$robust_trials docking_row \
+    "sensor noise on (IR dropout 10%, light-bump and cliff σ 30, wheel slip σ 5%)" \
     "$world" "${noise[@]}"
-  docking_row "all of the worst ends at once, with noise" "$world" "${worst[@]}"
+  N=$robust_trials docking_row "all of the worst ends at once, with noise" "$world" "${worst[@]}"
 done
 fi
 [[ " $sections " == *" walls "* ]] || exit 0
