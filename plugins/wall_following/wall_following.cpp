@@ -87,11 +87,11 @@ struct Settings {
   // loop_min_mm since it last left a wall, leave this one. Leaving, of leave_choices
   // random angles take the one whose next look_ahead_mm it knows least.
   double loop_share = 0.8;
-  double cliff_clear_deg = 20.0;  // cliff_clear_deg: leave a cliff's edge this far off parallel
-  bool reverse_at_cliff = true;   // reverse_at_cliff: a wall that ends in a drop is followed back
   double loop_min_mm = 3000.0;
   int leave_choices = 8;
   double look_ahead_mm = 2400.0;
+  double cliff_clear_deg = 20.0;  // cliff_clear_deg: leave a cliff's edge this far off parallel
+  bool reverse_at_cliff = true;   // reverse_at_cliff: a wall that ends in a drop is followed back
   // corner_bumps, corner_window_s: this many bumps this soon is a corner to escape;
   // corner_escape_deg: how far to turn away from the wall then.
   int corner_bumps = 3;

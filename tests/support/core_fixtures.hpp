@@ -3,11 +3,15 @@
 // and sensor frames for the control core's tests.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
+
 #include <map>
 #include <string>
 
 #include "behave/core/controller.hpp"
 #include "behave/core/plugin_loader.hpp"
+#include "behave/geometry.hpp"
 
 namespace behave::test {
 
@@ -48,6 +52,12 @@ inline TimePoint at(std::chrono::milliseconds t) {
 }
 
 // A fresh frame stamped at `now` from a robot in `mode`.
+// The 16-bit encoder count a wheel that has turned `mm` reports (wrapping, as the OI's do).
+inline std::uint16_t encoder_counts(double mm) {
+  return static_cast<std::uint16_t>(
+      static_cast<long long>(std::llround(mm / create2::mm_per_encoder_count)) & 0xFFFF);
+}
+
 inline SensorFrame frame_at(TimePoint now, OiMode mode = OiMode::safe) {
   SensorFrame f;
   f.stamp = now;

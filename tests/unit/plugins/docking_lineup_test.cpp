@@ -66,12 +66,8 @@ struct FakeDock {
         (side > 0 ? f.ir_left : f.ir_right) = home_base_character(beams);
       }
     }
-    const auto counts = [](double mm) {
-      return static_cast<std::uint16_t>(
-          static_cast<long long>(std::llround(mm / create2::mm_per_encoder_count)) & 0xFFFF);
-    };
-    f.left_encoder_counts = counts(left_mm);
-    f.right_encoder_counts = counts(right_mm);
+    f.left_encoder_counts = test::encoder_counts(left_mm);
+    f.right_encoder_counts = test::encoder_counts(right_mm);
     if (charging) f.charging_state = ChargingState::full_charging;
     f.light_bump_left_signal = wall_left;
     f.light_bump_right_signal = wall_right;

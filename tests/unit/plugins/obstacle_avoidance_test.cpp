@@ -132,12 +132,8 @@ struct Robot {
   double x_mm = 0, y_mm = 0, heading_rad = 0, left_mm = 0, right_mm = 0;
   SensorFrame frame(bool bump = false) const {
     auto f = calm();
-    const auto counts = [](double mm) {
-      return static_cast<std::uint16_t>(
-          static_cast<long long>(std::llround(mm / create2::mm_per_encoder_count)) & 0xFFFF);
-    };
-    f.left_encoder_counts = counts(left_mm);
-    f.right_encoder_counts = counts(right_mm);
+    f.left_encoder_counts = test::encoder_counts(left_mm);
+    f.right_encoder_counts = test::encoder_counts(right_mm);
     f.bump_left = f.bump_right = bump;
     return f;
   }

@@ -121,11 +121,8 @@ TEST(WallFollowing, WallsCloseOnBothSidesTurnOnTheSpotAwayFromTheFollowedOne) {
 struct Wheels {
   double left_mm = 0, right_mm = 0;
   SensorFrame frame(SensorFrame f) const {
-    const auto counts = [](double mm) {
-      return static_cast<std::uint16_t>(std::llround(mm / create2::mm_per_encoder_count) & 0xFFFF);
-    };
-    f.left_encoder_counts = counts(left_mm);
-    f.right_encoder_counts = counts(right_mm);
+    f.left_encoder_counts = test::encoder_counts(left_mm);
+    f.right_encoder_counts = test::encoder_counts(right_mm);
     return f;
   }
   void drive(const std::optional<Proposal>& p) {

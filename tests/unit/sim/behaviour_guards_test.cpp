@@ -103,9 +103,9 @@ TEST(Guards, AllowedFailuresIsTheBinomialQuantile) {
   EXPECT_EQ(allowed_count(0.01, 100), 4);  // Poisson(1): P(X <= 3) = 0.981, P(X <= 4) = 0.996
 }
 
-// bench/RESULTS.md (session 6's re-measure): 100% (500/500), CI 99.2-100%, median 31.5 s.
+// bench/RESULTS.md (session 8, 60 s hold): 100% (500/500), CI 99.2-100%, median 30.8 s.
 TEST(Guards, TheShippedBehavioursDockFromTheOriginalsApproachAndStayDocked) {
-  expect_holds(run(shipped_setup("dock-approach"), 300), {0.992, 31.5});
+  expect_holds(run(shipped_setup("dock-approach"), 300), {0.992, 30.8});
 }
 
 // In Full mode the firmware does not drop to Passive on the charger: only behaved's mode
@@ -114,23 +114,23 @@ TEST(Guards, TheShippedBehavioursDockFromTheOriginalsApproachAndStayDocked) {
 TEST(Guards, InFullModeTooTheRobotStaysOnTheDockAfterCharging) {
   auto setup = shipped_setup("dock-approach");
   setup.config.oi_mode = "full";
-  expect_holds(run(setup, 300), {0.992, 31.5});
+  expect_holds(run(setup, 300), {0.992, 30.8});
 }
 
-// bench/RESULTS.md (session 6's re-measure): 100% (500/500), CI 99.2-100%, median 47.7 s.
+// bench/RESULTS.md (session 8): 100% (500/500), CI 99.2-100%, median 50.1 s.
 TEST(Guards, TheShippedBehavioursFindAndReachTheDockInTheSeedArena) {
-  expect_holds(run(shipped_setup("seed-arena"), 300), {0.992, 47.7});
+  expect_holds(run(shipped_setup("seed-arena"), 300), {0.992, 50.1});
 }
 
-// bench/RESULTS.md (session 6's re-measure): 99.8% (499/500), CI 98.9-100%, median 87.0 s.
+// bench/RESULTS.md (session 8): 99.8% (499/500), CI 98.9-100%, median 78.7 s.
 TEST(Guards, TheShippedBehavioursFindAndReachTheDockInAFurnishedRoom) {
-  expect_holds(run(shipped_setup("room"), 300), {0.989, 87.0});
+  expect_holds(run(shipped_setup("room"), 300), {0.989, 78.7});
 }
 
 // Every uncertain beam and receiver value at its worst end at once, with sensor noise: the
 // omni receiver 35 mm nearer the centre than docking assumes and a narrow centre strip once
-// made the lineup cross back and forth for ever (37.6%). bench/RESULTS.md (session 6):
-// 100% (500/500), CI 99.2-100%, median 76.2 s.
+// made the lineup cross back and forth for ever (37.6%). bench/RESULTS.md (session 8):
+// 100% (200/200), CI 98.1-100%, median 71.2 s.
 TEST(Guards, DockingHoldsWithEveryUncertainValueAtItsWorstEnd) {
   const std::vector<std::string> worst{
       "dock.buoy_lobe_deg=25",          "dock.buoy_overlap_deg=6",
@@ -140,14 +140,38 @@ TEST(Guards, DockingHoldsWithEveryUncertainValueAtItsWorstEnd) {
       "receivers.omni_forward_mm=110",  "noise.ir_dropout=0.1",
       "noise.light_bump_sd=30",         "noise.cliff_signal_sd=30",
       "noise.wheel_slip_sd=0.05"};
-  expect_holds(run(shipped_setup("seed-arena", worst), 300), {0.992, 76.2});
+  expect_holds(run(shipped_setup("seed-arena", worst), 300), {0.981, 71.2});
 }
 
 // A dining room whose chairs stand on 40 mm legs, one near the dock's line: docking goes
 // round a leg it meets instead of meeting it again on the same bearing. bench/RESULTS.md
-// (session 6): 96.8% (484/500), CI 94.9-98.0%, median 105.5 s.
+// (session 8): 99.0% (495/500), CI 97.7-99.6%, median 89.1 s.
 TEST(Guards, DockingGoesRoundChairLegsOnTheWayIn) {
-  expect_holds(run(shipped_setup("dining"), 150), {0.949, 105.5});  // its trials are long
+  expect_holds(run(shipped_setup("dining"), 150), {0.977, 89.1});  // its trials are long
+}
+
+// Homes held out from tuning (config/worlds/homes), each guarding one of the mechanisms
+// that got the behaviours there (bench/RESULTS.md, "Docking in homes the behaviours were
+// never tuned on", 500 trials each):
+// a split level with an open stair edge: a wall followed into the drop is followed back,
+// a pocket beside the sofa is retraced out of, nothing falls (97.0%, CI 95.1-98.2%,
+// median 151.1 s);
+TEST(Guards, InASplitLevelNothingFallsAndItGetsOutOfThePocketBesideTheSofa) {
+  const auto s = run(shipped_setup("homes/split-level"), 150);
+  expect_holds(s, {0.951, 151.1});
+  EXPECT_EQ(s.falls, 0);
+}
+
+// two rooms joined round a partition: a full turn towards the wall is an island, left
+// (99.8%, CI 98.9-100%, median 104.4 s);
+TEST(Guards, RoundAPartitionBetweenTwoRoomsItLeavesTheIslandAndDocks) {
+  expect_holds(run(shipped_setup("homes/loop-rooms"), 150), {0.989, 104.4});
+}
+
+// a long hall with doors: door jambs are rounded, not spun into (98.4%, CI 96.9-99.2%,
+// median 114.9 s).
+TEST(Guards, DownALongHallPastItsDoorsItDocks) {
+  expect_holds(run(shipped_setup("homes/long-hall"), 150), {0.969, 114.9});
 }
 
 TEST(Guards, BesideAStairwellNothingFallsOrFreezesAtTheEdgeInSafeOrFullMode) {
@@ -164,8 +188,8 @@ TEST(Guards, BesideAStairwellNothingFallsOrFreezesAtTheEdgeInSafeOrFullMode) {
   }
 }
 
-// bench/RESULTS.md (session 6), 500 trials a side: RMS error 13.0 / 14.0 mm, away
-// from any wall 6.7% / 11.6% of the following time, 0.011 / 0.021 bumps per metre, no trial
+// bench/RESULTS.md (session 8), 500 trials a side: RMS error 13.7 / 14.0 mm, away
+// from any wall 8.7% / 10.9% of the following time, 0.002 / 0.001 bumps per metre, no trial
 // with a dwell over 10 s.
 TEST(Guards, WallFollowingOnEitherSideHoldsTheWallAndLeavesTheAcuteCorner) {
   struct Claim {
@@ -173,7 +197,7 @@ TEST(Guards, WallFollowingOnEitherSideHoldsTheWallAndLeavesTheAcuteCorner) {
     double rms_mm, bumps_per_m, away_fraction;
   };
   for (const auto& claim :
-       {Claim{"right", 13.0, 0.011, 0.067}, Claim{"left", 14.0, 0.021, 0.116}}) {
+       {Claim{"right", 13.7, 0.002, 0.087}, Claim{"left", 14.0, 0.001, 0.109}}) {
     auto setup = shipped_setup("corners");
     setup.config.behaviours.erase(setup.config.behaviours.begin());  // no dock here
     setup.config.behaviours[1].params.set("side", std::string(claim.side));

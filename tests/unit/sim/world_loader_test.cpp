@@ -31,6 +31,21 @@ TEST(WorldLoader, LoadsEveryShippedWorld) {
   }
 }
 
+// Every world file shipped, the held-out homes too, loads and has a dock and a start.
+TEST(WorldLoader, EveryWorldFileLoads) {
+  int homes = 0;
+  for (const auto& dir : {std::string("/config/worlds"), std::string("/config/worlds/homes")}) {
+    for (const auto& entry : std::filesystem::directory_iterator(BEHAVE_SOURCE_DIR + dir)) {
+      if (entry.path().extension() != ".toml") continue;
+      auto world = load_world(entry.path().string());
+      ASSERT_TRUE(world) << world.error();
+      EXPECT_FALSE(world->starts.empty()) << entry.path();
+      homes += dir.ends_with("homes") && world->has_dock;
+    }
+  }
+  EXPECT_GE(homes, 10);
+}
+
 TEST(WorldLoader, ReadsTheDockAndConvertsDegrees) {
   auto world = load_world(shipped("dock-approach"));
   ASSERT_TRUE(world);
