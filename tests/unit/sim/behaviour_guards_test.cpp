@@ -27,13 +27,16 @@ RunSetup shipped_setup(const std::string& world, const std::vector<std::string>&
   return {std::move(*w), std::move(*c), BEHAVE_PLUGIN_DIR};
 }
 
-// A sanitizer build runs the runner some 75 times slower: it runs a fifteenth of the trials,
-// to find memory errors, and the thresholds (derived from the count) widen to match. The
-// statistical strength is the release build's, in scripts/test.
+// A sanitizer build runs the runner some 75 times slower: it runs a thirtieth of the trials,
+// each holding the dock 20 s rather than 60 (a docked trial's hold is most of its length),
+// to find memory errors within the suite's 300 s per test; the thresholds (derived from the
+// count) widen to match. The statistical strength is the release build's, in scripts/test.
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr int trial_divisor = 15;
+constexpr int trial_divisor = 30;
+constexpr double hold_s = 20.0;
 #else
 constexpr int trial_divisor = 1;
+constexpr double hold_s = TrialOptions{}.hold_after_charge_s;
 #endif
 
 Summary run(const RunSetup& setup, int full_trials, double limit_s = 300.0, int start = -1,
@@ -44,6 +47,7 @@ Summary run(const RunSetup& setup, int full_trials, double limit_s = 300.0, int 
     TrialOptions t;
     t.seed = 1000 + static_cast<std::uint64_t>(i);  // not the benchmark's seeds
     t.time_limit_s = limit_s;
+    t.hold_after_charge_s = hold_s;
     t.start_index = start;
     auto r = run_trial(setup, t);
     EXPECT_TRUE(r) << r.error();
