@@ -123,11 +123,17 @@ std::vector<std::string> lines_of(Process& run) {
 
 // Trials taken by two threads at once give every seed the same trial, in the same order.
 TEST(SimRun, TwoJobsGiveEverySeedTheSameTrialAsOne) {
-  Process one(run_args("room", {"--trials", "6", "--seed", "3", "--json"}));
-  Process two(run_args("room", {"--trials", "6", "--seed", "3", "--json", "--jobs", "2"}));
+  // Short trials and a short hold: the identity, not the docking, is what is compared (and
+  // a sanitizer build runs them some 75 times slower).
+  const std::vector<std::string> shorter{"--trials",     "6",  "--seed", "3", "--json",
+                                         "--time-limit", "60", "--hold", "5"};
+  auto with_jobs = shorter;
+  with_jobs.insert(with_jobs.end(), {"--jobs", "2"});
+  Process one(run_args("room", shorter));
+  Process two(run_args("room", with_jobs));
   const auto serial = lines_of(one), parallel = lines_of(two);
-  EXPECT_EQ(one.wait_exit(10s), 0) << one.stderr_text();
-  EXPECT_EQ(two.wait_exit(10s), 0) << two.stderr_text();
+  EXPECT_EQ(one.wait_exit(60s), 0) << one.stderr_text();
+  EXPECT_EQ(two.wait_exit(60s), 0) << two.stderr_text();
   ASSERT_EQ(serial.size(), 7U);  // six trials and the summary
   EXPECT_EQ(serial, parallel);
 }
