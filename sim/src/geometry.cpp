@@ -63,6 +63,17 @@ Vec2 closest_point(const Segment& segment, const Vec2& p) {
   return segment.a + t * edge;
 }
 
+bool near_bounding_box(std::span<const Vec2> polygon, const Vec2& p, double margin) {
+  if (polygon.empty()) return false;
+  Vec2 low = polygon.front(), high = polygon.front();
+  for (const auto& q : polygon) {
+    low = low.cwiseMin(q);
+    high = high.cwiseMax(q);
+  }
+  return p.x() > low.x() - margin && p.x() < high.x() + margin && p.y() > low.y() - margin &&
+         p.y() < high.y() + margin;
+}
+
 bool inside_polygon(std::span<const Vec2> polygon, const Vec2& p) {
   bool inside = false;
   for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {

@@ -158,22 +158,6 @@ bool RobotBody::behind_bumper(const Vec2& towards) const {
   return std::abs(angle) > degrees_to_radians(world_.bumper.side_to_deg);
 }
 
-namespace {
-
-// Whether p is within `margin` of the region's bounding box (cheap, and nearly always false).
-bool near_box(const Polygon& region, const Vec2& p, double margin) {
-  if (region.points.empty()) return false;
-  Vec2 low = region.points[0], high = low;
-  for (const auto& q : region.points) {
-    low = low.cwiseMin(q);
-    high = high.cwiseMax(q);
-  }
-  return p.x() > low.x() - margin && p.x() < high.x() + margin && p.y() > low.y() - margin &&
-         p.y() < high.y() + margin;
-}
-
-}  // namespace
-
 // A wheel on a rug or a threshold strip covers less ground than it turns.
 double RobotBody::ground_speed_factor(bool left_wheel) const {
   if (world_.floor_patches.empty()) return 1.0;
@@ -181,7 +165,7 @@ double RobotBody::ground_speed_factor(bool left_wheel) const {
   const Vec2 wheel = pose_.to_world(Vec2(0, y));
   double factor = 1.0;
   for (const auto& patch : world_.floor_patches) {
-    if (near_box(patch, wheel, 0.0) && inside_polygon(patch.points, wheel))
+    if (near_bounding_box(patch.points, wheel, 0.0) && inside_polygon(patch.points, wheel))
       factor = std::min(factor, patch.speed_factor);
   }
   return factor;
@@ -206,7 +190,7 @@ void RobotBody::check_cliffs_and_bumper() {
   const double half_track = create2::wheelbase_mm / 2.0;
   hanging_left_ = hanging_right_ = false;
   for (const auto& cliff : world_.cliffs) {
-    if (!near_box(cliff, pose_.position_mm, half_track)) continue;
+    if (!near_bounding_box(cliff.points, pose_.position_mm, half_track)) continue;
     if (inside_polygon(cliff.points, pose_.position_mm)) fell_ = true;
     if (!world_.wheel_over_edge_falls) continue;
     for (const bool left : {true, false}) {

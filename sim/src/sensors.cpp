@@ -62,21 +62,6 @@ LightBumpReading read_light_bumps(const World& world, const RobotBody& body, std
   return out;
 }
 
-namespace {
-
-bool robot_over_box(const Polygon& c, const Vec2& centre) {
-  if (c.points.empty()) return false;
-  Vec2 low = c.points.front(), high = c.points.front();
-  for (const auto& q : c.points) {
-    low = low.cwiseMin(q);
-    high = high.cwiseMax(q);
-  }
-  return centre.x() > low.x() - robot_radius_mm && centre.x() < high.x() + robot_radius_mm &&
-         centre.y() > low.y() - robot_radius_mm && centre.y() < high.y() + robot_radius_mm;
-}
-
-}  // namespace
-
 CliffReading read_cliffs(const World& world, const Pose& pose, std::mt19937_64& rng) {
   CliffReading out;
   std::normal_distribution<double> noise(0.0, std::max(world.noise.cliff_signal_sd, 1e-9));
@@ -87,7 +72,7 @@ CliffReading read_cliffs(const World& world, const Pose& pose, std::mt19937_64& 
   // only then are the sensors placed (a sine and a cosine).
   const auto over = [&](const std::vector<Polygon>& regions, std::array<bool, 4>& flags) {
     for (const auto& c : regions) {
-      if (!robot_over_box(c, pose.position_mm)) continue;
+      if (!near_bounding_box(c.points, pose.position_mm, robot_radius_mm)) continue;
       if (!placed) {
         const PlacedFrame frame = pose.placed();
         for (std::size_t i = 0; i < at.size(); ++i)

@@ -50,6 +50,10 @@ Vec2 closest_point(const Segment& segment, const Vec2& p);
 // Even-odd rule; the polygon's last point joins its first.
 bool inside_polygon(std::span<const Vec2> polygon, const Vec2& p);
 
+// Whether p is within `margin` of the polygon's bounding box: a cheap test before the exact
+// one, nearly always false for a sensor or a wheel far from a region.
+bool near_bounding_box(std::span<const Vec2> polygon, const Vec2& p, double margin);
+
 // Whether the segment from a to b crosses any of the segments (line of sight).
 bool blocked(const Vec2& a, const Vec2& b, std::span<const Segment> segments);
 
