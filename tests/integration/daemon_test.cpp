@@ -315,9 +315,8 @@ TEST(Daemon, UndockSendsSafeBacksOffAndThenTakesTheAfterUndockMode) {
   const auto passive = rig.wait_for([](const Rx& rx) { return rx.op == op_start; }, 10s);
   ASSERT_TRUE(passive) << rig.daemon().stderr_text();
   EXPECT_GE(passive->t - back->t, 0.9) << "it backed off for undock_time_s";
-  const auto status = c.request({{"class", "status"}});
-  ASSERT_TRUE(status);
-  EXPECT_EQ((*status)["mode"], "idle");
+  // Start can reach the wire a tick before the status snapshot that says idle is published.
+  EXPECT_EQ(mode_once(c, "idle"), "idle");
 }
 
 // A stalled stream: every stream_timeout_ms the daemon asks for it again, stream_retries
