@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 behave_unit_test(unit_sdk
   sdk/drive_command_test.cpp
   sdk/ir_character_test.cpp
@@ -79,5 +81,5 @@ add_dependencies(unit_behaviour_guards docking obstacle_avoidance wall_following
 # The I/O side's thread handoff types.
 behave_unit_test(unit_io io/mailbox_test.cpp io/control_loop_test.cpp io/log_test.cpp
                  io/log_limiter_test.cpp io/device_watch_test.cpp io/latency_timer_test.cpp
-                 io/status_line_test.cpp io/robot_wire_test.cpp)
+                 io/status_line_test.cpp io/robot_wire_test.cpp io/fatal_stop_test.cpp)
 target_link_libraries(unit_io PRIVATE behave_io behave_test_support)
