@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 cmake_minimum_required(VERSION 3.25)
 project(behave VERSION 0.1.0 LANGUAGES CXX)
 

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 find_package(benchmark REQUIRED)
 
 # The bare C reference reader beside the daemon (bench/sense_to_act.sh).

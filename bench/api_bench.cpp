@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // The socket API under load, against a running behaved:
 //   0. status requests per second over raw sockets, 1 and 8 clients back to back, each
 //      reply read to its newline and not parsed (as redis-benchmark reads redis's), beside

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 # The socket API benchmark: behave-sim + behaved (three stand-in behaviours), then bench_api.
 #   bench/api_bench.sh [SECONDS] [BUILD_DIR]
 set -euo pipefail

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 # The measured goals of the behaviours (bench/RESULTS.md), with the shipped config's
 # behaviours and defaults, in behave-sim's lockstep runner:
 #   docking: dock-approach, seed-arena and room, TRIALS seeded trials each (default 500); a

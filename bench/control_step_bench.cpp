@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Controller::step with three behaviours loaded through the real loader: the scripted test
 // plugin (proposing never / on bump / always) and the shipped three.
 #include <benchmark/benchmark.h>

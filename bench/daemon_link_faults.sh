@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 # Never-sent frames taken by the real daemon: behave-sim serves FRAMES frames (default 10^6)
 # on a pty at --speed SPEED (default 100) with one fault at a time (1% of bytes dropped,
 # inserted or substituted; 1% of frames with a corrupt checksum), and behaved (the shipped

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 # The daemon against the simulator on a pty for SECONDS (default 60): its CPU% and peak RSS,
 # and its own statistics line at exit (wake lateness, sense-to-act on the pty, frames).
 #   bench/daemon_soak.sh [SECONDS] [BUILD_DIR]

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 # The long fuzz runs behind bench/RESULTS.md: each target for FUZZ_RUNS inputs (default
 # 10^7) from its seed corpus, one after another, with the tree instrumented for coverage
 # and ASan/UBSan (scripts/fuzz builds it). Prints per target the runs, the crashes (a crash

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 # behaved in idle against behave-sim on a noisy cable for SECONDS (default 600): 1% of the
 # bytes the robot sends are lost and 5 bursts of garbage a second are inserted. Counts, from
 # the simulator's echo of what it received, the moving Drive Direct commands and the Safe or

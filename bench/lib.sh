@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 # Shared by the bench scripts: behave-sim on a pty in a scratch directory, and a behaved
 # config for it with three behaviours. Source it; it sets $dir and $sim_pid.
 dir=$(mktemp -d)

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Frames proven before use, measured: FRAMES robot frames (default 10^6) of the default
 // packet list go through one fault at a time (1% of bytes dropped, inserted or substituted;
 // 1% of frames with a corrupt checksum) into the real SensorStream (parser, range checks,

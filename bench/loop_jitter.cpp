@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Control-loop wake jitter: the daemon's real ControlLoop (three behaviours, frames published
 // every 15 ms by a feeder thread as the I/O thread would) beside a bare clock_nanosleep
 // loop at the same period, in the same run. Prints p50/p99/max lateness of both, in µs.

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 # Sense-to-act and CPU on a pty, behaved beside a bare C reader (bench/bare_reader.c) in the
 # same run. Measured from outside, by behave-sim's echo: from the CLOCK_MONOTONIC time a
 # frame's last byte went out (--echo-frames) to the time the next Drive Direct was taken off

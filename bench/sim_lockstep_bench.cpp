@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Lockstep speed of the simulator: simulated seconds per wall-clock second for one robot
 // with every sensor streamed (group 100), driving arcs through a world. Goal: ≥ 2000×.
 #include <benchmark/benchmark.h>

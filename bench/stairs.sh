@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 # Docking beside stairwells (config/worlds/stairs-*.toml): TRIALS seeded trials per world
 # (default 2000) in Safe mode and in Full mode (where nothing but behaved's safety filter
 # stops the robot at an edge). Prints a markdown table: docked, falls, and the longest time

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 # From the daemon's first byte to the robot (its Start) to its first moving drive, as
 # behave-sim received them (its echo's CLOCK_MONOTONIC stamps), RUNS times (default 10):
 # behaved with three stand-in behaviours (bench/lib.sh), start_mode = "auto".

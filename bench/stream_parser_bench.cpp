@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Parsing a streamed group-100 frame: how many bytes and frames per second the I/O thread
 // can split and decode. At 115200 baud the robot sends at most 11 520 bytes/s.
 #include <benchmark/benchmark.h>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // How fast the daemon takes the robot back from a plugin that misbehaves, against behave-sim
 // on a pty with real test plugins (the same rig as the integration tests):
 //   - for each fault, from the fault's first tick to the zero drive on the wire, and to the

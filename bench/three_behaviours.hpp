@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Three behaviours through the real loader, standing in for the shipped set in the loop
 // benchmarks: the scripted test plugin proposing never / on bump / always.

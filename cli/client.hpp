@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // behavectl's connection to the daemon: one Unix stream socket, newline-delimited JSON.
 #include <chrono>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Human output: aligned tables of the daemon's STATUS, STATS and EVENT objects.
 #include <nlohmann/json.hpp>

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 # Where configuration goes, decided at install time so that cpack's /usr and a scratch
 # prefix both come out right (GNUInstallDirs' rule; install_layout.cpp reads it back):
 # /etc with the /usr prefix, <prefix>/etc with any other. BEHAVE_INSTALL_ETC_CODE sets

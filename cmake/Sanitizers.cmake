@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 # BEHAVE_SANITIZE builds the whole tree, tests included, with ASan and UBSan; any
 # UB report aborts the test that caused it.
 if(BEHAVE_SANITIZE)

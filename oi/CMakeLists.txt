@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 # The Create 2 OI codec: pure functions and byte-fed state machines, no I/O, no clock.
 add_library(behave_oi STATIC
   src/commands.cpp

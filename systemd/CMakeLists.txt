@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 # The unit, the udev rule and the sysusers/tmpfiles entries. systemd reads units, rules and
 # these from /usr/lib (Debian 12 is merged-/usr), so they go under the prefix's lib/.
 

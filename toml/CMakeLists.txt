@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 # TOML reading with file:line:column errors, shared by behaved's config and the simulator's
 # worlds (so the simulator does not depend on the daemon for it).
 find_package(tomlplusplus REQUIRED)

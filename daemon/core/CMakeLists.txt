@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 # The control core, pure and clock injected: no threads, sockets or serial ports in here.
 # Its folders say what it holds.
 find_package(nlohmann_json 3.11 REQUIRED)

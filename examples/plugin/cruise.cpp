@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // cruise: drive straight ahead at a set speed, slowing down as the light bumps see something
 // in front. Put it last in the config: anything above it (docking, obstacle avoidance) wins.
 #include <algorithm>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Heading and distance from the wheel encoders (packets 43/44), which the docking strategies
 // trust more than the robot's own angle packet (create2-oi.md §7: it under-reports turns).

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // The path the robot came by, in odometry coordinates: a point every `spacing_mm` driven,
 // the last `capacity` of them. Obstacle avoidance retraces it out of a pocket or a wedge it

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // The heading along the path, sampled every `spacing_mm` driven (either way): wall
 // following reads it to know it has gone right round something. With the wall on its

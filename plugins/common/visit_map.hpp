@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Where the robot has been, in odometry coordinates: a coarse grid of how often the path
 // passed through each cell. Wall following reads it to tell a loop (the same cells again

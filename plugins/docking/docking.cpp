@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Docking, the highest-priority behaviour. Two strategies, chosen by the `strategy` param:
 //   "lineup" (the default, lineup.hpp): find the emitter's bearing, move onto the dock's
 //            centre line, drive in along it; written because the table below cannot reach

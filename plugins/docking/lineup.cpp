@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // The lineup docking strategy's phases (lineup.hpp says what each does).
 #include "lineup.hpp"
 

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // The `lineup` docking strategy: find the emitter's bearing, move sideways onto the dock's
 // centre line, then drive in along it. Written because steering at the dock from wherever

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Obstacle avoidance: on a bump or a cliff, back off and rotate away from the side hit for a
 // random time between bounds derived from in-place rotation kinematics (ω = 2v/b); on a
 // wheel drop, stop and hold until the wheels are down. Repeated hits soon after one another

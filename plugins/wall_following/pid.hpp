@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // A PID with the derivative on the measurement (no kick when the setpoint moves), dt
 // clamped, a finite-checked clamped integral and a clamped output.

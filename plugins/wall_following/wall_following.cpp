@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Wall following on either side: a PID on the side light-bump signal holds the wall at a
 // set signal (straight walls and convex turns), a PD on the front light-bump signals turns
 // away from a wall ahead (concave turns), and with no wall for seek_after_s it drives

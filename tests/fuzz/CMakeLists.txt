@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 # libFuzzer targets; configure with clang and -DBEHAVE_BUILD_FUZZERS=ON (scripts/fuzz does).
 # cmake/Sanitizers.cmake instruments every library they call; here only libFuzzer's main is
 # added.

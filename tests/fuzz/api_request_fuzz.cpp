@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Any line through the socket API's request parser: no crash, and every accepted request
 // has the fields its class needs.
 #include <cmath>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Any bytes through the robot-side command reader: no crash, every whole command carries
 // exactly the data its opcode takes.
 #include <cstdint>

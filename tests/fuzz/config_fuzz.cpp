@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Any text as behaved's config: no crash, every refusal names the file and says why, and an
 // accepted config holds only finite, bounded values (nan passes no check).
 #include <cmath>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Any bytes, in any split and at any pace, through the whole proof path: parser, copy check,
 // range checks, decoder and plausibility. No crash; every frame handed on has every value in its
 // range and its encoders within what the wheels can do since the last one.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Any bytes, in any split, through the stream parser and the frame decoder: no crash, and
 // every frame handed out has the asked-for layout and a good checksum.
 #include <cstdint>

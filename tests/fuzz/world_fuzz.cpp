@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Any text as a simulator world: no crash, every refusal names the file, and an accepted
 // world has a start pose and finite coordinates within bounds.
 #include <cmath>

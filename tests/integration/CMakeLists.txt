@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 find_package(nlohmann_json 3.11 REQUIRED)
 behave_integration_test(integration_sim sim_serve_test.cpp sim_run_test.cpp)
 target_link_libraries(integration_sim PRIVATE behave::oi nlohmann_json::nlohmann_json)

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // The socket API against the real daemon, the real socket and behave-sim on a pty.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

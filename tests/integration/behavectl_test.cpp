@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // behavectl against the real daemon: output, exit codes, and a peer without permission.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

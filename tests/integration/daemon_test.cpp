@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // The real behaved against the real behave-sim on a real pty, read off the wire.
 #include <fcntl.h>
 #include <gmock/gmock.h>

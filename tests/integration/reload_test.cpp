@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Reload, against behave-sim with real plugin files: a plugin rebuilt between two reloads
 // runs its new code, and a slow configure never holds up the commands to the robot.
 #include <gmock/gmock.h>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // The out-of-tree example plugin, built against the installed SDK and installed into the
 // installed daemon's plugin directory, is found by name and drives the (simulated) robot.
 #include <gmock/gmock.h>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // behave-sim run, the command behind every recorded behaviour figure: the real binary, the
 // shipped config and plugins, its JSON and its text.
 #include <gmock/gmock.h>

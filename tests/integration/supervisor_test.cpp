@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // The supervisor: behaved against behave-sim with a real plugin .so whose step never returns.
 // Asserted on the pty's bytes: after the fault, a zero drive and no moving command, STATUS
 // says the control thread is stalled and in which behaviour, and SIGTERM still writes the

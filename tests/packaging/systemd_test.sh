@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 # The unit verifies clean and its exposure is at most 2.0; the sysusers, tmpfiles and udev
 # files say what the unit and the README rely on.
 # Usage: systemd_test.sh UNIT SOURCE_DIR

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 # Real .so files that the plugin host's tests load through the real loader.
 function(behave_test_plugin name source)
   add_library(${name} MODULE ${source})

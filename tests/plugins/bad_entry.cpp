@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Plugins whose entry points misbehave, one .so each (BAD_ENTRY picks which):
 //   1: create() returns null; 2: create() throws; 3: a static initialiser throws at dlopen.
 #include <stdexcept>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // A behaviour that drives, then misbehaves the way third-party code can, for the
 // supervisor's tests:
 //   fault = "loop" (spins in step for ever) | "sleep" (sleeps sleep_ms in every step) |

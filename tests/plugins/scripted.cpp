@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // A behaviour whose conduct is set by its params, for the host's and the arbiter's tests:
 //   fault = "none" | "throw" | "nan" | "too_fast" | "overrun" | "throw_configure" | "refuse"
 //   propose = always | on_bump | never; left_mm_s, right_mm_s, action; overrun_us

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Drives straight at BEHAVE_TEST_VERSION x 100 mm/s: two builds of this file stand for a
 // plugin before and after a rebuild, for the reload tests. The counter is an inline static
 // of a template, which GCC makes an STB_GNU_UNIQUE symbol: dlclose then leaves the library

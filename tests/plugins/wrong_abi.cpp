@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // A plugin that claims another SDK ABI version: the host must refuse it.
 #include "behave/plugin.hpp"
 

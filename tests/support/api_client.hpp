@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // A raw client of the daemon's socket: whatever bytes a test wants to send, and the lines back.
 #include <poll.h>

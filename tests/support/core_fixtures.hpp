@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Scripted behaviours (the real test_scripted.so through the real loader), a fake clock
 // and sensor frames for the control core's tests.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // The real behave-sim on a real pty and the real behaved against it, with the simulator's
 // --echo lines (every command the robot received) read back as the wire's record.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // One shipped plugin through the real loader and the host's guard, stepped with scripted
 // frames on a fake clock.

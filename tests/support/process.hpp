@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Test helpers for integration tests: a child process whose stdout is read line by line,
 // and a raw serial client on a pty. Every wait has a generous timeout; none sleeps.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // A SensorFrame with a distinct, non-default value in every field, so that a codec that
 // drops or swaps a field fails a round trip.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // A file a test writes for the code under test to read, in the temp directory under a name
 // unique to this test and process; every one is removed when the test program exits.

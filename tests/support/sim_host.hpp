@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Drives a lockstep Simulation as a host would: sends command bytes, steps the world, and
 // splits what the robot sends into decoded stream frames.

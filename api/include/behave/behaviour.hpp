@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // The plugin contract: a behaviour proposes an action every tick, or has no opinion.
 #include <algorithm>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // What the robot is told to do with its wheels, as the two wheel velocities.
 #include <algorithm>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Create 2 geometry and encoder facts (create2-oi.md §4, §7).
 #include <cstdint>

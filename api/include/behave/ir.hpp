@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Infrared characters received by the omni, left and right receivers (packets 17, 52, 53)
 // and the dock beams they encode (create2-oi.md §5).

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Binds each param key to the field it sets, once, with the bounds the value must lie in:
 // a key cannot drift from its field, and a bad value (NaN and infinities included) is

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // A behaviour's configuration: the `params` table of its [[behaviour]] entry, as plain
 // values. The host reports any key a plugin did not read, so typos do not pass silently.

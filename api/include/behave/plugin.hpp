@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // What a behaviour plugin exports: one extern "C" function returning its descriptor.
 //

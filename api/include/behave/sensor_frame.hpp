@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Every Create 2 sensor as a typed field, in the OI's own units (create2-oi.md §4.2).
 // Fields keep the robot's integer resolution; names carry the unit.

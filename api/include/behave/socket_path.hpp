@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Where the daemon's API socket is when the config names none: systemd's RuntimeDirectory
 // (/run/behaved), else the user's runtime directory, else /tmp. behavectl looks in the same

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Replaces every form of operator new and delete: libstdc++ routes the array, nothrow and
 // sized forms through the plain ones, but a sanitizer runtime replaces each form itself, so
 // each is counted here. Counting is one thread-local add per call.

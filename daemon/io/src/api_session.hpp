@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // One client of the socket API (api/PROTOCOL.md): reads request lines, answers each in order
 // (a change once it took effect), streams STATUS to a watcher, and closes a client that does

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #include "behave/io/status_json.hpp"
 
 #include "behave/io/log.hpp"

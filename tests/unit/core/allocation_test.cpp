@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // The control thread must not allocate in steady state: count operator new per tick.
 #include <gtest/gtest.h>
 

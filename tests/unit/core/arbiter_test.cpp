@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Priority arbitration with scripted behaviours loaded from the real test plugin.
 #include "behave/core/arbiter.hpp"
 

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Controller::step: the whole tick, with scripted behaviours and an injected clock.
 #include "behave/core/controller.hpp"
 

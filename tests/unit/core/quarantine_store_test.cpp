@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Quarantines that outlive the process: the record file, and applying it to a new set.
 #include "behave/core/quarantine_store.hpp"
 

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // The safety filter after arbitration: each veto, and what stays allowed.
 #include "behave/core/safety_filter.hpp"
 

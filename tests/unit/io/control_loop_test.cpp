@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // The control thread, really threaded: what it hands over is counted when nobody takes it.
 #include "behave/io/control_loop.hpp"
 

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // The wait for an absent serial device: real inotify on a scratch directory.
 #include "behave/io/device_watch.hpp"
 

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // The FTDI latency timer, against a scratch directory laid out as sysfs is.
 #include "behave/io/latency_timer.hpp"
 

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // One log line per peer per interval, with the count held back, on an injected clock.
 #include "behave/io/log_limiter.hpp"
 

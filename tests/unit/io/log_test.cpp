@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // The daemon's log never blocks its caller: stderr is made a 4 KiB pipe that nobody reads
 // (a journal that fell behind), and the calling thread logs far more than the pipe and the
 // queue hold. It returns; the lines that did not fit are dropped and counted.

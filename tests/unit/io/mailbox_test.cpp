@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // The thread handoff types: the latest-value triple buffer and the SPSC queue, alone and
 // across two real threads (the ThreadSanitizer build runs these too).
 #include "behave/io/mailbox.hpp"

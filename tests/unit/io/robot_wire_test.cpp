@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // The wire both hot threads write: the control thread's tick goes out whole in one write,
 // and never while the I/O thread writes or before what it handed over has gone out.
 #include "behave/io/robot_wire.hpp"

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // STATUS is built once per published snapshot and shared: every status reply and every
 // watcher of that snapshot gets the same line, and a new snapshot, link state or word from
 // the supervisor builds a new one.

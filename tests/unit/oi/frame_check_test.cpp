@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Frames proven before use: a rule per value range, plausibility across frames, and the
 // whole path (parser, ranges, decoder, plausibility) through SensorStream.
 #include "behave/oi/frame_check.hpp"

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Walks the one packet table: every packet decodes into its own field and encodes back to
 // the same bytes, so adding a packet is one table entry.
 #include <gtest/gtest.h>

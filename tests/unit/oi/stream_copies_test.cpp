@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Every packet twice in each frame: what is copied, the check that both copies agree, why
 // it is needed (two errors that cancel in the checksum), and telling a robot that samples
 // its copies apart from a noisy cable.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // The `lineup` docking strategy through the real loader, against a small kinematic fake:
 // the robot's pose follows its wheel commands exactly, its encoders count the wheels' travel,
 // and its three IR receivers see a dock at the origin facing +x with behave-sim's default

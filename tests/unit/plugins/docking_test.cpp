@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // The docking decision table (the `seed` strategy), one test per row, in order, with
 // scripted IR frames.
 #include <gtest/gtest.h>

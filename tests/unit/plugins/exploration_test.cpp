@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // What the behaviours remember of where the robot has been: the visit map, the turn
 // history and the trail (plugins/common).
 #include <gtest/gtest.h>

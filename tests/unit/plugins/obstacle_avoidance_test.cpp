@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 

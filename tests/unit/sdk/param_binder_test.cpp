@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // ParamBinder: each key bound once to its field, with bounds; errors name the key.
 #include "behave/param_binder.hpp"
 

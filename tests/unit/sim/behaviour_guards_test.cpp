@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Guards on the shipped behaviours, with the shipped config in the shipped worlds through
 // the lockstep runner. The claims are measured by bench/behaviours.sh (500 trials a row) and
 // recorded in bench/RESULTS.md; each guard's threshold is derived from its claim and its own

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Kinematics, collisions and encoders of the simulated Create 2.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // The lockstep runner with real plugins through the real loader.
 #include "behave/sim/runner.hpp"
 

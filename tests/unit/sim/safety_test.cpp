@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // Safe mode's drops to Passive (create2-oi.md §2), and charging on the dock's contacts.
 #include <gtest/gtest.h>
 

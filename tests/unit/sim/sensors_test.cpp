@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // The simulated sensors: light bumps, cliffs, and the dock's beams at the receivers.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // One whole OI command held by value, and a fixed-capacity list of them: what a control
 // tick tells the robot, built without allocating.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // The robot's side of the command bytes, for the simulator: splits what a host sends into
 // whole commands. Like the robot, it waits as long as it takes for missing data bytes.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Encoders for the commands a host sends. Each returns the whole command as one byte
 // sequence, its values clamped to the spec's ranges, 16-bit fields big-endian.

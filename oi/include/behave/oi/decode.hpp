@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Sensor bytes (stream frames and query replies) into a SensorFrame. Pure: the caller
 // sets the frame's timestamp.

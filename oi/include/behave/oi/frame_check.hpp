@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Proof that a checksum-valid frame is one the robot sent: every packet's raw value within
 // the spec's range or value set (the packet table's ValidRange), then plausibility against

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // A 64-bit FNV-1a digest of a stream frame's bytes: behave-sim and behaved can both write
 // one per frame (--trace-frames), so that a run can be checked for frames the daemon took

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // OI opcodes (create2-oi.md §2–§4).
 #include <cstdint>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // The OI's sensor packets 7..58 and groups 0..6, 100..107 (create2-oi.md §4.1, §4.2): the
 // one table of each packet's id, size, sign, unit and SensorFrame field, from which both

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // The robot's side of the sensor bytes, for the simulator: a SensorFrame into the exact
 // stream frames and query replies a Create 2 sends.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Bytes from the robot into proven SensorFrames: the stream parser (whole frames, checksum,
 // the packet ids of the requested list), the agreement of each packet's two copies, the range check

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // A second copy of every packet in each stream frame, and the check that both copies agree.
 // The OI's one-byte additive checksum passes two corrupt bytes whose errors cancel (about

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Splits the bytes of a 148 stream into whole, checksum-valid frames. Fed with byte spans
 // in any split; resynchronises through garbage, ASCII text, truncated and corrupt frames.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Faults the simulated robot can inject into what it sends, as `serve` options.
 namespace behave::sim {

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Plane geometry for the simulated world, in millimetres (x east, y north, angles CCW).
 #include <Eigen/Core>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // The robot's Open Interface state machine: modes and their transitions, what each command
 // does in each mode, Safe's drops to Passive, the stream's packet list (create2-oi.md §2–4).

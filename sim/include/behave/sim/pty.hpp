@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // A pseudo-terminal whose slave end stands in for the robot's serial device, reached at a
 // stable link path (like /dev/ttyUSB0) that survives an unplug and replug.

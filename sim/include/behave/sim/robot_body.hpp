@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 #include <limits>
 // The Create 2's body in the world: differential-drive kinematics with acceleration-limited

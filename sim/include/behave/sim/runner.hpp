@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // The lockstep runner: the real Controller with the real plugins from a behaved config,
 // against the simulated robot, through the OI bytes both ways, as fast as the CPU allows.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // What the robot's sensors see in the world: light bumps by ray casting, cliff sensors by
 // region, wheel drops, and the dock's beams at the omni, left and right IR receivers.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // `behave-sim serve`: the simulation against the wall clock, on a pty.
 #include <atomic>

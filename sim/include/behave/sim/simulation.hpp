@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // One simulated Create 2 in a world, stepped by fixed time steps: takes command bytes,
 // produces the bytes the robot sends. Deterministic for a world, options and seed. This is

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // A picture of a run: walls, obstacles, cliff regions, the dock and its beams, the robot's
 // path coloured by the behaviour in control, and events.

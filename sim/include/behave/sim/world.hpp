@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // A simulated world: what config/worlds/*.toml describes. Lengths in mm, angles in degrees
 // where a person writes them (the loader converts), times in seconds.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Reads the keys of one TOML table into typed fields, recording the first error as
 // "file:line:column: key: what is wrong". Unknown keys are errors too (they are typos).

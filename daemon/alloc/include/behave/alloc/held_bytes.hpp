@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // The daemon's own allocator hooks: every operator new and delete in the process is counted
 // against the thread that calls it, so the guard can see what a behaviour's step kept

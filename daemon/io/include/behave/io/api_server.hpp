@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // The local socket API (api/PROTOCOL.md): newline-delimited JSON on a Unix stream socket,
 // served on the I/O thread from snapshots. Bounded lines and clients; a watcher that does

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // The API backend: status and stats from the control thread's snapshot, and changes carried
 // to the control thread with a ticket. Each change is answered from the control thread's

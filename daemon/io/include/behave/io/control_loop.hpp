@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // The control thread: wakes as each proven frame lands (a fixed-rate deadline stands in for a
 // frame that is late or missing), takes the newest frame and requests without blocking,

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // behaved itself: wiring. The I/O thread (serial link, API, signals, housekeeping) around
 // the control thread; the tick's effect comes whole from the control thread and is only

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // One daemon per robot: the serial device is claimed with an advisory write lock (which a
 // second behaved finds, and whose holder /proc/locks names) and TIOCEXCL (which keeps

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Waits for an absent serial device to appear: an inotify watch on its directory (or, when
 // that is gone too, on the nearest directory that exists, e.g. /dev/serial once by-id/ has

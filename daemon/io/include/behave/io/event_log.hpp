@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Says what happened: each tick's events and the link's changes, as log lines, EVENT
 // messages to watchers and the systemd STATUS line. Text is made here, on the I/O thread.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // On SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT (std::terminate too) or SIGXCPU: write a zero
 // drive to the robot with async-signal-safe write(), then die by the same signal. On an

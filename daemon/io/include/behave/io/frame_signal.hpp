@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // The I/O thread's word to the control thread that a proven frame has been published: a
 // sequence number with a futex on it, so that the control thread sleeps until a frame lands

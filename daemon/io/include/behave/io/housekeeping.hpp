@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // The I/O thread's periodic chores: feed the systemd watchdog only while the control loop
 // keeps ticking, and keep a docked, Passive robot awake with a BRC pulse.

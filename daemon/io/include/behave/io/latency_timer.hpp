@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // USB serial adapters buffer up to 16 ms by default; the Create 2 cable's FTDI chip can be
 // told 1 ms through sysfs: /sys/bus/usb-serial/devices/TTY/latency_timer, where TTY is the

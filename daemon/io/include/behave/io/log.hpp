@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Logging to stderr with journald's level prefixes (<3> error ... <7> debug), via spdlog.
 #include <spdlog/spdlog.h>

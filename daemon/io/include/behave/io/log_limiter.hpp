@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // One log line per key (a peer's uid) per interval, with how many were held back: a local
 // peer that floods refused requests must not flood the journal.

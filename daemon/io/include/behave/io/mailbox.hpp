@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // What crosses between the I/O thread and the control thread: a latest-value mailbox and a
 // bounded single-producer single-consumer queue. Wait-free, no locks; each owns its storage,

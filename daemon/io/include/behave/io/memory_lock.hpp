@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // mlockall, only where the process may lock what it will map. With CAP_IPC_LOCK or an
 // unlimited RLIMIT_MEMLOCK it always may. Otherwise every mapping made after

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // sd_notify(3) without libsystemd: a datagram to $NOTIFY_SOCKET. A no-op when not run by
 // systemd.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // A reload, prepared off both hot threads. First the new config is checked by a fresh
 // `behaved --check-config` process (each plugin loaded and configured there first, so a

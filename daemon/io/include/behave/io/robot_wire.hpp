@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // The robot's serial descriptor, written by both hot threads. The control thread writes its
 // tick's commands itself, at once, with no hop to the I/O thread: the drive goes out

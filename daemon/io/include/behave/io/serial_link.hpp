@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // The serial link to the robot's OI (Asio serial_port, 115200 8N1 raw): the start-up
 // sequence, the stream and its watchdog, link loss, and reopening: at once when an absent

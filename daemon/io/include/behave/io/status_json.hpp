@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // The API's STATUS and STATS objects, built on the I/O thread from the control thread's
 // snapshot (values only cross threads; strings are made here).

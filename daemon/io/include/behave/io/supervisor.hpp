@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Watches the control thread from the I/O thread. When no tick has finished for
 // `margin_periods` past its deadline (a behaviour that loops, blocks or sleeps in step), it

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // A thread with an explicit stack size. std::thread takes the process default (8 MiB, from
 // `ulimit -s`), which mlockall(MCL_FUTURE) must lock whole: under an ordinary user's

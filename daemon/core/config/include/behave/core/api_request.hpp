@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // One request line of the socket API (api/PROTOCOL.md), parsed and checked. Pure, so it is
 // unit-tested and fuzzed on its own.

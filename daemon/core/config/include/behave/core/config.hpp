@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // behaved's configuration: one struct with in-class defaults; each field names its key.
 #include <cstdint>

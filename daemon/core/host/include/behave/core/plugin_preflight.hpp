@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Loads and configures a plugin once in a child process before the daemon does: whatever
 // its loading or its configure does — a static initialiser that throws (which ends a

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Quarantines that outlive the process. A behaviour whose step was stuck past the hard
 // limit ends the daemon (the robot stopped first); systemd restarts it, and the record

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Priority arbitration: every enabled behaviour is stepped every tick, in priority order;
 // the first (highest) proposal wins at once. Losers are told through won_last_tick.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // One control tick, pure: the newest sensor frame, the time and the API's requests in; the
 // tick's whole effect on the robot out, as complete OI commands, with events and one reply

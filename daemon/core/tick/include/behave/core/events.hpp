@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // What happened in a tick, for logs and the API; a fixed list, so the control thread
 // never allocates to report it.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // A value that changes only when N consecutive fresh frames agree on the new one, so that
 // no mode change (and no OI mode command) rests on one frame: a corrupt frame that passed

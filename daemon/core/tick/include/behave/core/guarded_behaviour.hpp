@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // The host's wrapper around every call into a plugin: it times the call, catches what it
 // throws, checks its output, and quarantines a behaviour that misbehaves too often.

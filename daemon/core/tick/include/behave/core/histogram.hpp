@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // A histogram of durations with log-linear buckets (HDR-style): 32 equal sub-buckets in
 // every power of two of nanoseconds, so a bucket is at most 1/32 of its value wide and a

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // A loaded behaviour: the instance and the library its code lives in, which the tick's guard
 // holds. Loading (dlopen) is the plugin host's job (plugin_loader.hpp).

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Owns the daemon's mode and the robot's OI mode (DESIGN.md, "OI mode ownership"): Safe or
 // Full to drive, Passive on the dock so the robot charges, re-entering Safe after a hazard

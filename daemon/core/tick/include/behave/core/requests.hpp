@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Changes asked for through the API, carried to the control thread by value with a ticket,
 // and the control thread's answer to each: applied, or refused and why, with the state that

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // The one safety filter, after arbitration: every proposal of every priority (manual drives
 // and the undock back-off too) passes through it, like a collision monitor under a planner.
