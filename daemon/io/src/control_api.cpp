@@ -18,11 +18,13 @@ ControlApi::ControlApi(asio::io_context& io, LoopChannels& channels, ApiSources 
       expiry_(io) {}
 
 json ControlApi::status() {
+  if (sources_.refresh) sources_.refresh();
   const ControlWord word = sources_.control ? sources_.control() : ControlWord{};
   return status_json(sources_.status, sources_.names, sources_.link, word);
 }
 
 std::shared_ptr<const std::string> ControlApi::status_line() {
+  if (sources_.refresh) sources_.refresh();
   ControlWord word = sources_.control ? sources_.control() : ControlWord{};
   const auto& snapshot = sources_.status;
   const bool same = cached_.line && cached_.ticks == snapshot.stats.ticks &&

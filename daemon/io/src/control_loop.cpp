@@ -152,12 +152,14 @@ void ControlLoop::tick(TimePoint now) {
   if (out.fresh) stats_.sensor_age.record(now - frame_.stamp);
   if (out.vetoed_by != core::Veto::none) ++stats_.vetoes[static_cast<std::size_t>(out.vetoed_by)];
   ++stats_.ticks;
+  // Published before the commands go to the robot (and before the output is pushed), so a
+  // status read after the robot got them shows this tick (its wire counters, the last).
+  publish_status(now, out);
   if (!out.commands.empty()) {
     out.on_wire = channels_.wire.try_write(out.commands);
     if (out.on_wire) out.written_at = Clock::now();
     ++(out.on_wire ? stats_.written_on_wire : stats_.handed_over);
   }
-  publish_status(now, out);  // before the output, so the I/O thread sees both together
   if (!channels_.outputs.push(out)) {
     ++stats_.outputs_dropped;
   } else if (!out.on_wire && !out.commands.empty()) {

@@ -159,7 +159,8 @@ Status Daemon::open_api() {
                      link_state_,
                      [this] { return stats(); },
                      [this](ChangeDone done) { reload(std::move(done)); },
-                     [this] { return control_word(); }};
+                     [this] { return control_word(); },
+                     [this] { channels_.status.take(status_); }};
   control_api_ = std::make_unique<ControlApi>(io_, channels_, std::move(sources));
   ApiSettings api;
   api.path = config_.socket_path.empty() ? default_socket_path_to_create() : config_.socket_path;

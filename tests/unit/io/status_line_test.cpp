@@ -23,8 +23,26 @@ struct StatusRig {
       ApiSources{snapshot, names, link, [] { return nlohmann::json::object(); }, [](ChangeDone) {},
                  [this] {
                    return ControlWord{stalled, stalled ? "docking" : ""};
-                 }}};
+                 },
+                 [this] { channels.status.take(snapshot); }}};
 };
+
+// The control thread writes a tick's commands before the I/O thread drains its output: a
+// status asked for in between takes the newest snapshot, not the one drained last.
+TEST(StatusLine, AStatusShowsTheNewestPublishedSnapshotNotTheLastDrained) {
+  StatusRig rig;
+  rig.snapshot.output.mode = core::DaemonMode::idle;
+  EXPECT_EQ(rig.api.status()["mode"], "idle");
+  StatusSnapshot published;
+  published.output.mode = core::DaemonMode::automatic;
+  published.stats.ticks = 9;
+  rig.channels.status.publish(published);
+  EXPECT_EQ(rig.api.status()["mode"], "auto");
+  published.output.mode = core::DaemonMode::manual;
+  published.stats.ticks = 10;
+  rig.channels.status.publish(published);
+  EXPECT_EQ(nlohmann::json::parse(*rig.api.status_line())["mode"], "manual");
+}
 
 TEST(StatusLine, OneSnapshotIsOneSharedLine) {
   StatusRig rig;

@@ -28,6 +28,10 @@ struct ApiSources {
   std::function<nlohmann::json()> stats;
   std::function<void(ChangeDone)> reload;  // answers once the new set runs, or refuses
   std::function<ControlWord()> control;    // the supervisor's word
+  // Takes the newest status snapshot into `status`: the control thread writes a tick's
+  // commands to the robot before the I/O thread drains its output, so without this a
+  // status asked for in between would show the tick before what is on the wire.
+  std::function<void()> refresh;
 };
 
 class ControlApi : public ApiBackend {
