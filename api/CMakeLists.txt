@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 # The plugin SDK: header-only types shared by every part of behave, and the only thing a
 # behaviour plugin builds against. Installed as the CMake package `behave` (behave::sdk) and
 # the pkg-config module `behave`.
@@ -15,7 +17,7 @@ target_compile_features(behave_sdk INTERFACE cxx_std_20)
 set(BEHAVE_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/cmake/behave)
 install(TARGETS behave_sdk EXPORT behaveTargets COMPONENT dev)
 install(DIRECTORY include/behave DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev)
-install(FILES PROTOCOL.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT dev)
+install(FILES PROTOCOL.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/behave-dev COMPONENT dev)
 install(EXPORT behaveTargets NAMESPACE behave:: DESTINATION ${BEHAVE_CMAKE_INSTALL_DIR}
         COMPONENT dev)
 
@@ -28,10 +30,22 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/behaveConfigVersion
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/behaveConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/behaveConfigVersion.cmake
-              cmake/behavePlugin.cmake
+              cmake/behavePlugin.cmake cmake/plugin.map
         DESTINATION ${BEHAVE_CMAKE_INSTALL_DIR} COMPONENT dev)
 
-# pkg-config: paths relative to ${prefix}, so the file is right wherever the tree is unpacked.
-configure_file(cmake/behave.pc.in ${CMAKE_CURRENT_BINARY_DIR}/behave.pc @ONLY)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/behave.pc
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig COMPONENT dev)
+# pkg-config: written at install time with the prefix it is installed under (/usr for the
+# .deb), so --cflags gives -I/usr/include, not a path through share/pkgconfig/../... Local
+# plugins go to local_plugindir: under /usr that is /usr/local/lib/behave/plugins, which
+# behaved searches first, so the package's own directory stays the package's.
+set(BEHAVE_PC_PREFIX "@BEHAVE_PC_PREFIX@")
+set(BEHAVE_PC_LOCAL_PLUGINDIR "@BEHAVE_PC_LOCAL_PLUGINDIR@")
+configure_file(cmake/behave.pc.in ${CMAKE_CURRENT_BINARY_DIR}/behave.pc.in @ONLY)
+install(CODE "
+  set(BEHAVE_PC_PREFIX \"\${CMAKE_INSTALL_PREFIX}\")
+  set(BEHAVE_PC_LOCAL_PLUGINDIR \"\${CMAKE_INSTALL_PREFIX}/${BEHAVE_PLUGIN_INSTALL_DIR}\")
+  if(CMAKE_INSTALL_PREFIX STREQUAL \"/usr\")
+    set(BEHAVE_PC_LOCAL_PLUGINDIR /usr/local/${BEHAVE_PLUGIN_INSTALL_DIR})
+  endif()
+  configure_file(${CMAKE_CURRENT_BINARY_DIR}/behave.pc.in ${CMAKE_CURRENT_BINARY_DIR}/behave.pc @ONLY)
+  file(INSTALL DESTINATION \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/pkgconfig\"
+       TYPE FILE FILES ${CMAKE_CURRENT_BINARY_DIR}/behave.pc)" COMPONENT dev)

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // behavectl: the command-line client of behaved's socket API (api/PROTOCOL.md).
 // Exit codes: 0 done, 1 refused or failed, 2 usage, 3 daemon unreachable.
 #include <signal.h>
@@ -125,6 +127,7 @@ int drive(behave::cli::Client& client, const Options& o) {
 int main(int argc, char** argv) {
   CLI::App app{"behavectl: status and control of behaved, the iRobot Create 2 behaviour daemon"};
   app.set_version_flag("--version", "behavectl " BEHAVE_VERSION);
+  app.set_help_all_flag("--help-all", "print the help of every subcommand and exit");
   Options o;
   app.add_option("--socket", o.socket, "the daemon's API socket (default: where behaved puts it)");
   app.add_flag("--json", o.json_output, "print the daemon's JSON objects, one per line");

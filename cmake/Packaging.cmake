@@ -1,10 +1,13 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 # Debian packages (cpack -G DEB in the build directory):
 #   behave      the daemon, behavectl, behave-sim, the plugins, config, unit, udev rule
 #   behave-dev  the plugin SDK: headers, the CMake package behave::sdk, pkg-config
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME behave)
 set(CPACK_PACKAGE_VENDOR "behave")
-set(CPACK_PACKAGE_CONTACT "behave maintainers <behave@localhost>")
+include(${CMAKE_CURRENT_LIST_DIR}/PackageDocs.cmake)
+set(CPACK_PACKAGE_CONTACT "${BEHAVE_MAINTAINER}")
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 # Absolute destinations (/etc) land in the package root, not on this machine.
 # The package installs with the /usr prefix whatever this build was configured with.
@@ -19,13 +22,15 @@ set(CPACK_DEBIAN_PACKAGE_SECTION misc)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 
 set(CPACK_DEBIAN_DAEMON_PACKAGE_NAME behave)
-# The first line of each description is its summary.
+# The first line of each description is its summary; the rest stays within 80 columns.
 set(CPACK_DEBIAN_DAEMON_DESCRIPTION "behaviour-based control daemon for the iRobot Create 2
-behaved owns the serial link to the robot's Open Interface and runs behaviour plugins
-(docking, obstacle avoidance, wall following) at a fixed rate under systemd; behavectl
-shows and changes its state; behave-sim is a simulated Create 2 to try it without one.")
+behaved owns the serial link to the robot's Open Interface and runs behaviour
+plugins (docking, obstacle avoidance, wall following) at a fixed rate under
+systemd; behavectl shows and changes its state; behave-sim is a simulated
+Create 2 to try it without one.")
 set(CPACK_DEBIAN_DAEMON_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_DAEMON_PACKAGE_DEPENDS "adduser | systemd")
+# adduser: the postinst falls back to it where systemd-sysusers is absent.
+set(CPACK_DEBIAN_DAEMON_PACKAGE_DEPENDS "adduser")
 set(CPACK_DEBIAN_DAEMON_PACKAGE_CONTROL_EXTRA
     ${PROJECT_SOURCE_DIR}/packaging/debian/postinst
     ${PROJECT_SOURCE_DIR}/packaging/debian/prerm
@@ -36,8 +41,9 @@ set(CPACK_DEBIAN_DAEMON_PACKAGE_CONTROL_STRICT_PERMISSION TRUE)
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME behave-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_ARCHITECTURE all)
 set(CPACK_DEBIAN_DEV_DESCRIPTION "plugin SDK for behaved, the iRobot Create 2 behaviour daemon
-Header-only C++20 SDK for writing behaviour plugins: find_package(behave) gives the
-behave::sdk target and behave_add_plugin(); pkg-config module behave.")
+Header-only C++20 SDK for writing behaviour plugins: find_package(behave)
+gives the behave::sdk target and behave_add_plugin(); pkg-config module
+behave.")
 set(CPACK_DEBIAN_DEV_PACKAGE_SUGGESTS "behave (= ${PROJECT_VERSION})")
 
 include(CPack)

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 add_subdirectory(core)
 
 find_package(Boost 1.74 REQUIRED)
@@ -50,4 +52,5 @@ behave_warnings(behaved)
 install(TARGETS behaved RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 include(${PROJECT_SOURCE_DIR}/cmake/ManPage.cmake)
-behave_man_page(behaved 8 "behaviour-based control daemon for the iRobot Create 2")
+behave_man_page(behaved 8 "behaviour-based control daemon for the iRobot Create 2"
+                INCLUDE ${PROJECT_SOURCE_DIR}/docs/man/behaved.h2m)

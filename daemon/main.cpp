@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // behaved: the behaviour-based control daemon for the iRobot Create 2.
 #include <fcntl.h>
 #include <malloc.h>
@@ -67,7 +69,8 @@ static int run_main(int argc, char** argv) {
   app.add_option("--device", device, "serial device (overrides robot.device)");
   app.add_option("--socket", socket, "API socket path (overrides socket.path)");
   app.add_option("--plugin-dir", plugin_dir,
-                 "where plugins are found by name (overrides plugins.dir)");
+                 "where plugins are found by name: a directory, or several separated by ':', "
+                 "first match wins (overrides plugins.dir)");
   auto* check = app.add_option("--check-config", check_path,
                                "validate the configuration (FILE, else --config's) and its "
                                "plugins, then exit")
@@ -118,8 +121,8 @@ static int run_main(int argc, char** argv) {
   if (!device.empty()) config->device = device;
   if (!socket.empty()) config->socket_path = socket;
   if (!plugin_dir.empty()) config->plugin_dir = plugin_dir;
-  behave::io::Daemon daemon(std::move(*config), {config_path, layout.plugin_dir.string(),
-                                                 plugin_dir, check_only, trace_frames});
+  behave::io::Daemon daemon(
+      std::move(*config), {config_path, layout.plugin_path, plugin_dir, check_only, trace_frames});
   if (const auto status = daemon.init(); !status) {
     spdlog::error("{}", status.error());
     return 1;

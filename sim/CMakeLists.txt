@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 
@@ -29,3 +31,6 @@ target_link_libraries(behave-sim PRIVATE behave_sim_runner CLI11::CLI11)
 target_compile_definitions(behave-sim PRIVATE BEHAVE_VERSION="${PROJECT_VERSION}")
 behave_warnings(behave-sim)
 install(TARGETS behave-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+include(${PROJECT_SOURCE_DIR}/cmake/ManPage.cmake)
+behave_man_page(behave-sim 1 "a simulated iRobot Create 2 speaking the Open Interface on a pty"
+                INCLUDE ${PROJECT_SOURCE_DIR}/docs/man/behave-sim.h2m HELP_OPTION --help-all)

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // behave-sim: a simulated Create 2 that speaks the OI on a pty.
 #include <CLI/CLI.hpp>
 #include <atomic>
@@ -66,6 +68,7 @@ int main(int argc, char** argv) {
   CLI::App app{"behave-sim: a simulated iRobot Create 2 speaking the Open Interface on a pty"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "behave-sim " BEHAVE_VERSION);
+  app.set_help_all_flag("--help-all", "print the help of every subcommand and exit");
 
   std::string world_path;
   std::vector<std::string> overrides;
@@ -103,7 +106,7 @@ int main(int argc, char** argv) {
   add_fault_options(*serve, sim_options.faults);
 
   behave::sim::RunOptions run_options;
-  run_options.plugin_dir = behave::core::this_install_layout().plugin_dir.string();
+  run_options.plugin_dir = behave::core::this_install_layout().plugin_path;
   auto* run = app.add_subcommand("run", "lockstep trials of behaved's Controller and plugins");
   run->add_option("--world", run_options.world_path, "world TOML file")
       ->required()

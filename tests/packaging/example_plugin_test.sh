@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 # examples/plugin builds out of tree against the installed SDK (find_package(behave), and
 # pkg-config), with nothing from this source tree, and installs into behaved's plugin dir.
 # Usage: example_plugin_test.sh SOURCE_DIR PREFIX WORK_DIR
@@ -13,13 +15,18 @@ cmake -S "$work/src" -B "$work/build" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" >/d
 cmake --build "$work/build" >/dev/null
 cmake --install "$work/build" >/dev/null
 expect_file "$prefix/lib/behave/plugins/cruise.so"
-nm -D --defined-only "$prefix/lib/behave/plugins/cruise.so" | grep -q " behave_plugin_descriptor$" ||
-  fail "cruise.so does not export behave_plugin_descriptor"
+only_descriptor() {
+  local exported
+  exported=$(nm -D --defined-only "$1" | awk '{print $3}')
+  [ "$exported" = behave_plugin_descriptor ] || fail "$1 exports: $exported"
+}
+only_descriptor "$prefix/lib/behave/plugins/cruise.so"
 
 # The same source through pkg-config.
-flags=$(PKG_CONFIG_PATH=$prefix/share/pkgconfig pkg-config --cflags behave)
+flags=$(PKG_CONFIG_PATH=$prefix/share/pkgconfig pkg-config --cflags --libs behave)
 # shellcheck disable=SC2086
-g++ $flags -Wall -Wextra -Wpedantic -Werror -shared -fPIC -fvisibility=hidden \
-  -o "$work/cruise-pc.so" "$work/src/cruise.cpp"
+g++ -Wall -Wextra -Wpedantic -Werror -shared -fPIC -fvisibility=hidden \
+  -o "$work/cruise-pc.so" "$work/src/cruise.cpp" $flags
 expect_file "$work/cruise-pc.so"
+only_descriptor "$work/cruise-pc.so"
 echo "examples/plugin built with find_package(behave) and with pkg-config; installed cruise.so"

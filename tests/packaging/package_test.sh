@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
+# Copyright (c) 2026, The behave authors
 # cpack -G DEB: both packages unpack into a scratch root with every file under /usr and /etc,
 # the control data is right, the unpacked daemon runs on the unpacked plugins, and the
 # maintainer scripts create the user and reload systemd and udev (run against stub tools
@@ -21,12 +23,20 @@ for f in usr/bin/behaved usr/bin/behavectl usr/bin/behave-sim \
     usr/lib/behave/plugins/wall_following.so etc/behaved/behaved.toml \
     usr/lib/systemd/system/behaved.service usr/lib/udev/rules.d/60-create2.rules \
     usr/lib/sysusers.d/behaved.conf usr/lib/tmpfiles.d/behaved.conf \
-    usr/share/man/man8/behaved.8 usr/share/man/man1/behavectl.1 \
+    usr/share/man/man8/behaved.8.gz usr/share/man/man1/behavectl.1.gz \
+    usr/share/man/man1/behave-sim.1.gz usr/share/doc/behave/copyright \
+    usr/share/doc/behave/changelog.gz usr/share/doc/behave-dev/copyright \
+    usr/share/doc/behave-dev/changelog.gz usr/share/doc/behave-dev/PROTOCOL.md \
     usr/share/behave/worlds/seed-arena.toml \
     usr/include/behave/plugin.hpp usr/share/cmake/behave/behaveConfig.cmake \
     usr/share/pkgconfig/behave.pc; do
   expect_file "$root/$f"
 done
+# The packaged pkg-config file names /usr itself, and local plugins go outside the package's
+# directory, to one behaved searches first.
+pcfile=$root/usr/share/pkgconfig/behave.pc
+expect_grep "^prefix=/usr$" "$pcfile"
+expect_grep "^local_plugindir=/usr/local/lib/behave/plugins$" "$pcfile"
 # Nothing outside /usr and /etc, and nothing of the SDK in the daemon package.
 dpkg-deb -c "$deb" | awk '{print $6}' | grep -vE '^\./$|^\./(usr|etc)/' && fail "stray paths"
 dpkg-deb -c "$deb" | grep -q include/behave && fail "SDK headers in the daemon package"
@@ -47,11 +57,28 @@ done
 # The unpacked daemon finds the unpacked plugins (its prefix is $root/usr).
 out=$("$root/usr/bin/behaved" --check-config --config "$root/etc/behaved/behaved.toml" 2>&1) ||
   fail "unpacked behaved: $out"
-grep -q "3 behaviours loaded from $root/usr/lib/behave/plugins" <<<"$out" || fail "$out"
+grep -q "3 behaviours loaded from .*:$root/usr/lib/behave/plugins" <<<"$out" || fail "$out"
+
+# Each plugin exports its descriptor and nothing else (no weak std:: template instances).
+for so in "$root"/usr/lib/behave/plugins/*.so; do
+  exported=$(nm -D --defined-only "$so" | awk '{print $3}')
+  [ "$exported" = behave_plugin_descriptor ] || fail "$(basename "$so") exports: $exported"
+done
+
+# lintian: no error and no warning on either package (informational tags are not checked).
+if command -v lintian >/dev/null; then
+  lintian --fail-on error,warning "$deb" "$dev" >"$work/lintian.log" 2>&1 ||
+    { cat "$work/lintian.log"; fail "lintian"; }
+  grep -E "^[EW]: " "$work/lintian.log" && fail "lintian errors or warnings"
+  echo "package_test: lintian: 0 errors, 0 warnings"
+else
+  fail "lintian is not installed (scripts/setup installs it)"
+fi
 
 # The maintainer scripts against stubs that log what they were asked to do.
 stubs=$work/stubs && mkdir -p "$stubs"
-for tool in systemd-sysusers adduser udevadm systemctl systemd-tmpfiles deb-systemd-helper; do
+for tool in systemd-sysusers adduser udevadm systemctl systemd-tmpfiles deb-systemd-helper \
+    deb-systemd-invoke; do
   printf '#!/bin/sh\necho "%s $*" >>"%s/calls"\n' "$tool" "$work" >"$stubs/$tool"
   chmod +x "$stubs/$tool"
 done
@@ -67,7 +94,8 @@ else
   echo "  reloads only under a running systemd)"
   grep -q "^systemctl daemon-reload$" "$work/calls" && fail "daemon-reload without systemd"
 fi
-grep -q "systemctl .*start" "$work/calls" && fail "a fresh install must not start the robot"
+grep -qE "(systemctl|deb-systemd-invoke) .*start" "$work/calls" &&
+  fail "a fresh install must not start the robot"
 # Without systemd-sysusers the user comes from adduser, in dialout.
 rm "$stubs/systemd-sysusers" "$work/calls"
 PATH=$stubs /bin/sh "$control/postinst" configure

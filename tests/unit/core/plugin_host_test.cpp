@@ -1,7 +1,12 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 // The plugin host: the real loader on real .so files, and the guard around every call.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <random>
 
 #include "behave/core/guarded_behaviour.hpp"
@@ -96,6 +101,27 @@ TEST(PluginLoader, AMissingFileNamesThePathItLookedFor) {
   auto plugin = load_plugin("nonexistent", "/opt/plugins");
   ASSERT_FALSE(plugin);
   EXPECT_THAT(plugin.error(), HasSubstr("/opt/plugins/nonexistent.so"));
+}
+
+// A search path: the first directory that has the plugin wins, so a local copy overrides
+// the package's; when none has it, the error names every place looked.
+TEST(PluginLoader, ASearchPathTakesTheFirstDirectoryThatHasThePlugin) {
+  const auto local = std::filesystem::temp_directory_path() /
+                     ("behave-local-plugins-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(local);
+  std::filesystem::copy_file(test::test_plugin("test_scripted"), local / "mine.so",
+                             std::filesystem::copy_options::overwrite_existing);
+  const std::string path =
+      "/nonexistent/plugins.d:" + local.string() + ":" + std::string(BEHAVE_TEST_PLUGIN_DIR);
+  EXPECT_EQ(resolve_plugin_path("mine", path), (local / "mine.so").string());
+  EXPECT_EQ(resolve_plugin_path("test_scripted", path),
+            std::string(BEHAVE_TEST_PLUGIN_DIR) + "/test_scripted.so");
+  EXPECT_TRUE(load_plugin("mine", path));
+  auto missing = load_plugin("absent", path);
+  ASSERT_FALSE(missing);
+  EXPECT_THAT(missing.error(), HasSubstr("/nonexistent/plugins.d/absent.so, " + local.string() +
+                                         "/absent.so, " + BEHAVE_TEST_PLUGIN_DIR + "/absent.so"));
+  std::filesystem::remove_all(local);
 }
 
 TEST(PluginLoader, ANonElfFileIsAnError) {

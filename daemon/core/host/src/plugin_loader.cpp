@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #include "behave/core/plugin_loader.hpp"
 
 #include <dlfcn.h>
@@ -6,6 +8,7 @@
 #include <sys/sendfile.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <algorithm>
 
 #include <cerrno>
 #include <cstring>
@@ -83,9 +86,21 @@ OpenedLibrary open_library(const std::string& path, const std::optional<FileIden
 
 }  // namespace
 
-std::string resolve_plugin_path(const std::string& plugin, const std::string& plugin_dir) {
+std::string resolve_plugin_path(const std::string& plugin, const std::string& plugin_path) {
   if (plugin.find('/') != std::string::npos) return plugin;
-  return (std::filesystem::path(plugin_dir) / (plugin + ".so")).string();
+  std::string looked;
+  std::size_t begin = 0;
+  while (begin <= plugin_path.size()) {
+    const auto end = std::min(plugin_path.find(':', begin), plugin_path.size());
+    const auto dir = plugin_path.substr(begin, end - begin);
+    begin = end + 1;
+    if (dir.empty() && plugin_path.size() > 0) continue;
+    const auto candidate = (std::filesystem::path(dir) / (plugin + ".so")).string();
+    std::error_code ec;
+    if (std::filesystem::exists(candidate, ec)) return candidate;
+    looked += (looked.empty() ? "" : ", ") + candidate;
+  }
+  return looked;
 }
 
 std::optional<FileIdentity> file_identity(const std::string& path) {
@@ -97,8 +112,8 @@ std::optional<FileIdentity> file_identity(const std::string& path) {
       static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1'000'000'000 + st.st_mtim.tv_nsec};
 }
 
-Result<LoadedPlugin> load_plugin(const std::string& plugin, const std::string& plugin_dir) {
-  const std::string path = resolve_plugin_path(plugin, plugin_dir);
+Result<LoadedPlugin> load_plugin(const std::string& plugin, const std::string& plugin_path) {
+  const std::string path = resolve_plugin_path(plugin, plugin_path);
   if (!std::filesystem::exists(path)) {
     return Error{"plugin '" + plugin + "': no such file " + path};
   }

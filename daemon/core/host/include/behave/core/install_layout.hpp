@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
 #pragma once
 // Where behave's files are, found from where a behave binary is: in the build tree the
 // plugins are built beside it, in an install they are under its prefix (<prefix>/bin/x).
@@ -7,7 +9,10 @@
 namespace behave::core {
 
 struct InstallLayout {
-  std::filesystem::path plugin_dir;
+  // Where plugins are found by name, a ':'-separated search path, first match wins: the
+  // administrator's <etc>/behaved/plugins.d, then (for the /usr prefix) /usr/local/lib/
+  // behave/plugins, then the install's own. In the build tree, the built plugins only.
+  std::string plugin_path;
   std::filesystem::path config_file;  // behaved's default --config
 };
 
