@@ -54,3 +54,22 @@ install(TARGETS behaved RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 include(${PROJECT_SOURCE_DIR}/cmake/ManPage.cmake)
 behave_man_page(behaved 8 "behaviour-based control daemon for the iRobot Create 2"
                 INCLUDE ${PROJECT_SOURCE_DIR}/docs/man/behaved.h2m)
+
+# behaved.toml(5): from the parser's own key list (behave_config_keys) and the shipped
+# config's defaults and comments; the generator fails the build if the two disagree.
+add_executable(behave_config_keys config_keys_main.cpp)
+target_link_libraries(behave_config_keys PRIVATE behave::config)
+behave_warnings(behave_config_keys)
+find_program(PYTHON3 python3 REQUIRED)
+set(config_page ${CMAKE_CURRENT_BINARY_DIR}/behaved.toml.5)
+add_custom_command(OUTPUT ${config_page} ${config_page}.gz
+  COMMAND behave_config_keys > ${CMAKE_CURRENT_BINARY_DIR}/config-keys.tsv
+  COMMAND ${PYTHON3} ${PROJECT_SOURCE_DIR}/docs/man/behaved.toml.py
+          ${PROJECT_SOURCE_DIR}/config/behaved.toml ${CMAKE_CURRENT_BINARY_DIR}/config-keys.tsv
+          ${PROJECT_VERSION} ${config_page}
+  COMMAND ${GZIP} -9n -c ${config_page} > ${config_page}.gz
+  DEPENDS behave_config_keys ${PROJECT_SOURCE_DIR}/docs/man/behaved.toml.py
+          ${PROJECT_SOURCE_DIR}/config/behaved.toml
+  COMMENT "Generating behaved.toml(5)")
+add_custom_target(behaved_toml_man ALL DEPENDS ${config_page}.gz)
+install(FILES ${config_page}.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man5)

@@ -17,6 +17,7 @@ for f in bin/behaved bin/behavectl bin/behave-sim \
     lib/systemd/system/behaved.service lib/udev/rules.d/60-create2.rules \
     lib/sysusers.d/behaved.conf lib/tmpfiles.d/behaved.conf \
     share/man/man8/behaved.8.gz share/man/man1/behavectl.1.gz share/man/man1/behave-sim.1.gz \
+    share/man/man5/behaved.toml.5.gz \
     share/bash-completion/completions/behavectl \
     include/behave/plugin.hpp include/behave/behaviour.hpp include/behave/sensor_frame.hpp \
     share/cmake/behave/behaveConfig.cmake share/cmake/behave/behaveConfigVersion.cmake \
@@ -26,16 +27,30 @@ for f in bin/behaved bin/behavectl bin/behave-sim \
   expect_file "$prefix/$f"
 done
 # The man pages: help2man's options and the hand-written sections, each one readable by man.
-page() { MANWIDTH=100 man -l "$prefix/share/man/$1" 2>/dev/null; }
+# page X: X rendered into a file, whose path it prints. Runs of spaces from justification
+# are squeezed, so the greps can match phrases; a file, because grep -q leaving a pipe early
+# would fail it (pipefail).
+rendered=$(mktemp)
+trap 'rm -f "$rendered"' EXIT
+page() {
+  MANWIDTH=200 man -l "$prefix/share/man/$1" 2>/dev/null | tr -s " " >"$rendered"
+  echo "$rendered"
+}
 for section in "SIGNALS" "EXIT STATUS" "ENVIRONMENT" "FILES" "SEE ALSO"; do
-  page man8/behaved.8.gz | grep -q "^$section" || fail "behaved(8) has no $section"
+  grep -q "^$section" "$(page man8/behaved.8.gz)" || fail "behaved(8) has no $section"
 done
-page man8/behaved.8.gz | grep -q -- "--check-config" || fail "behaved(8) lacks its options"
-page man8/behaved.8.gz | grep -q "/etc/behaved/plugins.d" || fail "behaved(8) lacks the search path"
-page man1/behavectl.1.gz | grep -q "status and control of behaved" || fail "behavectl(1)"
-page man1/behavectl.1.gz | grep -q -- "--for" || fail "behavectl(1) lacks the subcommands' options"
-page man1/behave-sim.1.gz | grep -q -- "--adapter-latency-ms" || fail "behave-sim(1) lacks serve's options"
-page man1/behave-sim.1.gz | grep -q -- "--hold" || fail "behave-sim(1) lacks run's options"
+grep -q -- "--check-config" "$(page man8/behaved.8.gz)" || fail "behaved(8) lacks its options"
+grep -q "/etc/behaved/plugins.d" "$(page man8/behaved.8.gz)" || fail "behaved(8) lacks the search path"
+grep -q "status and control of behaved" "$(page man1/behavectl.1.gz)" || fail "behavectl(1)"
+grep -q -- "--for" "$(page man1/behavectl.1.gz)" || fail "behavectl(1) lacks the subcommands' options"
+grep -q -- "--adapter-latency-ms" "$(page man1/behave-sim.1.gz)" || fail "behave-sim(1) lacks serve's options"
+grep -q -- "--hold" "$(page man1/behave-sim.1.gz)" || fail "behave-sim(1) lacks run's options"
+# behaved.toml(5): every table, keys with their defaults and ranges, the plugins' params.
+for want in "^\[robot\]" "^\[control\]" "^\[socket\]" "^\[plugins\]" "^\[\[behaviour\]\]" \
+    "Default: 50. Values: 0..98" "Values: 19200, 57600 or 115200" "step_memory_budget_kib" \
+    "wall_following" "setpoint"; do
+  grep -q -- "$want" "$(page man5/behaved.toml.5.gz)" || fail "behaved.toml(5) lacks $want"
+done
 
 # The unit names this prefix's binaries and config.
 unit=$prefix/lib/systemd/system/behaved.service

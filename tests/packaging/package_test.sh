@@ -24,7 +24,8 @@ for f in usr/bin/behaved usr/bin/behavectl usr/bin/behave-sim \
     usr/lib/systemd/system/behaved.service usr/lib/udev/rules.d/60-create2.rules \
     usr/lib/sysusers.d/behaved.conf usr/lib/tmpfiles.d/behaved.conf \
     usr/share/man/man8/behaved.8.gz usr/share/man/man1/behavectl.1.gz \
-    usr/share/man/man1/behave-sim.1.gz usr/share/doc/behave/copyright \
+    usr/share/man/man1/behave-sim.1.gz usr/share/man/man5/behaved.toml.5.gz \
+    usr/share/doc/behave/copyright \
     usr/share/doc/behave/changelog.gz usr/share/doc/behave-dev/copyright \
     usr/share/doc/behave-dev/changelog.gz usr/share/doc/behave-dev/PROTOCOL.md \
     usr/share/behave/worlds/seed-arena.toml \

@@ -31,6 +31,7 @@ std::string TomlFields::key_path(std::string_view key) const {
 
 const toml::node* TomlFields::find(std::string_view key, bool required) {
   known_.emplace(key);
+  if (errors_.catalogue) errors_.catalogue->try_emplace(key_path(key));
   const toml::node* node = table_.get(key);
   if (!node && required) errors_.add(table_.source(), key_path(key), "missing required key");
   return node;
@@ -80,10 +81,33 @@ TomlFields& TomlFields::read(std::string_view key, std::string& out, bool requir
   return *this;
 }
 
+TomlFields& TomlFields::range(std::string_view key, std::string_view values) {
+  if (errors_.catalogue) (*errors_.catalogue)[key_path(key)] = values;
+  return *this;
+}
+
+TomlFields& TomlFields::read_in(std::string_view key, std::int64_t& out, std::int64_t min,
+                                std::int64_t max) {
+  std::int64_t value = out;
+  read(key, value);
+  const std::string values = std::to_string(min) + ".." + std::to_string(max);
+  range(key, values);
+  if (table_.get(key) && (value < min || value > max))
+    errors_.add(table_.get(key)->source(), key_path(key), "must be " + values);
+  else
+    out = value;
+  return *this;
+}
+
 TomlFields& TomlFields::read_in(std::string_view key, double& out, double min, double max,
                                 bool required) {
   double value = out;
   read(key, value, required);
+  {
+    std::ostringstream values;
+    values << min << ".." << max;
+    range(key, values.str());
+  }
   // Written so that nan (which compares false with everything) fails it too.
   if (table_.get(key) && !(value >= min && value <= max)) {
     std::ostringstream what;

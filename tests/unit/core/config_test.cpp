@@ -14,6 +14,7 @@ namespace behave::core {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 std::string write_config(const std::string& text) {
   return behave::test::scratch_file("behaved", text);
@@ -30,6 +31,42 @@ TEST(Config, TheShippedConfigLoadsWithTheSeedsThreeBehavioursInOrder) {
   EXPECT_EQ(c->start_mode, "idle");  // a reboot never starts the robot moving
   EXPECT_EQ(c->stream_packets, std::vector<std::uint8_t>(oi::default_stream_packets.begin(),
                                                          oi::default_stream_packets.end()));
+}
+
+// The parser's own list of what it reads, which behaved.toml(5) is generated from: every
+// table's keys, with the values each accepts where it checks them.
+TEST(Config, TheCatalogueListsEveryKeyTheParserReadsWithItsValues) {
+  const auto keys = config_catalogue();
+  EXPECT_EQ(keys.at("robot.baud"), "19200, 57600 or 115200");
+  EXPECT_EQ(keys.at("control.realtime_priority"), "0..98");
+  EXPECT_EQ(keys.at("control.period_ms"), "5..100");
+  EXPECT_EQ(keys.at("socket.max_clients"), "1..1024");
+  EXPECT_EQ(keys.at("behaviour.memory_budget_mib"), "0..4096");
+  EXPECT_EQ(keys.at("plugins.dir"), "");
+  EXPECT_TRUE(keys.contains("behaviour.params"));
+  EXPECT_TRUE(keys.contains("behaviour.name"));
+  EXPECT_FALSE(keys.contains("behaviour[0].name")) << "entries are listed once, by table";
+  // Each key listed is one the parser takes: set to its type's zero or empty value, nothing
+  // says "unknown key".
+  for (const auto& [key, values] : keys) {
+    (void)values;
+    const auto dot = key.find('.');
+    if (dot == std::string::npos || key.starts_with("behaviour")) continue;
+    const std::string text = "[" + key.substr(0, dot) + "]\n" + key.substr(dot + 1) + " = \"x\"\n";
+    const auto c = parse_config(text, "k.toml");
+    if (!c) {
+      EXPECT_THAT(c.error(), Not(HasSubstr("unknown key"))) << key;
+    }
+  }
+}
+
+TEST(Config, AnIntegerOutOfItsRangeNamesTheRange) {
+  auto c = parse_config("[control]\nquarantine_after = 0\n", "q.toml");
+  ASSERT_FALSE(c);
+  EXPECT_THAT(c.error(), HasSubstr("q.toml:2:20: control.quarantine_after: must be 1..1000"));
+  c = parse_config("[socket]\nreserved_clients = 1024\n", "r.toml");
+  ASSERT_FALSE(c);
+  EXPECT_THAT(c.error(), HasSubstr("socket.reserved_clients: must be 0..1023"));
 }
 
 TEST(Config, AnEmptyFileIsAllDefaults) {

@@ -26,12 +26,14 @@ void read_robot(TomlFields& f, Config& c) {
   f.read("device", c.device).read("baud", baud).read("oi_mode", c.oi_mode);
   f.read("latency_timer", c.set_latency_timer)
       .read_in("stream_timeout_ms", c.stream_timeout_ms, 20, 10000)
-      .read("stream_retries", retries)
+      .read_in("stream_retries", retries, 0, 100)
       .read_in("reconnect_max_s", c.reconnect_max_s, 0.1, 600)
       .read_in("keep_awake_s", c.keep_awake_s, 0, 3600);
   std::int64_t copies = c.stream_copies;
-  f.read("stream_copies", copies);
+  f.read("stream_copies", copies).range("stream_copies", "1 or 2");
   if (copies != 1 && copies != 2) f.reject("stream_copies", "must be 1 or 2");
+  f.range("baud", "19200, 57600 or 115200").range("oi_mode", "safe or full");
+  f.range("stream_packets", "OI packet ids; the frame, copies included, within 172 bytes");
   c.stream_copies = copies == 1 ? 1 : 2;
   const auto* packets = f.array("stream_packets");
   if (packets) {
@@ -64,7 +66,6 @@ void read_robot(TomlFields& f, Config& c) {
     f.reject("oi_mode", "must be \"safe\" or \"full\"");
   }
   c.baud = static_cast<int>(baud);
-  if (retries < 0 || retries > 100) f.reject("stream_retries", "must be 0..100");
   c.stream_retries = static_cast<int>(retries);
 }
 
@@ -73,26 +74,25 @@ void read_control(TomlFields& f, Config& c) {
   std::int64_t evidence = c.evidence_frames;
   f.read_in("period_ms", c.period_ms, 5, 100)
       .read_in("frame_grace_ms", c.frame_grace_ms, 0.5, 50)
-      .read_in("align_after_ms", c.align_after_ms, 0, 10)  // no longer used; older configs load
-      .read("realtime_priority", priority)
+      .read_in("align_after_ms", c.align_after_ms, 0, 10)
+      .read_in("realtime_priority", priority, 0, 98)  // the stop thread runs one above it
       .read("lock_memory", c.lock_memory)
       .read_in("stale_after_ms", c.stale_after_ms, 15, 2000)
       .read("start_mode", c.start_mode)
       .read_in("max_wheel_speed_mm_s", c.max_wheel_speed_mm_s, 10, 500)
       .read_in("manual_timeout_ms", c.manual_timeout_ms, 50, 10000)
-      .read("quarantine_after", strikes)
+      .read_in("quarantine_after", strikes, 1, 1000)
       .read_in("stuck_limit_ms", c.stuck_limit_ms, 100, 60000)
-      .read("evidence_frames", evidence)
+      .read_in("evidence_frames", evidence, 1, 20)
       .read_in("cliff_hold_ms", c.cliff_hold_ms, 0, 5000)
       .read_in("bump_creep_mm_s", c.bump_creep_mm_s, 0, 500)
       .read("seed", c.seed)
       .read_in("undock_speed_mm_s", c.undock_speed_mm_s, 10, 500)
       .read_in("undock_time_s", c.undock_time_s, 0.1, 30)
       .read("after_undock", c.after_undock);
-  if (priority < 0 || priority > 98)  // the stop thread runs one above it
-    f.reject("realtime_priority", "must be 0..98");
-  if (strikes < 1 || strikes > 1000) f.reject("quarantine_after", "must be 1..1000");
-  if (evidence < 1 || evidence > 20) f.reject("evidence_frames", "must be 1..20");
+  // No longer used; older configs still load.
+  f.range("align_after_ms", "ignored: no longer used, older configs still load");
+  f.range("start_mode", "idle, auto or manual").range("after_undock", "idle, auto or manual");
   if (!parse_start_mode(c.start_mode)) {
     f.reject("start_mode", "must be idle, auto or manual");
   }
@@ -108,12 +108,12 @@ void read_socket(TomlFields& f, Config& c) {
   std::int64_t clients = c.max_clients, per_user = c.max_clients_per_user,
                reserved = c.reserved_clients;
   f.read("path", c.socket_path).read("mode", c.socket_mode).read("group", c.socket_group);
-  f.read("control_group", c.control_group).read("max_clients", clients);
-  f.read("max_clients_per_user", per_user).read("reserved_clients", reserved);
+  f.read("control_group", c.control_group).read_in("max_clients", clients, 1, 1024);
+  f.read_in("max_clients_per_user", per_user, 1, 1024)
+      .read_in("reserved_clients", reserved, 0, 1023);
+  f.range("mode", "an octal mode up to \"0777\"").range("group", "an existing group or \"\"");
+  f.range("control_group", "an existing group or \"\"");
   f.read_in("idle_timeout_s", c.idle_timeout_s, 0, 86400);
-  if (clients < 1 || clients > 1024) f.reject("max_clients", "must be 1..1024");
-  if (per_user < 1 || per_user > 1024) f.reject("max_clients_per_user", "must be 1..1024");
-  if (reserved < 0 || reserved > 1023) f.reject("reserved_clients", "must be 0..1023");
   c.max_clients = static_cast<int>(clients);
   c.max_clients_per_user = static_cast<int>(per_user);
   c.reserved_clients = static_cast<int>(reserved);
@@ -153,12 +153,9 @@ void read_behaviour(TomlFields& f, BehaviourConfig& b) {
   f.read("name", b.name, true).read("plugin", b.plugin).read("enabled", b.enabled);
   f.read("preempts_manual", b.preempts_manual).read_in("step_budget_ms", b.step_budget_ms, 0, 1000);
   f.read_in("wall_budget_ms", b.wall_budget_ms, 0, 1000);
-  f.read("step_memory_budget_kib", b.step_memory_budget_kib)
-      .read("memory_budget_mib", b.memory_budget_mib);
-  if (b.step_memory_budget_kib < 0 || b.step_memory_budget_kib > 1024 * 1024)
-    f.reject("step_memory_budget_kib", "must be 0..1048576");
-  if (b.memory_budget_mib < 0 || b.memory_budget_mib > 4096)
-    f.reject("memory_budget_mib", "must be 0..4096");
+  f.read_in("step_memory_budget_kib", b.step_memory_budget_kib, 0, 1024 * 1024)
+      .read_in("memory_budget_mib", b.memory_budget_mib, 0, 4096);
+  f.range("name", "1 to 64 letters, digits, '_', '.' or '-'");
   // The API and behavectl name behaviours by this: a word, not empty, not a sentence.
   const bool word = !b.name.empty() && b.name.size() <= 64 &&
                     b.name.find_first_not_of(
@@ -181,9 +178,10 @@ void section(TomlFields& f, std::string_view key, Read read) {
   }
 }
 
-Result<Config> config_from(const Result<toml::table>& parsed, const std::string& path) {
+Result<Config> config_from(const Result<toml::table>& parsed, const std::string& path,
+                           std::map<std::string, std::string>* catalogue = nullptr) {
   if (!parsed) return Error{parsed.error()};
-  TomlErrors errors{path, {}};
+  TomlErrors errors{path, {}, catalogue};
   TomlFields top(*parsed, "", errors);
   Config c;
   c.source = path;
@@ -225,6 +223,22 @@ Result<Config> load_config(const std::string& path) {
 
 Result<Config> parse_config(std::string_view text, const std::string& source) {
   return config_from(parse_toml_text(text, source), source);
+}
+
+std::map<std::string, std::string> config_catalogue() {
+  // Every table present once, so every reader runs and asks for each of its keys.
+  static constexpr std::string_view every_table =
+      "[robot]\n[control]\n[socket]\n[plugins]\n[[behaviour]]\nname = \"b\"\n";
+  std::map<std::string, std::string> asked, keys;
+  // The skeleton is not a usable config (no plugin loads here); only the keys asked count.
+  [[maybe_unused]] const auto skeleton =
+      config_from(parse_toml_text(every_table, "catalogue"), "catalogue", &asked);
+  for (auto& [path, values] : asked) {
+    std::string key = path;
+    if (key.starts_with("behaviour[")) key = "behaviour" + key.substr(key.find(']') + 1);
+    keys[key] = values;
+  }
+  return keys;
 }
 
 }  // namespace behave::core

@@ -5,6 +5,7 @@
 // "file:line:column: key: what is wrong". Unknown keys are errors too (they are typos).
 #include <toml++/toml.h>
 #include <cstdint>
+#include <map>
 #include <set>
 #include <string>
 #include <string_view>
@@ -17,6 +18,9 @@ namespace behave {
 struct TomlErrors {
   std::string file;
   std::string first;  // empty while there is no error
+  // When set, every key asked for, by its path, with its range where the reader knows one
+  // ("" otherwise): the parser's own list of what it reads, for its reference page.
+  std::map<std::string, std::string>* catalogue = nullptr;
   void add(const toml::source_region& where, std::string_view key, std::string_view what);
   bool ok() const { return first.empty(); }
 };
@@ -34,6 +38,10 @@ class TomlFields {
   // A number that must lie in [min, max].
   TomlFields& read_in(std::string_view key, double& out, double min, double max,
                       bool required = false);
+  // An integer that must lie in [min, max] ("must be min..max").
+  TomlFields& read_in(std::string_view key, std::int64_t& out, std::int64_t min, std::int64_t max);
+  // Says what values `key` takes, for the catalogue (a reader that checks them itself).
+  TomlFields& range(std::string_view key, std::string_view values);
 
   // A sub-table or array of tables, marked as known; nullptr when absent or mistyped.
   const toml::table* table(std::string_view key);

@@ -3,6 +3,7 @@
 #pragma once
 // behaved's configuration: one struct with in-class defaults; each field names its key.
 #include <cstdint>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -83,5 +84,10 @@ struct Config {
 Result<Config> load_config(const std::string& path);
 // The same for text in memory, named `source` in errors (the config fuzzer uses it).
 Result<Config> parse_config(std::string_view text, const std::string& source);
+
+// Every key the parser reads ("robot.baud", "behaviour.name", "behaviour.params"), with the
+// values it accepts where it checks them ("19200, 57600 or 115200", "0..98"; "" if any value
+// of the type will do): behaved.toml(5) is generated from this, so it cannot miss a key.
+std::map<std::string, std::string> config_catalogue();
 
 }  // namespace behave::core
