@@ -5,6 +5,7 @@
 #include <spdlog/async.h>
 #include <spdlog/pattern_formatter.h>
 #include <spdlog/sinks/stdout_sinks.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <thread>
@@ -31,13 +32,20 @@ bool asynchronous = false;
 
 void configure(spdlog::logger& logger, bool debug) {
   auto formatter = std::make_unique<spdlog::pattern_formatter>();
-  formatter->add_flag<JournalPrefix>('*').set_pattern("%*%v");
+  if (stderr_log_style() == LogStyle::terminal)
+    formatter->set_pattern("%Y-%m-%d %H:%M:%S.%e %l: %v");
+  else
+    formatter->add_flag<JournalPrefix>('*').set_pattern("%*%v");
   logger.set_formatter(std::move(formatter));
   logger.set_level(debug ? spdlog::level::debug : spdlog::level::info);
   logger.flush_on(spdlog::level::debug);
 }
 
 }  // namespace
+
+LogStyle stderr_log_style() {
+  return ::isatty(STDERR_FILENO) ? LogStyle::terminal : LogStyle::journal;
+}
 
 void init_logging(bool debug) {
   auto logger = spdlog::stderr_logger_mt("behaved");

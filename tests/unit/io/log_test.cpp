@@ -9,7 +9,12 @@
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <stdlib.h>
+#include <termios.h>
 #include <unistd.h>
+
+#include <regex>
+#include <string>
 
 namespace behave::io {
 namespace {
@@ -37,6 +42,50 @@ TEST(Log, AReaderThatDoesNotReadNeverBlocksTheCallerAndDropsAreCounted) {
   ::close(pipe_fds[0]);
   ::close(pipe_fds[1]);
   ::close(saved_stderr);
+}
+
+// One line logged with stderr on `fd`, read back from `reader`.
+std::string one_line_through(int fd, int reader) {
+  const int saved_stderr = ::dup(STDERR_FILENO);
+  ::dup2(fd, STDERR_FILENO);
+  init_logging(false);
+  spdlog::warn("cliff ahead");
+  spdlog::default_logger()->flush();
+  ::dup2(saved_stderr, STDERR_FILENO);
+  ::close(saved_stderr);
+  spdlog::drop_all();
+  std::string line;
+  char c = 0;
+  while (::read(reader, &c, 1) == 1 && c != '\n')
+    line += c;
+  return line;
+}
+
+// For the journal (or any pipe or file): "<4>" and the message, which journald reads as the
+// priority. On a terminal: the time and the level's name, which a person reads.
+TEST(Log, TheJournalGetsPrioritiesAndATerminalGetsTimesAndLevelNames) {
+  int pipe_fds[2];
+  ASSERT_EQ(::pipe(pipe_fds), 0);
+  EXPECT_EQ(one_line_through(pipe_fds[1], pipe_fds[0]), "<4>cliff ahead");
+  ::close(pipe_fds[0]);
+  ::close(pipe_fds[1]);
+
+  const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
+  ASSERT_GE(master, 0);
+  ASSERT_EQ(::grantpt(master), 0);
+  ASSERT_EQ(::unlockpt(master), 0);
+  const int terminal = ::open(::ptsname(master), O_RDWR | O_NOCTTY);
+  ASSERT_GE(terminal, 0);
+  termios raw{};
+  ::tcgetattr(terminal, &raw);
+  ::cfmakeraw(&raw);
+  ::tcsetattr(terminal, TCSANOW, &raw);
+  const auto line = one_line_through(terminal, master);
+  EXPECT_TRUE(std::regex_match(
+      line, std::regex(R"(\d{4}-\d{2}-\d{2} \d{2}:\d{2}:\d{2}\.\d{3} warning: cliff ahead)")))
+      << line;
+  ::close(terminal);
+  ::close(master);
 }
 
 }  // namespace

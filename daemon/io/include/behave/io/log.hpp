@@ -1,13 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Copyright (c) 2026, The behave authors
 #pragma once
-// Logging to stderr with journald's level prefixes (<3> error ... <7> debug), via spdlog.
+// Logging to stderr via spdlog: with journald's level prefixes (<3> error ... <7> debug) for
+// the journal, a pipe or a file (journalctl -p reads them), and as readable times and level
+// names on a terminal ("2026-12-17 15:10:00.123 warning: ...").
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <cstdint>
 
 namespace behave::io {
+
+enum class LogStyle { journal, terminal };
+// terminal when stderr is a terminal, journal otherwise (decided when logging starts).
+LogStyle stderr_log_style();
 
 // Synchronous: for start-up and the one-shot commands (--check-config), whose lines must
 // all come out before they exit.
