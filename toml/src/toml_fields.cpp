@@ -103,7 +103,7 @@ TomlFields& TomlFields::read_in(std::string_view key, double& out, double min, d
                                 bool required) {
   double value = out;
   read(key, value, required);
-  {
+  if (errors_.catalogue) {  // formatted only when someone asks for the list
     std::ostringstream values;
     values << min << ".." << max;
     range(key, values.str());
