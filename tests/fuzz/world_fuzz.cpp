@@ -19,7 +19,9 @@ void require_coordinate(double mm) {
   require(std::isfinite(mm) && std::abs(mm) <= 1e6);
 }
 
-void check_polygons(const std::vector<behave::sim::Polygon>& polygons, std::size_t min_points) {
+// Any vector of polygons: walls, obstacles (with their IR and body flags), floor patches.
+template <class Shape>
+void check_polygons(const std::vector<Shape>& polygons, std::size_t min_points) {
   for (const auto& p : polygons) {
     require(p.points.size() >= min_points);
     for (const auto& point : p.points) {
@@ -49,5 +51,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   check_polygons(w.obstacles, 3);
   check_polygons(w.cliffs, 3);
   check_polygons(w.wheel_drop_regions, 3);
+  check_polygons(w.floor_patches, 3);
+  for (const auto& patch : w.floor_patches)
+    require(std::isfinite(patch.speed_factor) && patch.speed_factor > 0);
+  check_polygons(w.dark_floors, 3);
   return 0;
 }
