@@ -163,8 +163,10 @@ TEST(Guards, DockingGoesRoundChairLegsOnTheWayIn) {
 // a pocket beside the sofa is retraced out of, nothing falls (97.0%, CI 95.1-98.2%,
 // median 151.1 s);
 TEST(Guards, InASplitLevelNothingFallsAndItGetsOutOfThePocketBesideTheSofa) {
-  // 90 trials (3 under a sanitizer, where its long trials took 296 s of the 300 at 5).
-  const auto s = run(shipped_setup("homes/split-level"), 90);
+  // 90 trials; 2 under a sanitizer, where its long trials took 296 s of the 300 at 5, and
+  // 3 timed out in CI's ASan stage with another build running beside it.
+  const auto s =
+      run(shipped_setup("homes/split-level"), trial_divisor > 1 ? 2 * trial_divisor : 90);
   expect_holds(s, {0.951, 151.1});
   EXPECT_EQ(s.falls, 0);
 }
