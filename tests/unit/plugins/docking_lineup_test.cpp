@@ -367,5 +367,21 @@ TEST(DockingLineup, EitherStrategyIsOneLineOfTheShippedConfig) {
   }
 }
 
+// Building a set reads a copy of each behaviour's params: the runner's threads build their
+// sets from one config at once, and marking keys read in the shared one was a data race
+// (CI's ASan stage saw its set nodes leak).
+TEST(DockingLineup, BuildingTheSetLeavesTheSharedConfigsParamsUnread) {
+  const auto config = core::load_config(std::string(BEHAVE_SOURCE_DIR) + "/config/behaved.toml");
+  ASSERT_TRUE(config) << config.error();
+  std::vector<std::vector<std::string>> unread_before;
+  for (const auto& b : config->behaviours)
+    unread_before.push_back(b.params.unread_keys());
+  ASSERT_FALSE(unread_before.front().empty());
+  const auto set = core::build_behaviours(*config, BEHAVE_PLUGIN_DIR);
+  ASSERT_TRUE(set) << set.error();
+  for (std::size_t i = 0; i < config->behaviours.size(); ++i)
+    EXPECT_EQ(config->behaviours[i].params.unread_keys(), unread_before[i]);
+}
+
 }  // namespace
 }  // namespace behave

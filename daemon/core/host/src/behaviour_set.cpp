@@ -32,7 +32,9 @@ Result<std::vector<GuardedBehaviour>> build_behaviours(const Config& config,
     policy.step_memory_budget_bytes = b.step_memory_budget_kib * 1024;
     policy.memory_budget_bytes = b.memory_budget_mib * 1024 * 1024;
     GuardedBehaviour guarded(b.name, std::move(*plugin), policy, b.enabled, b.preempts_manual);
-    const auto status = guarded.configure(b.params);
+    // A copy: reading a param marks it read, and trials on other threads share `config`.
+    const Params params = b.params;
+    const auto status = guarded.configure(params);
     if (!status) {
       const bool positioned = status.error().find(config.source) == 0;
       return Error{positioned ? status.error() : b.where + ": " + status.error()};
