@@ -39,6 +39,20 @@ std::string in_control(const json& s) {
   return c.value("behaviour", "?") + ": " + c.value("action", "");
 }
 
+std::string pose(const json& s) {
+  const auto& p = s.value("pose", json::object());
+  return "x " + fixed(p.value("x_mm", 0.0), 0) + " mm  y " + fixed(p.value("y_mm", 0.0), 0) +
+         " mm  heading " + fixed(p.value("heading_deg", 0.0), 0) + "°  (from the " +
+         (p.value("origin", "") == "dock" ? "dock" : "daemon's start") + ")";
+}
+
+std::string link(const json& s) {
+  std::string text = s.value("link", "?") + (s.value("fresh", false) ? "" : " (sensors stale)");
+  const auto& age = s.value("frame_age_ms", json());
+  if (age.is_number()) text += "  newest frame " + fixed(age.get<double>(), 0) + " ms old";
+  return text;
+}
+
 std::string timing(const json& h) {
   return "p50 " + fixed(h.value("p50_us", 0.0), 0) + " us  p99 " +
          fixed(h.value("p99_us", 0.0), 0) + " us  max " + fixed(h.value("max_us", 0.0), 0) + " us";
@@ -50,7 +64,7 @@ std::string format_status(const json& s) {
   std::ostringstream out;
   row(out, "mode", s.value("mode", "?"));
   row(out, "oi mode", s.value("oi_mode", "?"));
-  row(out, "link", s.value("link", "?") + (s.value("fresh", false) ? "" : " (sensors stale)"));
+  row(out, "link", link(s));
   row(out, "battery", battery(s));
   row(out, "dock", dock(s));
   row(out, "in control", in_control(s));
@@ -58,6 +72,7 @@ std::string format_status(const json& s) {
   row(out, "drive",
       "left " + fixed(d.value("left_mm_s", 0.0), 0) + " mm/s  right " +
           fixed(d.value("right_mm_s", 0.0), 0) + " mm/s");
+  row(out, "pose", pose(s));
   out << '\n'
       << std::left << std::setw(22) << "behaviour" << std::setw(9) << "enabled" << std::setw(13)
       << "state"

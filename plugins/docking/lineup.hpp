@@ -33,7 +33,7 @@
 #include <numbers>
 #include <optional>
 
-#include "../common/encoder_odometry.hpp"
+#include "behave/encoder_odometry.hpp"
 #include "../common/units.hpp"
 #include "behave/behaviour.hpp"
 

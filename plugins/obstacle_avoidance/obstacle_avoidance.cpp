@@ -12,7 +12,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "../common/encoder_odometry.hpp"
+#include "behave/encoder_odometry.hpp"
 #include "../common/trail.hpp"
 #include "../common/units.hpp"
 #include "behave/geometry.hpp"
@@ -280,7 +280,7 @@ class ObstacleAvoidance : public behave::Behaviour {
   std::size_t drop_count_ = 0;
 
   Settings s_;
-  behave::plugins::EncoderOdometry odometry_;
+  behave::EncoderOdometry odometry_;
   behave::plugins::Trail trail_;
   std::array<Hit, 8> hits_{};
   std::size_t hit_count_ = 0;

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <random>
 
-#include "../common/encoder_odometry.hpp"
+#include "behave/encoder_odometry.hpp"
 #include "../common/turn_history.hpp"
 #include "../common/units.hpp"
 #include "../common/visit_map.hpp"
@@ -508,7 +508,7 @@ class WallFollowing : public behave::Behaviour {
   std::array<TimePoint, 8> bump_times_{};
   std::size_t bump_count_ = 0;
   double cliff_heading_rad_ = 0.0;
-  behave::plugins::EncoderOdometry odometry_;
+  behave::EncoderOdometry odometry_;
   behave::plugins::VisitMap visits_;
   behave::plugins::TurnHistory turns_;
   double left_at_mm_ = 0.0;  // odometry's travel when it last left a wall

@@ -58,6 +58,8 @@ TEST(Behavectl, StatusPrintsAnAlignedTable) {
   EXPECT_EQ(code, 0);
   EXPECT_THAT(out, HasSubstr("mode          auto"));
   EXPECT_THAT(out, HasSubstr("oi mode       safe"));
+  EXPECT_THAT(out, ::testing::ContainsRegex("link          up.*  newest frame [0-9]+ ms old"));
+  EXPECT_THAT(out, ::testing::ContainsRegex("pose          x -?[0-9]+ mm  y -?[0-9]+ mm  heading"));
   EXPECT_THAT(out, HasSubstr("behaviour             enabled  state"));
   EXPECT_THAT(out, HasSubstr("drive                 yes      in control"));
 }

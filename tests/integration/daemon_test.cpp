@@ -9,6 +9,8 @@
 
 #include <signal.h>
 #include <algorithm>
+#include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -273,6 +275,58 @@ TEST(Daemon, ACliffAheadIsVetoedAndTheVetoShowsInStatusAndStats) {
   ASSERT_TRUE(stats);
   EXPECT_GT((*stats)["loop"]["vetoes"]["cliff"].get<int>(), 0);
   EXPECT_FALSE(rig.wait_for_event("fell", 2s));
+}
+
+// Seconds between STATUS's "time" (ISO 8601 UTC, to the ms) and the system clock now.
+double seconds_from_now(const std::string& utc) {
+  std::tm tm{};
+  int ms = 0;
+  if (std::sscanf(utc.c_str(), "%4d-%2d-%2dT%2d:%2d:%2d.%3dZ", &tm.tm_year, &tm.tm_mon, &tm.tm_mday,
+                  &tm.tm_hour, &tm.tm_min, &tm.tm_sec, &ms) != 7)
+    return 1e9;
+  tm.tm_year -= 1900;
+  tm.tm_mon -= 1;
+  const auto then =
+      std::chrono::system_clock::from_time_t(::timegm(&tm)) + std::chrono::milliseconds(ms);
+  return std::chrono::duration<double>(std::chrono::system_clock::now() - then).count();
+}
+
+// STATUS's time, newest-frame age and encoder pose, against the simulator: driving straight
+// at the dock moves the pose ahead on heading 0, and on the dock the dock becomes the origin.
+TEST(Daemon, StatusCarriesItsTimeTheFrameAgeAndAPoseWhoseOriginBecomesTheDock) {
+  DaemonRig rig(dock_ahead_world());
+  rig.start_daemon(rig.write_config(scripted_behaviour("drive", 80, 80)));
+  ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
+  test::ApiClient c(rig.socket_path());
+  ASSERT_TRUE(c.receive_class("VERSION"));
+  ASSERT_TRUE(c.send({{"class", "watch"}, {"rate_hz", 20}}));
+  double furthest_mm = 0.0, widest_mm = 0.0;
+  std::optional<nlohmann::json> fresh, docked;
+  const auto deadline = std::chrono::steady_clock::now() + 30s;
+  while (!docked && std::chrono::steady_clock::now() < deadline) {
+    auto m = c.receive_class("STATUS", 1s);
+    if (!m) continue;
+    const auto& pose = (*m)["pose"];
+    if ((*m)["mode"] == "docked" && pose["origin"] == "dock") docked = m;
+    if (pose["origin"] != "start") continue;
+    if ((*m)["fresh"] == true && !fresh) fresh = m;
+    furthest_mm = std::max(furthest_mm, pose["x_mm"].get<double>());
+    widest_mm = std::max(widest_mm, std::abs(pose["y_mm"].get<double>()));
+  }
+  ASSERT_TRUE(fresh && docked) << rig.daemon().stderr_text();
+  EXPECT_LT(std::abs(seconds_from_now((*fresh)["time"].get<std::string>())), 5.0)
+      << (*fresh)["time"];
+  const double age_ms = (*fresh)["frame_age_ms"].get<double>();
+  EXPECT_GE(age_ms, 0.0);
+  EXPECT_LT(age_ms, 1000.0);
+  // From y = 520 mm to the contacts: the dock's body (90 mm) and the robot's radius (174 mm)
+  // short of the dock's centre, some 256 mm, less what the contacts' reach and the simulated
+  // wheels' slip take off.
+  EXPECT_GT(furthest_mm, 180.0);
+  EXPECT_LT(furthest_mm, 320.0);
+  EXPECT_LT(widest_mm, 40.0);
+  EXPECT_EQ((*docked)["pose"]["x_mm"], 0.0);
+  EXPECT_EQ((*docked)["pose"]["y_mm"], 0.0);
 }
 
 // On the dock the robot sits in Passive, where it falls asleep unless BRC is pulsed: the

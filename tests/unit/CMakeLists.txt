@@ -37,6 +37,7 @@ behave_unit_test(unit_core
   core/mode_manager_test.cpp
   core/controller_test.cpp
   core/safety_filter_test.cpp
+  core/dock_pose_test.cpp
   core/api_request_test.cpp
   core/histogram_test.cpp
   core/install_layout_test.cpp)

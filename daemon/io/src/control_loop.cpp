@@ -152,6 +152,7 @@ void ControlLoop::tick(TimePoint now) {
   if (out.fresh) stats_.sensor_age.record(now - frame_.stamp);
   if (out.vetoed_by != core::Veto::none) ++stats_.vetoes[static_cast<std::size_t>(out.vetoed_by)];
   ++stats_.ticks;
+  pose_.update(frame_, out.mode);
   // Published before the commands go to the robot (and before the output is pushed), so a
   // status read after the robot got them shows this tick (its wire counters, the last).
   publish_status(now, out);
@@ -171,6 +172,8 @@ void ControlLoop::tick(TimePoint now) {
 
 void ControlLoop::publish_status(TimePoint now, const core::ControlOutput& out) {
   snapshot_.at = now;
+  snapshot_.wall_at = std::chrono::system_clock::now();
+  snapshot_.pose = pose_.pose();
   snapshot_.output = out;
   snapshot_.frame = frame_;
   const auto behaviours = controller_.behaviours();

@@ -2,6 +2,9 @@
 // Copyright (c) 2026, The behave authors
 #include "behave/io/status_json.hpp"
 
+#include <chrono>
+#include <cstdio>
+
 #include "behave/io/log.hpp"
 
 #include "behave/oi/packets.hpp"
@@ -54,6 +57,34 @@ json ir_json(IrCharacter ir) {
 
 double us(std::chrono::nanoseconds d) {
   return static_cast<double>(d.count()) / 1000.0;
+}
+
+// ISO 8601 in UTC to the millisecond, as gpsd's TPV "time".
+std::string utc_text(std::chrono::system_clock::time_point t) {
+  const auto ms = std::chrono::floor<std::chrono::milliseconds>(t);
+  const auto day = std::chrono::floor<std::chrono::days>(ms);
+  const std::chrono::year_month_day date{day};
+  const std::chrono::hh_mm_ss time{ms - day};
+  char text[40];
+  std::snprintf(text, sizeof text, "%04d-%02u-%02uT%02d:%02d:%02d.%03dZ",
+                static_cast<int>(date.year()), static_cast<unsigned>(date.month()),
+                static_cast<unsigned>(date.day()), static_cast<int>(time.hours().count()),
+                static_cast<int>(time.minutes().count()), static_cast<int>(time.seconds().count()),
+                static_cast<int>(time.subseconds().count()));
+  return text;
+}
+
+// The newest frame's age at the tick the status shows; null before the first frame.
+json frame_age_ms(const StatusSnapshot& s) {
+  if (s.frame.stamp == TimePoint{} || s.at < s.frame.stamp) return nullptr;
+  return std::chrono::duration<double, std::milli>(s.at - s.frame.stamp).count();
+}
+
+json pose_json(const core::Pose& p) {
+  return {{"x_mm", p.x_mm},
+          {"y_mm", p.y_mm},
+          {"heading_deg", p.heading_deg},
+          {"origin", p.from_dock ? "dock" : "start"}};
 }
 
 }  // namespace
@@ -119,32 +150,37 @@ json status_json(const StatusSnapshot& s, const std::vector<std::string>& names,
                                     : "?"},
                   {"action", std::string(out.action.view())}};
   }
-  json j = {{"class", "STATUS"},
-            {"mode", std::string(core::name(out.mode))},
-            {"oi_mode", std::string(behave::name(f.oi_mode))},
-            {"link", std::string(name(link))},
-            {"fresh", out.fresh},
-            {"on_dock", f.charging_sources.any()},
-            {"charging", f.is_charging()},
-            {"charging_state", std::string(charging_state_name(f.charging_state))},
-            {"battery",
-             {{"voltage_mv", f.voltage_mv},
-              {"current_ma", f.current_ma},
-              {"charge_mah", f.battery_charge_mah},
-              {"capacity_mah", f.battery_capacity_mah},
-              {"temperature_c", f.temperature_c},
-              {"percent", percent}}},
-            {"in_control", in_control},
-            {"action", std::string(out.action.view())},
-            {"vetoed_by", out.vetoed_by == core::Veto::none
-                              ? json(nullptr)
-                              : json(std::string(core::name(out.vetoed_by)))},
-            {"drive",
-             {{"left_mm_s", out.drive.left_mm_s},
-              {"right_mm_s", out.drive.right_mm_s},
-              {"sent", out.send_drive}}},
-            {"behaviours", behaviours},
-            {"sensors", sensors_json(f)}};
+  json j = {
+      {"class", "STATUS"},
+      {"time", s.wall_at == std::chrono::system_clock::time_point{} ? json(nullptr)
+                                                                    : json(utc_text(s.wall_at))},
+      {"frame_age_ms", frame_age_ms(s)},
+      {"mode", std::string(core::name(out.mode))},
+      {"oi_mode", std::string(behave::name(f.oi_mode))},
+      {"link", std::string(name(link))},
+      {"fresh", out.fresh},
+      {"on_dock", f.charging_sources.any()},
+      {"charging", f.is_charging()},
+      {"charging_state", std::string(charging_state_name(f.charging_state))},
+      {"battery",
+       {{"voltage_mv", f.voltage_mv},
+        {"current_ma", f.current_ma},
+        {"charge_mah", f.battery_charge_mah},
+        {"capacity_mah", f.battery_capacity_mah},
+        {"temperature_c", f.temperature_c},
+        {"percent", percent}}},
+      {"in_control", in_control},
+      {"action", std::string(out.action.view())},
+      {"vetoed_by", out.vetoed_by == core::Veto::none
+                        ? json(nullptr)
+                        : json(std::string(core::name(out.vetoed_by)))},
+      {"drive",
+       {{"left_mm_s", out.drive.left_mm_s},
+        {"right_mm_s", out.drive.right_mm_s},
+        {"sent", out.send_drive}}},
+      {"pose", pose_json(s.pose)},
+      {"behaviours", behaviours},
+      {"sensors", sensors_json(f)}};
   overlay_stall(j, control);
   return j;
 }

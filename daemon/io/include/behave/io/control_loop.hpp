@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "behave/core/controller.hpp"
+#include "behave/core/dock_pose.hpp"
 #include "behave/core/histogram.hpp"
 #include "behave/io/frame_signal.hpp"
 #include "behave/io/mailbox.hpp"
@@ -63,6 +64,8 @@ struct LoopStats {
 // What the API and the notify STATUS line show; values, no strings.
 struct StatusSnapshot {
   TimePoint at{};
+  std::chrono::system_clock::time_point wall_at{};  // the same instant, for STATUS's "time"
+  core::Pose pose;                                  // from the encoders, the dock its origin
   core::ControlOutput output;
   SensorFrame frame;
   std::size_t behaviour_count = 0;
@@ -138,6 +141,7 @@ class ControlLoop {
   std::unique_ptr<BehaviourSet> retiring_;  // waiting for room in retired_set
   LoopStats stats_;
   StatusSnapshot snapshot_;
+  core::DockPose pose_;
 };
 
 }  // namespace behave::io

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Copyright (c) 2026, The behave authors
 #pragma once
-// Heading and distance from the wheel encoders (packets 43/44), which the docking strategies
-// trust more than the robot's own angle packet (create2-oi.md §7: it under-reports turns).
+// Heading, distance and position from the wheel encoders (packets 43/44), which the shipped
+// behaviours and the daemon's STATUS pose trust more than the robot's own angle packet (it
+// under-reports turns). Feed it every frame, or any later one: the counts are cumulative, so
+// a frame passed over loses nothing but the arc's curvature between the two.
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -10,7 +12,7 @@
 #include "behave/geometry.hpp"
 #include "behave/sensor_frame.hpp"
 
-namespace behave::plugins {
+namespace behave {
 
 class EncoderOdometry {
  public:
@@ -33,6 +35,9 @@ class EncoderOdometry {
     right_ = f.right_encoder_counts;
     started_ = true;
   }
+  // The next frame only seeds the counts: after a gap in which they may have wrapped or been
+  // reset (a robot power-cycled), the pose stays where it was instead of jumping.
+  void reseed() { started_ = false; }
   double heading_rad() const { return heading_rad_; }    // unwrapped: counts whole turns
   double travelled_mm() const { return travelled_mm_; }  // signed: backwards subtracts
   double driven_mm() const { return driven_mm_; }        // either way: only grows
@@ -45,4 +50,4 @@ class EncoderOdometry {
   double heading_rad_ = 0.0, travelled_mm_ = 0.0, driven_mm_ = 0.0, x_mm_ = 0.0, y_mm_ = 0.0;
 };
 
-}  // namespace behave::plugins
+}  // namespace behave
