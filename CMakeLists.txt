@@ -46,6 +46,7 @@ add_subdirectory(cli)
 add_subdirectory(plugins)
 add_subdirectory(config)
 add_subdirectory(systemd)
+add_subdirectory(python)
 include(cmake/Packaging.cmake)
 
 if(BEHAVE_BUILD_TESTS)

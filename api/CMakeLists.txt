@@ -18,6 +18,9 @@ set(BEHAVE_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/cmake/behave)
 install(TARGETS behave_sdk EXPORT behaveTargets COMPONENT dev)
 install(DIRECTORY include/behave DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev)
 install(FILES PROTOCOL.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/behave-dev COMPONENT dev)
+# The protocol's JSON Schema, for clients in any language to validate against.
+install(FILES schema/protocol.schema.json DESTINATION ${CMAKE_INSTALL_DATADIR}/behave/schema
+        COMPONENT dev)
 install(EXPORT behaveTargets NAMESPACE behave:: DESTINATION ${BEHAVE_CMAKE_INSTALL_DIR}
         COMPONENT dev)
 

@@ -16,7 +16,7 @@ set(CPACK_INSTALL_PREFIX /usr)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
 set(CPACK_DEB_COMPONENT_INSTALL ON)
-set(CPACK_COMPONENTS_ALL daemon dev)
+set(CPACK_COMPONENTS_ALL daemon dev python)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION misc)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
@@ -45,5 +45,15 @@ Header-only C++20 SDK for writing behaviour plugins: find_package(behave)
 gives the behave::sdk target and behave_add_plugin(); pkg-config module
 behave.")
 set(CPACK_DEBIAN_DEV_PACKAGE_SUGGESTS "behave (= ${PROJECT_VERSION})")
+
+set(CPACK_DEBIAN_PYTHON_PACKAGE_NAME python3-behave)
+set(CPACK_DEBIAN_PYTHON_PACKAGE_ARCHITECTURE all)
+set(CPACK_DEBIAN_PYTHON_PACKAGE_SECTION python)
+set(CPACK_DEBIAN_PYTHON_PACKAGE_DEPENDS "python3:any")
+set(CPACK_DEBIAN_PYTHON_DESCRIPTION "Python client for behaved, the iRobot Create 2 behaviour daemon
+Standard-library-only client for the daemon's socket API: status, watch,
+mode, enable, disable, drive, reload and stats, with errors as exceptions.
+Example in /usr/share/doc/python3-behave/examples.")
+set(CPACK_DEBIAN_PYTHON_PACKAGE_SUGGESTS "behave (= ${PROJECT_VERSION})")
 
 include(CPack)

@@ -35,6 +35,7 @@ endfunction()
 # The scratch prefix the install tests install into (see the end of this file).
 set(BEHAVE_TEST_PREFIX ${CMAKE_BINARY_DIR}/install-test)
 add_subdirectory(integration)
+add_subdirectory(python)
 
 # Install, package and out-of-tree SDK tests. The install into a scratch prefix is a fixture:
 # the example plugin builds against it, and the installed daemon loads that plugin by name.

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
 # Copyright (c) 2026, The behave authors
-# cpack -G DEB: both packages unpack into a scratch root with every file under /usr and /etc,
+# cpack -G DEB: the three packages (behave, behave-dev, python3-behave) unpack into a scratch root with every file under /usr and /etc,
 # the control data is right, the unpacked daemon runs on the unpacked plugins, and the
 # maintainer scripts create the user and reload systemd and udev (run against stub tools
 # that record their arguments).
@@ -14,10 +14,12 @@ rm -rf "$work" && mkdir -p "$work"
   { cat "$work/cpack.log"; fail "cpack"; }
 deb=$(ls "$work"/debs/behave_*_*.deb)
 dev=$(ls "$work"/debs/behave-dev_*_all.deb)
+py=$(ls "$work"/debs/python3-behave_*_all.deb)
 
 root=$work/root
 dpkg-deb -x "$deb" "$root"
 dpkg-deb -x "$dev" "$root"
+dpkg-deb -x "$py" "$root"
 for f in usr/bin/behaved usr/bin/behavectl usr/bin/behave-sim \
     usr/lib/behave/plugins/docking.so usr/lib/behave/plugins/obstacle_avoidance.so \
     usr/lib/behave/plugins/wall_following.so etc/behaved/behaved.toml \
@@ -30,7 +32,10 @@ for f in usr/bin/behaved usr/bin/behavectl usr/bin/behave-sim \
     usr/share/doc/behave-dev/changelog.gz usr/share/doc/behave-dev/PROTOCOL.md \
     usr/share/behave/worlds/seed-arena.toml \
     usr/include/behave/plugin.hpp usr/share/cmake/behave/behaveConfig.cmake \
-    usr/share/pkgconfig/behave.pc; do
+    usr/share/pkgconfig/behave.pc usr/share/behave/schema/protocol.schema.json \
+    usr/lib/python3/dist-packages/behave/__init__.py usr/lib/python3/dist-packages/behave/client.py \
+    usr/share/doc/python3-behave/examples/drive_square.py usr/share/doc/python3-behave/copyright \
+    usr/share/doc/python3-behave/changelog.gz; do
   expect_file "$root/$f"
 done
 # The packaged pkg-config file names /usr itself, and local plugins go outside the package's
@@ -54,6 +59,13 @@ for script in postinst prerm postrm; do
   sh -n "$control/$script" || fail "$script has a syntax error"
 done
 [ "$(dpkg-deb -f "$dev" Architecture)" = all ] || fail "behave-dev is architecture-dependent"
+[ "$(dpkg-deb -f "$py" Architecture)" = all ] || fail "python3-behave is architecture-dependent"
+dpkg-deb -f "$py" Depends | grep -q python3 || fail "python3-behave does not depend on python3"
+dpkg-deb -c "$py" | grep -q __pycache__ && fail "byte-compiled files in python3-behave"
+# The unpacked client imports with Debian's python3 and nothing but the standard library.
+/usr/bin/python3 -I -c "import sys; sys.path.insert(0, '$root/usr/lib/python3/dist-packages')
+import behave; assert behave.__file__.startswith('$root'), behave.__file__
+assert callable(behave.connect)" || fail "the unpacked python3-behave does not import"
 
 # The unpacked daemon finds the unpacked plugins (its prefix is $root/usr).
 out=$("$root/usr/bin/behaved" --check-config --config "$root/etc/behaved/behaved.toml" 2>&1) ||
@@ -66,9 +78,9 @@ for so in "$root"/usr/lib/behave/plugins/*.so; do
   [ "$exported" = behave_plugin_descriptor ] || fail "$(basename "$so") exports: $exported"
 done
 
-# lintian: no error and no warning on either package (informational tags are not checked).
+# lintian: no error and no warning on any package (informational tags are not checked).
 if command -v lintian >/dev/null; then
-  lintian --fail-on error,warning "$deb" "$dev" >"$work/lintian.log" 2>&1 ||
+  lintian --fail-on error,warning "$deb" "$dev" "$py" >"$work/lintian.log" 2>&1 ||
     { cat "$work/lintian.log"; fail "lintian"; }
   grep -E "^[EW]: " "$work/lintian.log" && fail "lintian errors or warnings"
   echo "package_test: lintian: 0 errors, 0 warnings"
