@@ -11,6 +11,15 @@ find_package(behave 0.1 REQUIRED)
 behave_add_plugin(cruise cruise.cpp)
 target_compile_options(cruise PRIVATE -Wall -Wextra -Wpedantic -Werror)
 
+# Its own unit test: the plugin's source and the SDK's helper (behave/testing.hpp), no robot.
+include(CTest)
+if(BUILD_TESTING)
+  add_executable(cruise_test cruise_test.cpp cruise.cpp)
+  target_link_libraries(cruise_test PRIVATE behave::sdk)
+  target_compile_options(cruise_test PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  add_test(NAME cruise_test COMMAND cruise_test)
+endif()
+
 # BEHAVE_LOCAL_PLUGIN_DIR is where behaved finds your plugins by name: /usr/local/lib/behave/
 # plugins for the packaged behaved (searched before the package's own directory).
 install(TARGETS cruise LIBRARY DESTINATION ${BEHAVE_LOCAL_PLUGIN_DIR})

@@ -13,6 +13,10 @@ cp -r "$source_dir/examples/plugin" "$work/src"
 
 cmake -S "$work/src" -B "$work/build" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
 cmake --build "$work/build" >/dev/null
+# Its own unit test, on the SDK's helper, passes.
+(cd "$work/build" && ctest --output-on-failure) >"$work/ctest.log" 2>&1 ||
+  { cat "$work/ctest.log"; fail "the example plugin's own test"; }
+grep -q "1 tests passed\|100% tests passed" "$work/ctest.log" || fail "cruise_test did not run"
 cmake --install "$work/build" >/dev/null
 expect_file "$prefix/lib/behave/plugins/cruise.so"
 only_descriptor() {
