@@ -16,7 +16,8 @@ behave_unit_test(unit_oi
   oi/commands_test.cpp
   oi/command_reader_test.cpp
   oi/stream_parser_test.cpp
-  oi/decode_test.cpp)
+  oi/decode_test.cpp
+  oi/recording_test.cpp)
 target_link_libraries(unit_oi PRIVATE behave::oi)
 
 behave_unit_test(unit_sim
