@@ -4,8 +4,9 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 include(GNUInstallDirs)
 
-add_executable(behavectl main.cpp client.cpp format.cpp)
-target_link_libraries(behavectl PRIVATE behave::sdk CLI11::CLI11 nlohmann_json::nlohmann_json)
+add_executable(behavectl main.cpp client.cpp format.cpp record.cpp)
+target_link_libraries(behavectl PRIVATE behave::sdk behave::oi CLI11::CLI11
+                                        nlohmann_json::nlohmann_json)
 target_compile_definitions(behavectl PRIVATE BEHAVE_VERSION="${PROJECT_VERSION}")
 behave_warnings(behavectl)
 

@@ -12,6 +12,7 @@
 #include "behave/socket_path.hpp"
 #include "client.hpp"
 #include "format.hpp"
+#include "record.hpp"
 
 namespace {
 
@@ -155,6 +156,14 @@ int main(int argc, char** argv) {
       app.add_subcommand("reload", "re-read the config (like SIGHUP); fails if it was refused");
   auto* stats =
       app.add_subcommand("stats", "loop timing, behaviour step times, link and API counters");
+  behave::cli::RecordOptions recording;
+  auto* record_cmd = app.add_subcommand(
+      "record", "write a recording of the link and the decisions to FILE, until interrupted");
+  record_cmd->add_option("FILE", recording.path, "the recording to write (docs/recording.md)")
+      ->required();
+  record_cmd->add_option("--duration", recording.duration_s, "stop after this many seconds")
+      ->check(CLI::PositiveNumber);
+  record_cmd->add_flag("--quiet", recording.quiet, "no summary on stderr at the end");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -180,5 +189,6 @@ int main(int argc, char** argv) {
   if (*disable) return simple(client, o, {{"class", "disable"}, {"name", o.argument}}, nullptr);
   if (*drive_cmd) return drive(client, o);
   if (*reload) return simple(client, o, {{"class", "reload"}}, nullptr);
+  if (*record_cmd) return behave::cli::record(client, recording, interrupted);
   return exit_usage;
 }

@@ -37,6 +37,7 @@ add_library(behave_io STATIC
   io/src/robot_wire.cpp
   io/src/log.cpp
   io/src/notify.cpp
+  io/src/recorder.cpp
   io/src/serial_link.cpp
   io/src/status_json.cpp)
 target_include_directories(behave_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io/include)

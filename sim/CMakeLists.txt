@@ -8,6 +8,7 @@ add_library(behave_sim STATIC
   src/geometry.cpp
   src/oi_state.cpp
   src/pty.cpp
+  src/replay.cpp
   src/robot_body.cpp
   src/sensors.cpp
   src/serve.cpp

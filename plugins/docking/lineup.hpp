@@ -33,9 +33,9 @@
 #include <numbers>
 #include <optional>
 
-#include "behave/encoder_odometry.hpp"
 #include "../common/units.hpp"
 #include "behave/behaviour.hpp"
+#include "behave/encoder_odometry.hpp"
 
 namespace behave::plugins {
 

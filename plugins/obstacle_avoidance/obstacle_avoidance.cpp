@@ -12,9 +12,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "behave/encoder_odometry.hpp"
 #include "../common/trail.hpp"
 #include "../common/units.hpp"
+#include "behave/encoder_odometry.hpp"
 #include "behave/geometry.hpp"
 #include "behave/param_binder.hpp"
 #include "behave/plugin.hpp"

@@ -10,10 +10,10 @@
 #include <cmath>
 #include <random>
 
-#include "behave/encoder_odometry.hpp"
 #include "../common/turn_history.hpp"
 #include "../common/units.hpp"
 #include "../common/visit_map.hpp"
+#include "behave/encoder_odometry.hpp"
 #include "behave/geometry.hpp"
 #include "behave/param_binder.hpp"
 #include "behave/plugin.hpp"

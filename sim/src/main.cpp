@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "behave/core/install_layout.hpp"
+#include "behave/sim/replay.hpp"
 #include "behave/sim/run_command.hpp"
 #include "behave/sim/serve.hpp"
 #include "behave/sim/world_loader.hpp"
@@ -137,6 +138,22 @@ int main(int argc, char** argv) {
   run->add_flag("--json", run_options.json, "one JSON object per trial, then a summary");
   run->add_option("--svg", run_options.svg_dir, "write each trial's path as DIR/trial-SEED.svg");
 
+  behave::sim::ReplayOptions replay_options;
+  auto* replay = app.add_subcommand(
+      "replay", "serve a recording's robot bytes on a pty at their recorded pace (as gpsfake)");
+  replay->add_option("FILE", replay_options.recording_path, "a recording (docs/recording.md)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  replay->add_option("--link", replay_options.link_path, "path of the device link")
+      ->capture_default_str();
+  replay->add_option("--speed", replay_options.speed, "recorded seconds per second")
+      ->check(CLI::Range(0.01, 1000.0))
+      ->capture_default_str();
+  bool replay_at_once = false;
+  replay->add_flag("--no-wait", replay_at_once,
+                   "start at once, not when the host first writes (its Start)");
+  replay->add_flag("--echo", replay_options.echo, "print what the host writes");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -147,5 +164,10 @@ int main(int argc, char** argv) {
   if (*serve)
     return run_serve(world_path, overrides, sim_options, serve_options, seed->count() > 0);
   if (*run) return behave::sim::run_command(run_options);
+  if (*replay) {
+    replay_options.wait_for_host = !replay_at_once;
+    install_stop_signals();
+    return behave::sim::replay(replay_options, stop_requested);
+  }
   return 2;
 }

@@ -16,9 +16,9 @@ target_compile_definitions(integration_daemon PRIVATE
 add_dependencies(integration_daemon behaved docking obstacle_avoidance wall_following test_scripted test_wrong_abi test_hostile test_null_create
                  test_throwing_create test_throwing_static test_versioned_1 test_versioned_2)
 
-behave_integration_test(integration_api api_test.cpp behavectl_test.cpp)
+behave_integration_test(integration_api api_test.cpp behavectl_test.cpp replay_test.cpp)
 find_package(nlohmann_json 3.11 REQUIRED)
-target_link_libraries(integration_api PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(integration_api PRIVATE nlohmann_json::nlohmann_json behave::oi)
 target_compile_definitions(integration_api PRIVATE
   BEHAVE_DAEMON_BIN="$<TARGET_FILE:behaved>"
   BEHAVE_CTL_BIN="$<TARGET_FILE:behavectl>"

@@ -67,7 +67,7 @@ TEST(Api, GreetsEveryClientWithTheProtocolVersion) {
   ASSERT_TRUE(version);
   EXPECT_EQ((*version)["class"], "VERSION");
   EXPECT_EQ((*version)["proto_major"], 1);
-  EXPECT_EQ((*version)["proto_minor"], 0);
+  EXPECT_EQ((*version)["proto_minor"], 1);  // 1.1: record, and STATUS time, frame age, pose
   EXPECT_EQ((*version)["release"], "0.1.0");
 }
 

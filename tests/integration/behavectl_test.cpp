@@ -8,8 +8,11 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <set>
 
+#include "behave/oi/recording.hpp"
 #include "support/daemon_rig.hpp"
 
 namespace behave {
@@ -62,6 +65,65 @@ TEST(Behavectl, StatusPrintsAnAlignedTable) {
   EXPECT_THAT(out, ::testing::ContainsRegex("pose          x -?[0-9]+ mm  y -?[0-9]+ mm  heading"));
   EXPECT_THAT(out, HasSubstr("behaviour             enabled  state"));
   EXPECT_THAT(out, HasSubstr("drive                 yes      in control"));
+}
+
+// Every record of a file, read back with the format's own checks.
+std::vector<oi::Record> read_recording(const std::string& path, std::string& ended) {
+  std::ifstream in(path, std::ios::binary);
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                        std::istreambuf_iterator<char>());
+  oi::RecordingDecoder decoder;
+  auto records = decoder.feed(bytes);
+  ended = decoder.finish();
+  return records;
+}
+
+// The recording holds both directions of the link and a decision for every tick, each on
+// the frame it was taken on.
+TEST(Behavectl, RecordWritesTheLinkBothWaysAndEveryDecision) {
+  Ctl ctl;
+  ASSERT_TRUE(ctl.up);
+  const auto file = ctl.rig.dir() + "/run.bhr";
+  const auto [code, out] = ctl.run({"record", file, "--duration", "2"});
+  EXPECT_EQ(code, 0) << ctl.last->stderr_text();
+  EXPECT_THAT(ctl.last->stderr_text(), ::testing::ContainsRegex("recorded [0-9]+ bytes in 2"));
+  std::string ended;
+  const auto records = read_recording(file, ended);
+  EXPECT_EQ(ended, "");  // it stops on a record boundary
+  ASSERT_FALSE(records.empty());
+  ASSERT_EQ(records.front().kind, oi::RecordKind::meta);
+  const auto meta = nlohmann::json::parse(records.front().text());
+  EXPECT_EQ(meta["source"], "behaved");
+  EXPECT_EQ(meta["behaviours"], nlohmann::json::array({"drive"}));
+  std::set<std::int64_t> frame_arrivals;
+  std::size_t robot_bytes = 0, drives = 0, decisions = 0, on_a_frame = 0;
+  for (const auto& r : records) {
+    if (r.kind == oi::RecordKind::from_robot) {
+      frame_arrivals.insert(r.at.count());
+      robot_bytes += r.payload.size();
+    }
+    if (r.kind == oi::RecordKind::to_robot && r.payload.size() == 5 && r.payload[0] == 145) {
+      EXPECT_EQ(r.payload, (std::vector<std::uint8_t>{145, 0, 100, 0, 100}));
+      ++drives;
+    }
+    if (r.kind != oi::RecordKind::decision) continue;
+    ++decisions;
+    const std::string text(r.text());
+    EXPECT_THAT(text, ::testing::StartsWith("auto drive scripted - 100.0 100.0 1 ")) << text;
+    on_a_frame += frame_arrivals.count(std::stoll(text.substr(text.rfind(' ') + 1)));
+  }
+  // Two seconds at 66.7 Hz: some 130 ticks, a frame of about 80 bytes each (copies included).
+  EXPECT_GT(decisions, 100U);
+  EXPECT_GT(drives, 100U);
+  EXPECT_GT(robot_bytes, 100U * 60U);
+  EXPECT_GE(on_a_frame, decisions - 2);  // each names a frame recorded before it
+}
+
+TEST(Behavectl, RecordRefusesAFileItCannotWrite) {
+  Ctl ctl;
+  const auto [code, out] = ctl.run({"record", "/nonexistent/dir/run.bhr", "--duration", "1"});
+  EXPECT_EQ(code, 1);
+  EXPECT_THAT(ctl.last->stderr_text(), HasSubstr("cannot write /nonexistent/dir/run.bhr"));
 }
 
 TEST(Behavectl, JsonPrintsTheDaemonsObjectsOnePerLine) {

@@ -9,6 +9,7 @@ endif()
 set(python_env
   BEHAVE_SIM_BIN=$<TARGET_FILE:behave-sim>
   BEHAVE_DAEMON_BIN=$<TARGET_FILE:behaved>
+  BEHAVE_CTL_BIN=$<TARGET_FILE:behavectl>
   BEHAVE_PLUGIN_DIR=${CMAKE_BINARY_DIR}/plugins
   BEHAVE_SOURCE_DIR=${PROJECT_SOURCE_DIR}
   PYTHONPATH=${PROJECT_SOURCE_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}
@@ -21,6 +22,7 @@ foreach(test
     test_client.ClientTest.test_drive_in_manual_mode_moves_the_robot_and_watch_shows_it
     test_client.ClientTest.test_watch_yields_the_events_of_a_change
     test_client.ConnectTest.test_a_missing_socket_names_the_path_tried
+    test_client.ReplayTest.test_the_client_reads_a_replayed_robot
     test_client.ExampleTest.test_drive_square_closes_its_square
     test_schema.SchemaTest.test_every_message_the_daemon_sent_is_valid
     test_schema.SchemaTest.test_the_session_made_every_kind_of_message

@@ -12,6 +12,7 @@ import time
 
 SIM = os.environ.get("BEHAVE_SIM_BIN", "behave-sim")
 DAEMON = os.environ.get("BEHAVE_DAEMON_BIN", "behaved")
+CTL = os.environ.get("BEHAVE_CTL_BIN", "behavectl")
 PLUGINS = os.environ.get("BEHAVE_PLUGIN_DIR", "")
 SOURCE = os.environ.get("BEHAVE_SOURCE_DIR", ".")
 
@@ -40,7 +41,8 @@ def wait_for(predicate, timeout_s, what):
 
 
 class Rig:
-    def __init__(self, world=OPEN_ROOM, start_mode="idle"):
+    def __init__(self, world=OPEN_ROOM, start_mode="idle", replay=None):
+        """The simulator in `world`, or with `replay` a recording served by behave-sim replay."""
         self.dir = tempfile.mkdtemp(prefix="behave-py-")
         self.link = os.path.join(self.dir, "create2")
         self.socket = os.path.join(self.dir, "behaved.sock")
@@ -48,9 +50,9 @@ class Rig:
         with open(world_path, "w") as f:
             f.write(world)
         self._logs = [open(os.path.join(self.dir, name), "w") for name in ("sim.log", "behaved.log")]
-        self.sim = subprocess.Popen(
-            [SIM, "serve", "--world", world_path, "--link", self.link],
-            stdout=subprocess.DEVNULL, stderr=self._logs[0])
+        serve = ["replay", replay] if replay else ["serve", "--world", world_path]
+        self.sim = subprocess.Popen([SIM] + serve + ["--link", self.link],
+                                    stdout=subprocess.DEVNULL, stderr=self._logs[0])
         wait_for(lambda: os.path.exists(self.link), 10, "the simulator's pty")
         config = os.path.join(self.dir, "behaved.toml")
         with open(os.path.join(SOURCE, "config", "behaved.toml")) as f:
@@ -71,6 +73,11 @@ class Rig:
         except AssertionError:
             self.close()
             raise
+
+    def record(self, path, seconds):
+        """behavectl record, for `seconds`."""
+        subprocess.run([CTL, "--socket", self.socket, "record", path, "--duration", str(seconds),
+                        "--quiet"], check=True, timeout=seconds + 30)
 
     def log(self):
         with open(self.log_path) as f:

@@ -94,6 +94,35 @@ class ConnectTest(unittest.TestCase):
         self.assertIn("is behaved running", str(missing.exception))
 
 
+class ReplayTest(unittest.TestCase):
+    """The client against behaved running on a replay of a recorded robot."""
+
+    def test_the_client_reads_a_replayed_robot(self):
+        live = Rig(start_mode="auto")
+        try:
+            with behave.connect(live.socket) as robot:
+                wait_for(lambda: link_up(robot), 15, "the link to come up")
+                recording = os.path.join(live.dir, "live.bhr")
+                live.record(recording, 2)
+                live_counts = robot.status()["sensors"]["left_encoder_counts"]
+            replayed = Rig(replay=recording)
+            try:
+                with behave.connect(replayed.socket) as robot:
+                    wait_for(lambda: link_up(robot), 15, "the replayed link to come up")
+                    seen = set()
+                    for message in robot.watch(rate_hz=20, timeout=5):
+                        if message["class"] != "STATUS" or message["link"] != "up":
+                            break  # the recording ended: the cable is pulled
+                        seen.add(message["sensors"]["left_encoder_counts"])
+                # The recorded robot was driving: its counts moved, and they are the live ones.
+                self.assertGreater(len(seen), 5)
+                self.assertLess(min(abs(c - live_counts) for c in seen), 2000)
+            finally:
+                replayed.close()
+        finally:
+            live.close()
+
+
 class ExampleTest(unittest.TestCase):
     """The shipped example drives its square and comes back near where it started."""
 

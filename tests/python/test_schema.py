@@ -86,6 +86,11 @@ class SchemaTest(unittest.TestCase):
             except behave.RequestError:
                 pass
         robot.mode("idle")
+        # A recording's reply and its REC lines, then the recording stopped.
+        robot.request({"class": "record"})
+        while robot._receive()["class"] != "REC":  # its header follows the reply
+            pass
+        robot.request({"class": "record", "enable": False})
         # The link drops and comes back: link_down and link_up, stale and fresh sensors.
         rig.sim.send_signal(19)  # SIGSTOP: the robot stops streaming
         seen = set()
@@ -111,7 +116,8 @@ class SchemaTest(unittest.TestCase):
         kinds = {kind(m) for m in self.robot.received}
         for expected in [("VERSION", None), ("STATUS", None), ("STATS", None), ("WATCH", None),
                          ("ERROR", None), ("OK", "mode"), ("OK", "enable"), ("OK", "disable"),
-                         ("OK", "drive"), ("OK", "reload"), ("EVENT", "mode_changed"),
+                         ("OK", "drive"), ("OK", "reload"), ("RECORD", None), ("REC", None),
+                         ("EVENT", "mode_changed"),
                          ("EVENT", "stale_sensors"), ("EVENT", "sensors_fresh")]:
             self.assertIn(expected, kinds)
         watch_replies = {m["enable"] for m in self.robot.received if m["class"] == "WATCH"}

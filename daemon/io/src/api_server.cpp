@@ -2,6 +2,8 @@
 // Copyright (c) 2026, The behave authors
 #include "behave/io/api_server.hpp"
 
+#include "behave/sensor_frame.hpp"
+
 #include <grp.h>
 #include <pwd.h>
 #include <sys/socket.h>
@@ -234,6 +236,32 @@ void ApiServer::broadcast(const json& event) {
   auto sessions = sessions_;  // a send may drop a slow client and change the set
   for (const auto& s : sessions) {
     if (s->watching()) s->send(event);
+  }
+}
+
+std::shared_ptr<const std::string> ApiServer::recording_line(
+    std::span<const std::uint8_t> records) const {
+  return std::make_shared<const std::string>(R"({"class":"REC","data":")" +
+                                             oi::base64_encode(records) + "\"}\n");
+}
+
+std::vector<std::uint8_t> ApiServer::recording_header() {
+  std::vector<std::uint8_t> out;
+  oi::append_recording_header(out);
+  auto meta = backend_.recording_meta();
+  meta["source"] = "behaved";
+  meta["release"] = BEHAVE_VERSION;
+  oi::append_record(out, oi::RecordKind::meta, behave::Clock::now().time_since_epoch(),
+                    meta.dump(-1, ' ', false, json::error_handler_t::replace));
+  return out;
+}
+
+void ApiServer::send_recording(std::span<const std::uint8_t> records) {
+  if (recorders_ == 0 || records.empty()) return;
+  const auto line = recording_line(records);
+  auto sessions = sessions_;  // a send may drop a slow client and change the set
+  for (const auto& s : sessions) {
+    if (s->recording()) s->send(line);
   }
 }
 

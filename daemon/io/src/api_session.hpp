@@ -13,6 +13,7 @@
 
 #include "behave/io/api_server.hpp"
 #include "behave/io/log.hpp"
+#include "behave/oi/recording.hpp"
 
 namespace behave::io {
 
@@ -98,6 +99,7 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
   }
 
   bool watching() const { return watching_; }
+  bool recording() const { return recording_; }
   // The server's watch timer, at the top rate: a STATUS if this watcher's turn has come
   // (within half the top period, so a watcher at the top rate gets every one).
   void feed_watch(WatchClock::time_point now, std::chrono::nanoseconds top_period) {
@@ -110,6 +112,7 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
   void close() {
     if (closed_) return;
     closed_ = true;
+    stop_recording();
     boost::system::error_code ignored;
     idle_timer_.cancel();
     socket_.close(ignored);
@@ -136,7 +139,7 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
       auto self = weak.lock();
       if (ec || !self || self->closed_) return;
       const auto silent = asio::steady_timer::clock_type::now() - self->last_line_at_;
-      if (self->watching_ || !self->reading_) return self->arm_idle_timer(idle);
+      if (self->watching_ || self->recording_ || !self->reading_) return self->arm_idle_timer(idle);
       if (silent < idle) return self->arm_idle_timer(idle - silent);
       ++self->server_.counters_.closed_idle;
       self->send(error_reply("idle for " +
@@ -206,6 +209,7 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
       send(line_with_id(server_.backend_.status_line(), request->id));
     } else {
       send(answer(*request));
+      send_header_if_due();
     }
     return true;
   }
@@ -214,6 +218,7 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
     using Kind = core::ApiRequest::Kind;
     auto& backend = server_.backend_;
     if (r.kind == Kind::watch) return watch(r);
+    if (r.kind == Kind::record) return record(r);
     return with_id(backend.stats(), r.id);
   }
 
@@ -254,6 +259,35 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
         json{{"class", "WATCH"}, {"enable", watching_}, {"rate_hz", watching_ ? rate : 0.0}}, r.id);
   }
 
+  // The reply, then this session's own file header and meta record; the records follow as
+  // REC lines, each holding whole records, so a client that appends them has a recording
+  // that ends on a record boundary whenever it stops.
+  json record(const core::ApiRequest& r) {
+    if (r.record_on && !recording_) {
+      recording_ = true;
+      ++server_.recorders_;
+      pending_header_ = true;
+    } else if (!r.record_on) {
+      stop_recording();
+    }
+    return with_id(
+        json{{"class", "RECORD"}, {"enable", recording_}, {"format", oi::recording_version}}, r.id);
+  }
+  void stop_recording() {
+    if (!recording_) return;
+    recording_ = false;
+    --server_.recorders_;
+  }
+
+ public:
+  // After the RECORD reply: the header and meta record go first, once.
+  void send_header_if_due() {
+    if (!pending_header_ || closed_) return;
+    pending_header_ = false;
+    send(server_.recording_line(server_.recording_header()));
+  }
+
+ private:
   void write_next() {
     asio::async_write(
         socket_, asio::buffer(*writes_.front()),
@@ -284,6 +318,8 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
   unsigned uid_ = 65534, gid_ = 65534;
   bool privileged_ = false;
   bool watching_ = false;
+  bool recording_ = false;
+  bool pending_header_ = false;
   bool closed_ = false;
   bool shutdown_after_writes_ = false;
   bool reading_ = false;  // waiting for the client's next line (not for a change's answer)

@@ -49,6 +49,7 @@ int ControlApi::behaviour_index(const std::string& name) const {
 
 void ControlApi::change(const core::ApiRequest& r, ChangeDone done) {
   using Kind = core::ApiRequest::Kind;
+  if (sources_.asked) sources_.asked(r);
   core::ControlRequest request;
   switch (r.kind) {
     case Kind::mode:

@@ -138,6 +138,12 @@ void Daemon::start_link() {
   link.reconnect_max = ms_from(config_.reconnect_max_s * 1000);
   link.trace_frames_path = options_.trace_frames_path;
   link.wire = &channels_.wire;
+  link.tap = [this](oi::RecordKind kind, std::span<const std::uint8_t> bytes, TimePoint at) {
+    if (!recording()) return;
+    if (kind == oi::RecordKind::from_robot) recorder_.from_robot(bytes, at);
+    if (kind == oi::RecordKind::to_robot) recorder_.to_robot(bytes, at);
+    if (recorder_.full()) flush_recording();
+  };
   link.mode_at_start = [this]() -> std::optional<oi::Bytes> {
     // Before the first tick the config's start mode, then the mode the last tick ran in.
     const auto mode =
@@ -160,7 +166,11 @@ Status Daemon::open_api() {
                      [this] { return stats(); },
                      [this](ChangeDone done) { reload(std::move(done)); },
                      [this] { return control_word(); },
-                     [this] { channels_.status.take(status_); }};
+                     [this] { channels_.status.take(status_); },
+                     [this] { return recording_meta(); },
+                     [this](const core::ApiRequest& r) {
+                       if (recording()) recorder_.request(r, Clock::now());
+                     }};
   control_api_ = std::make_unique<ControlApi>(io_, channels_, std::move(sources));
   ApiSettings api;
   api.path = config_.socket_path.empty() ? default_socket_path_to_create() : config_.socket_path;
@@ -343,6 +353,7 @@ void Daemon::drain_outputs() {
   for (std::size_t i = 0; i < count; ++i)
     act(drained_[i]);
   link_->flushed_when_written(handed);
+  flush_recording();
   std::unique_ptr<BehaviourSet> retired;
   while (channels_.retired_set.pop(retired))
     retired.reset();  // destroyed here, off the control thread
@@ -356,11 +367,44 @@ void Daemon::act(const TickOutput& out) {
   events_->tick(out, status_);
   if (!out.on_wire) {
     for (const auto& command : out.commands)
-      link_->send(bytes_of(command));
+      link_->send(bytes_of(command));  // recorded by the link's tap once written
   }
   const TimePoint written = out.on_wire ? out.written_at : Clock::now();
+  if (recording()) {
+    if (out.on_wire) {
+      for (const auto& command : out.commands)
+        recorder_.to_robot(bytes_of(command), out.written_at);
+    }
+    recorder_.decision(out, names_, written);
+  }
   if (out.send_drive && out.fresh) sense_to_act_.record(written - out.frame_stamp);
   control_api_->answer(out.replies);
+}
+
+bool Daemon::recording() {
+  const bool anyone = api_ && api_->recorders() > 0;
+  if (anyone != recorder_.active()) recorder_.set_active(anyone);
+  return anyone;
+}
+
+void Daemon::flush_recording() {
+  if (!recording() || !recorder_.has_pending()) return;
+  const auto records = recorder_.take();
+  api_->send_recording(records);
+}
+
+// What a player or a lockstep replay needs to read the recording as this daemon did.
+nlohmann::json Daemon::recording_meta() const {
+  const auto utc = std::chrono::system_clock::now();
+  return {{"started_unix_ns",
+           std::chrono::duration_cast<std::chrono::nanoseconds>(utc.time_since_epoch()).count()},
+          {"baud", config_.baud},
+          {"stream_packets", config_.stream_packets},
+          {"stream_copies", link_ ? link_->counters().stream_copies : config_.stream_copies},
+          {"period_ms", config_.period_ms},
+          {"oi_mode", config_.oi_mode},
+          {"config", options_.config_path},
+          {"behaviours", names_}};
 }
 
 // Checked and loaded on the reload worker, off both hot threads; the control thread swaps

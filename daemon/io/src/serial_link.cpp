@@ -262,6 +262,7 @@ void SerialLink::hold_until(std::size_t bytes) {
 void SerialLink::take(std::span<const std::uint8_t> bytes) {
   counters_.bytes_read += bytes.size();
   const auto arrived = Clock::now();
+  if (settings_.tap) settings_.tap(oi::RecordKind::from_robot, bytes, arrived);
   const auto fed = stream_.feed(bytes, arrived, [this](const SensorFrame& f) {
     if (frame_trace_) trace(stream_.handed_on());
     on_frame_(f);
@@ -323,6 +324,7 @@ void SerialLink::write_next() {
           return;
         }
         ++counters_.commands_written;
+        if (settings_.tap) settings_.tap(oi::RecordKind::to_robot, writes_.front(), Clock::now());
         writes_.pop_front();
         write_next();
       });
@@ -336,6 +338,7 @@ void SerialLink::write_now(const std::vector<oi::Bytes>& commands) {
   for (const auto& c : commands) {
     asio::write(port_, asio::buffer(c), ec);
     if (ec) break;
+    if (settings_.tap) settings_.tap(oi::RecordKind::to_robot, c, Clock::now());
   }
   if (!held) release_wire();
 }

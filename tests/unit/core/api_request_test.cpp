@@ -34,11 +34,17 @@ TEST(ApiRequest, ParsesEveryClass) {
   EXPECT_EQ(watch->rate_hz, 20);
   EXPECT_EQ(watch->id, "w1");
   EXPECT_FALSE(parse_api_request(R"({"class":"watch","enable":false})")->watch_on);
+  auto record = parse_api_request(R"({"class":"record"})");
+  ASSERT_TRUE(record);
+  EXPECT_EQ(record->kind, Kind::record);
+  EXPECT_TRUE(record->record_on);
+  EXPECT_FALSE(parse_api_request(R"({"class":"record","enable":false})")->record_on);
 }
 
 TEST(ApiRequest, OnlyChangesNeedPermission) {
   EXPECT_FALSE(parse_api_request(R"({"class":"status"})")->changes());
   EXPECT_FALSE(parse_api_request(R"({"class":"watch"})")->changes());
+  EXPECT_FALSE(parse_api_request(R"({"class":"record"})")->changes());  // the link, as read
   EXPECT_TRUE(parse_api_request(R"({"class":"mode","mode":"idle"})")->changes());
   EXPECT_TRUE(parse_api_request(R"({"class":"reload"})")->changes());
 }
@@ -65,6 +71,7 @@ TEST(ApiRequest, EveryMalformedRequestSaysWhatIsWrong) {
   expect_error(R"({"class":"drive","left_mm_s":1,"right_mm_s":1,"for_s":-1})", "\"for_s\" must be");
   expect_error(R"({"class":"watch","rate_hz":0})", "\"rate_hz\" must be");
   expect_error(R"({"class":"watch","enable":"yes"})", "\"enable\" must be true or false");
+  expect_error(R"({"class":"record","enable":1})", "record: \"enable\" must be true or false");
   expect_error(R"({"class":"status","id":5})", "\"id\" must be a string");
 }
 

@@ -103,5 +103,19 @@ TEST(Recording, AnotherFileOrAnotherVersionIsRefused) {
   EXPECT_NE(empty.finish().find("shorter than its header"), std::string::npos);
 }
 
+TEST(Recording, Base64RoundTripsEveryLengthAndRefusesWhatIsNotBase64) {
+  EXPECT_EQ(base64_encode(std::vector<std::uint8_t>{'f', 'o', 'o', 'b'}), "Zm9vYg==");
+  std::vector<std::uint8_t> bytes;
+  for (int n = 0; n < 40; ++n) {
+    const auto text = base64_encode(bytes);
+    EXPECT_EQ(text.size() % 4, 0U);
+    EXPECT_EQ(base64_decode(text), bytes) << n;
+    bytes.push_back(static_cast<std::uint8_t>(n * 37 + 200));
+  }
+  EXPECT_FALSE(base64_decode("Zm9"));
+  EXPECT_FALSE(base64_decode("Zm9*"));
+  EXPECT_FALSE(base64_decode("Zm=v"));
+}
+
 }  // namespace
 }  // namespace behave::oi

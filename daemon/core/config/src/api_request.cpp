@@ -18,7 +18,8 @@ constexpr KindName kinds[] = {
     {ApiRequest::Kind::status, "status"},   {ApiRequest::Kind::watch, "watch"},
     {ApiRequest::Kind::mode, "mode"},       {ApiRequest::Kind::enable, "enable"},
     {ApiRequest::Kind::disable, "disable"}, {ApiRequest::Kind::drive, "drive"},
-    {ApiRequest::Kind::reload, "reload"},   {ApiRequest::Kind::stats, "stats"}};
+    {ApiRequest::Kind::reload, "reload"},   {ApiRequest::Kind::stats, "stats"},
+    {ApiRequest::Kind::record, "record"}};
 
 std::optional<double> finite_number(const json& object, const char* key) {
   const auto it = object.find(key);
@@ -81,6 +82,12 @@ Result<ApiRequest> read_fields(ApiRequest r, const json& j) {
       }
       return r;
     }
+    case Kind::record:
+      if (const auto it = j.find("enable"); it != j.end()) {
+        if (!it->is_boolean()) return Error{"record: \"enable\" must be true or false"};
+        r.record_on = it->get<bool>();
+      }
+      return r;
     default:
       return r;
   }
@@ -125,7 +132,7 @@ Result<ApiRequest> parse_api_request(std::string_view line) {
     }
   }
   return Error{"unknown class '" + text.substr(0, 64) +
-               "' (status, watch, mode, enable, disable, drive, reload, stats)"};
+               "' (status, watch, mode, enable, disable, drive, reload, stats, record)"};
 }
 
 }  // namespace behave::core

@@ -56,6 +56,11 @@ void append_record(std::vector<std::uint8_t>& out, RecordKind kind, std::chrono:
 void append_record(std::vector<std::uint8_t>& out, RecordKind kind, std::chrono::nanoseconds at,
                    std::string_view text);
 
+// The socket API carries records as base64 (RFC 4648, padded) in REC lines.
+std::string base64_encode(std::span<const std::uint8_t> bytes);
+// nullopt if the text is not padded base64.
+std::optional<std::vector<std::uint8_t>> base64_decode(std::string_view text);
+
 // Byte-fed: give it the file's bytes in any pieces; it hands on each whole, checked record.
 // At the first damaged one it stops for good and says why (and where): what came before is
 // the recording.

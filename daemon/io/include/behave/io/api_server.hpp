@@ -11,7 +11,9 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "behave/core/api_request.hpp"
 #include "behave/drive_command.hpp"
@@ -76,6 +78,8 @@ class ApiBackend {
   // mode, enable, disable, drive, reload: `done` is called once, on the I/O thread, after
   // the change took effect or was refused; a status asked for after it shows the change.
   virtual void change(const core::ApiRequest& request, ChangeDone done) = 0;
+  // What a recording's meta record says (docs/recording.md): who recorded, the link.
+  virtual nlohmann::json recording_meta() { return nlohmann::json::object(); }
 };
 
 class ApiSession;
@@ -89,6 +93,9 @@ class ApiServer {
   Status open();
   void close();
   void broadcast(const nlohmann::json& event);  // to every watching client
+  // Whole records (oi/recording.hpp), to every recording client as one REC line.
+  void send_recording(std::span<const std::uint8_t> records);
+  int recorders() const { return recorders_; }
 
   const ApiCounters& counters() const { return counters_; }
   const ApiSettings& settings() const { return settings_; }
@@ -105,6 +112,9 @@ class ApiServer {
   // watchers cost about one timer's wakes. It runs while anyone watches.
   void watch_started();
   void feed_watchers();
+  // A recording's header and meta record, for a client that starts recording.
+  std::vector<std::uint8_t> recording_header();
+  std::shared_ptr<const std::string> recording_line(std::span<const std::uint8_t> records) const;
 
   ApiBackend& backend_;
   ApiSettings settings_;
@@ -119,6 +129,7 @@ class ApiServer {
   LogLimiter denial_log_{std::chrono::seconds(10)};       // by uid: changes refused
   LogLimiter accept_error_log_{std::chrono::seconds(10)};
   ApiCounters counters_;
+  int recorders_ = 0;  // sessions recording
   unsigned control_gid_ = 0;
   bool has_control_group_ = false;
 };

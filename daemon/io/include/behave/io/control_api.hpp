@@ -32,6 +32,9 @@ struct ApiSources {
   // commands to the robot before the I/O thread drains its output, so without this a
   // status asked for in between would show the tick before what is on the wire.
   std::function<void()> refresh;
+  // For recordings: the meta record's fields, and each change as it is asked for.
+  std::function<nlohmann::json()> recording_meta = nullptr;
+  std::function<void(const core::ApiRequest&)> asked = nullptr;
 };
 
 class ControlApi : public ApiBackend {
@@ -45,6 +48,9 @@ class ControlApi : public ApiBackend {
   std::shared_ptr<const std::string> status_line() override;
   nlohmann::json stats() override;
   void change(const core::ApiRequest& request, ChangeDone done) override;
+  nlohmann::json recording_meta() override {
+    return sources_.recording_meta ? sources_.recording_meta() : nlohmann::json::object();
+  }
 
   // The control thread's replies of one tick, taken after its status snapshot.
   void answer(const core::ReplyList& replies);

@@ -19,6 +19,7 @@
 #include "behave/io/event_log.hpp"
 #include "behave/io/housekeeping.hpp"
 #include "behave/io/notify.hpp"
+#include "behave/io/recorder.hpp"
 #include "behave/io/reload_worker.hpp"
 #include "behave/io/serial_link.hpp"
 #include "behave/io/supervisor.hpp"
@@ -53,6 +54,10 @@ class Daemon {
   void on_link(LinkState state, const std::string& why);
   void wait_for_outputs();
   void drain_outputs();
+  // For recordings: whether anyone records now, and handing the records to them.
+  bool recording();
+  void flush_recording();
+  nlohmann::json recording_meta() const;
   void act(const TickOutput& out);
   void reload(ChangeDone done);
   void finish_reload(PreparedReload prepared);
@@ -95,6 +100,7 @@ class Daemon {
   std::vector<core::QuarantineRecord> persisted_;  // quarantines the store holds
   std::vector<TickOutput> drained_;                // one drain's outputs, reused
   core::Histogram sense_to_act_;                   // frame arrival to its drive being written
+  Recorder recorder_;                              // for the API's recording clients
   StatusSnapshot status_;                          // the newest the control thread published
   ChangeDone reload_done_;                         // a reload waiting for its set to run
   std::vector<std::string> reload_names_;

@@ -11,6 +11,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include "behave/io/device_watch.hpp"
 #include "behave/io/robot_wire.hpp"
 #include "behave/oi/commands.hpp"
+#include "behave/oi/recording.hpp"
 #include "behave/oi/sensor_stream.hpp"
 #include "behave/result.hpp"
 #include "behave/sensor_frame.hpp"
@@ -40,6 +42,9 @@ struct LinkSettings {
   // Shared with the control thread, which writes its ticks' commands itself while the link
   // is not writing (robot_wire.hpp); none: every command goes through the link.
   RobotWire* wire = nullptr;
+  // Sees every byte read (from_robot, as read) and every command the link writes (to_robot,
+  // once written), for recordings; none: nothing is tapped.
+  std::function<void(oi::RecordKind, std::span<const std::uint8_t>, TimePoint)> tap;
 };
 
 enum class LinkState { closed, opening, streaming, stalled };

@@ -14,7 +14,7 @@
 namespace behave::core {
 
 inline constexpr int protocol_major = 1;
-inline constexpr int protocol_minor = 0;
+inline constexpr int protocol_minor = 1;  // 1: record, STATUS time/frame_age_ms/pose
 
 // Bounds on the numbers a request may carry (beyond them a request is refused, not clamped,
 // except the watch rate, which is clamped into what the daemon serves).
@@ -24,7 +24,7 @@ inline constexpr double max_request_rate_hz = 1000;
 inline constexpr double min_watch_rate_hz = 0.1;
 
 struct ApiRequest {
-  enum class Kind { status, watch, mode, enable, disable, drive, reload, stats };
+  enum class Kind { status, watch, mode, enable, disable, drive, reload, stats, record };
   Kind kind = Kind::status;
   ModeRequest mode = ModeRequest::none;  // mode
   std::string name;                      // enable, disable
@@ -32,6 +32,7 @@ struct ApiRequest {
   std::optional<double> for_s;           // drive: how long (capped by the dead-man timeout)
   bool watch_on = true;                  // watch
   double rate_hz = 1.0;                  // watch
+  bool record_on = true;                 // record
   std::string id;                        // echoed back when given, to match replies
 
   // Whether the request changes something (and so needs a permitted peer).
