@@ -8,6 +8,7 @@ add_library(behave_sim STATIC
   src/geometry.cpp
   src/oi_state.cpp
   src/pty.cpp
+  src/recording_file.cpp
   src/replay.cpp
   src/robot_body.cpp
   src/sensors.cpp
@@ -22,7 +23,7 @@ behave_warnings(behave_sim)
 
 # The lockstep runner: the real control core and plugins against the simulated robot.
 find_package(nlohmann_json 3.11 REQUIRED)
-add_library(behave_sim_runner STATIC src/runner.cpp src/run_command.cpp)
+add_library(behave_sim_runner STATIC src/runner.cpp src/run_command.cpp src/replay_decisions.cpp)
 target_link_libraries(behave_sim_runner PUBLIC behave_sim behave::core behave::alloc
                                                nlohmann_json::nlohmann_json)
 behave_warnings(behave_sim_runner)

@@ -7,6 +7,7 @@ find_package(nlohmann_json 3.11 REQUIRED)
 # tick/: one control tick (controller, arbiter, guard, modes, requests, statistics).
 add_library(behave_tick STATIC
   tick/src/controller.cpp
+  tick/src/decision_text.cpp
   tick/src/dock_pose.cpp
   tick/src/guarded_behaviour.cpp
   tick/src/loaded_plugin.cpp

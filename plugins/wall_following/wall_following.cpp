@@ -175,6 +175,13 @@ class WallFollowing : public behave::Behaviour {
   std::optional<Proposal> step(const Context& ctx) override {
     const auto& f = ctx.frame;
     ctx_now_ = ctx.now;
+    // "No wall for seek_after_s" and "following for leave_after_s" count from the first
+    // step, not from the clock's epoch: on the robot CLOCK_MONOTONIC is the board's uptime,
+    // and the follower would seek at once and leave the first wall it found.
+    if (!started_) {
+      started_ = true;
+      started_at_ = following_since_ = ctx.now;
+    }
     odometry_.update(f);
     visits_.visit(odometry_.x_mm(), odometry_.y_mm());
     turns_.update(odometry_.driven_mm(), odometry_.heading_rad());
@@ -253,10 +260,10 @@ class WallFollowing : public behave::Behaviour {
       if (v.front > s_.front_seen || (v.near && lost_old_wall_)) phase_ = Phase::follow;
     }
     if (v.wall && phase_ == Phase::follow) {
-      if (ctx.now - last_wall_ > seconds(s_.seek_after_s)) start_following(ctx.now);
+      if (no_wall_for(ctx.now) > seconds(s_.seek_after_s)) start_following(ctx.now);
       last_wall_ = ctx.now;
     }
-    if (phase_ == Phase::leave || (!v.wall && ctx.now - last_wall_ > seconds(s_.seek_after_s)))
+    if (phase_ == Phase::leave || (!v.wall && no_wall_for(ctx.now) > seconds(s_.seek_after_s)))
       return seek();
     return std::nullopt;
   }
@@ -358,6 +365,11 @@ class WallFollowing : public behave::Behaviour {
         std::clamp(cliff_heading_gain * error, -s_.max_turn_rad_s, s_.max_turn_rad_s) *
         spot_turn_share;
     return turn(omega, 0.0, "turn_along_cliff");
+  }
+
+  // Since a wall was last seen, or since the first step if none has been.
+  std::chrono::nanoseconds no_wall_for(TimePoint now) const {
+    return now - std::max(last_wall_, started_at_);
   }
 
   void start_following(TimePoint now) {
@@ -498,6 +510,8 @@ class WallFollowing : public behave::Behaviour {
   behave::Label escape_label_ = "escape_corner";
   TimePoint ctx_now_{};  // this tick's time, for the helpers that read no context
   TimePoint following_since_{};
+  bool started_ = false;  // stepped at least once
+  TimePoint started_at_{};
   double search_from_rad_ = 0.0;
   double loop_x_mm_ = 0.0, loop_y_mm_ = 0.0, loop_from_mm_ = 0.0;
   Phase phase_ = Phase::follow;

@@ -109,9 +109,8 @@ int main(int argc, char** argv) {
   behave::sim::RunOptions run_options;
   run_options.plugin_dir = behave::core::this_install_layout().plugin_path;
   auto* run = app.add_subcommand("run", "lockstep trials of behaved's Controller and plugins");
-  run->add_option("--world", run_options.world_path, "world TOML file")
-      ->required()
-      ->check(CLI::ExistingFile);
+  auto* run_world = run->add_option("--world", run_options.world_path, "world TOML file")
+                        ->check(CLI::ExistingFile);
   run->add_option("--config", run_options.config_path, "behaved config")
       ->required()
       ->check(CLI::ExistingFile);
@@ -137,6 +136,15 @@ int main(int argc, char** argv) {
                   "write every tick (time, pose, behaviour, action, IR, bump) to this file");
   run->add_flag("--json", run_options.json, "one JSON object per trial, then a summary");
   run->add_option("--svg", run_options.svg_dir, "write each trial's path as DIR/trial-SEED.svg");
+  run->add_option("--record", run_options.record_dir,
+                  "write each trial's recording as DIR/trial-SEED.bhr (docs/recording.md)");
+  auto* run_replay =
+      run->add_option("--replay", run_options.replay_path,
+                      "instead of trials: take a recording's decisions again with --config's "
+                      "plugins, tick for tick, and say where they differ (exit 1 if any do)")
+          ->check(CLI::ExistingFile)
+          ->excludes(run_world);
+  run_world->excludes(run_replay);
 
   behave::sim::ReplayOptions replay_options;
   auto* replay = app.add_subcommand(
@@ -163,6 +171,12 @@ int main(int argc, char** argv) {
   serve_options.pace_bytes = !no_pacing;
   if (*serve)
     return run_serve(world_path, overrides, sim_options, serve_options, seed->count() > 0);
+  if (*run && !run_options.replay_path.empty())
+    return behave::sim::replay_decisions_command(run_options);
+  if (*run && run_options.world_path.empty()) {
+    std::cerr << "behave-sim run: --world is required (or --replay FILE)\n";
+    return 2;
+  }
   if (*run) return behave::sim::run_command(run_options);
   if (*replay) {
     replay_options.wait_for_host = !replay_at_once;

@@ -10,45 +10,17 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
-#include <deque>
-#include <fstream>
 #include <iostream>
 
 #include "behave/oi/recording.hpp"
 #include "behave/sim/pty.hpp"
+#include "behave/sim/recording_file.hpp"
 
 namespace behave::sim {
 
 namespace {
 
 using Steady = std::chrono::steady_clock;
-
-// A recording's records in order, read from the file a piece at a time (hours of it need not
-// fit in memory).
-class RecordingFile {
- public:
-  explicit RecordingFile(const std::string& path) : in_(path, std::ios::binary) {}
-  bool opened() const { return in_.is_open(); }
-  std::optional<oi::Record> next() {
-    while (queue_.empty() && in_) {
-      std::vector<std::uint8_t> chunk(64 * 1024);
-      in_.read(reinterpret_cast<char*>(chunk.data()), static_cast<std::streamsize>(chunk.size()));
-      chunk.resize(static_cast<std::size_t>(in_.gcount()));
-      for (auto& r : decoder_.feed(chunk))
-        queue_.push_back(std::move(r));
-    }
-    if (queue_.empty()) return std::nullopt;
-    auto r = std::move(queue_.front());
-    queue_.pop_front();
-    return r;
-  }
-  std::string ended() const { return decoder_.finish(); }
-
- private:
-  std::ifstream in_;
-  oi::RecordingDecoder decoder_;
-  std::deque<oi::Record> queue_;
-};
 
 struct HostBytes {
   std::uint64_t bytes = 0;

@@ -139,6 +139,13 @@ int run_command(const RunOptions& o) {
     std::cerr << "behave-sim: --trace writes one trial's ticks after another: use --jobs 1\n";
     return 2;
   }
+  if (!o.record_dir.empty() && !std::filesystem::is_directory(o.record_dir)) {
+    std::cerr << "behave-sim: --record " << o.record_dir << ": not a directory (create it first)\n";
+    return 2;
+  }
+  // One recording per trial, each filled by whichever thread runs it.
+  std::vector<std::vector<std::uint8_t>> recordings(
+      o.record_dir.empty() ? 0 : static_cast<std::size_t>(o.trials));
   std::vector<TrialResult> results;
   std::ofstream trace;
   if (!o.trace_path.empty()) trace.open(o.trace_path);
@@ -156,6 +163,18 @@ int run_command(const RunOptions& o) {
         return false;
       }
     }
+    if (!recordings.empty()) {
+      auto& bytes = recordings[static_cast<std::size_t>(r->seed - o.seed)];
+      const std::string path = o.record_dir + "/trial-" + std::to_string(r->seed) + ".bhr";
+      std::ofstream out(path, std::ios::binary);
+      out.write(reinterpret_cast<const char*>(bytes.data()),
+                static_cast<std::streamsize>(bytes.size()));
+      if (!out.flush()) {
+        std::cerr << "behave-sim: cannot write " << path << '\n';
+        return false;
+      }
+      std::vector<std::uint8_t>().swap(bytes);
+    }
     if (o.json) std::cout << trial_json(*r).dump() << '\n';
     results.push_back(std::move(*r));
     return true;
@@ -168,6 +187,7 @@ int run_command(const RunOptions& o) {
     t.hold_after_charge_s = o.hold_s;
     t.start_index = o.start_index;
     if (trace.is_open()) t.trace = &trace;
+    if (!recordings.empty()) t.recording = &recordings[static_cast<std::size_t>(i)];
     return t;
   };
   if (o.jobs <= 1) {

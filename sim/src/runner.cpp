@@ -5,10 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <numbers>
 
 #include "behave/alloc/held_bytes.hpp"
 #include "behave/core/behaviour_set.hpp"
+#include "behave/core/decision_text.hpp"
+#include "behave/oi/recording.hpp"
 #include "behave/oi/sensor_stream.hpp"
 #include "behave/sim/svg.hpp"
 
@@ -20,6 +23,11 @@ thread_local std::chrono::nanoseconds sim_clock{0};
 std::chrono::nanoseconds sim_now() {
   return sim_clock;
 }
+
+// The lockstep clock reads as a daemon's CLOCK_MONOTONIC does on a board up for a day, not
+// from 0: a behaviour's TimePoint{} ("never") is then long ago here as it is on the robot,
+// so a trial decides as behaved would on the same frames (the replay round trip checks it).
+constexpr std::chrono::nanoseconds runner_epoch = std::chrono::hours(24);
 
 double seconds(SimDuration d) {
   return std::chrono::duration<double>(d).count();
@@ -85,6 +93,41 @@ void write_trace(std::ostream& out, const Simulation& sim, const std::string& wh
       << sim.oi().wheels().right_mm_s << " oi=" << name(sim.oi().mode()) << '\n';
 }
 
+// The trial as behaved records a run: what crossed the simulated cable and each decision.
+class TrialRecorder {
+ public:
+  TrialRecorder(std::vector<std::uint8_t>* out, const RunSetup& setup, const TrialOptions& o,
+                const std::vector<std::string>& names)
+      : out_(out) {
+    if (!out_) return;
+    oi::append_recording_header(*out_);
+    const nlohmann::json meta{{"source", "behave-sim run"},
+                              {"world", setup.world.name},
+                              {"seed", o.seed},
+                              {"start_mode", "auto"},
+                              {"stream_packets", setup.config.stream_packets},
+                              {"stream_copies", setup.config.stream_copies},
+                              {"period_ms", setup.config.period_ms},
+                              {"oi_mode", setup.config.oi_mode},
+                              {"behaviours", names}};
+    oi::append_record(*out_, oi::RecordKind::meta, {}, meta.dump());
+  }
+  void from_robot(std::span<const std::uint8_t> bytes, SimDuration at) {
+    if (out_ && !bytes.empty()) oi::append_record(*out_, oi::RecordKind::from_robot, at, bytes);
+  }
+  void to_robot(std::span<const std::uint8_t> command, SimDuration at) {
+    if (out_) oi::append_record(*out_, oi::RecordKind::to_robot, at, command);
+  }
+  void decision(const core::ControlOutput& out, const std::vector<std::string>& names,
+                SimDuration at) {
+    if (out_)
+      oi::append_record(*out_, oi::RecordKind::decision, at, core::decision_text(out, names));
+  }
+
+ private:
+  std::vector<std::uint8_t>* out_;
+};
+
 }  // namespace
 
 Result<TrialResult> run_trial(const RunSetup& setup, const TrialOptions& options) {
@@ -105,10 +148,14 @@ Result<TrialResult> run_trial(const RunSetup& setup, const TrialOptions& options
   Simulation sim(setup.world, {options.seed, options.start_index, {}});
   const auto request = oi::stream_request(setup.config.stream_packets, setup.config.stream_copies);
   oi::SensorStream stream(request);
+  TrialRecorder recorder(options.recording, setup, options, names);
   // What the serial link sends on open for a daemon that drives (the runner runs in auto).
-  sim.receive(oi::encode_start());
-  sim.receive(setup.config.oi_mode == "full" ? oi::encode_full() : oi::encode_safe());
-  sim.receive(oi::encode_stream(request));
+  for (const auto& command :
+       {oi::encode_start(), setup.config.oi_mode == "full" ? oi::encode_full() : oi::encode_safe(),
+        oi::encode_stream(request)}) {
+    recorder.to_robot(command, runner_epoch + sim.now());
+    sim.receive(command);
+  }
 
   TrialResult r;
   r.seed = options.seed;
@@ -134,14 +181,24 @@ Result<TrialResult> run_trial(const RunSetup& setup, const TrialOptions& options
   bool at_edge = false;
   while (sim.now() < limit || (r.docked && options.stop_when_docked)) {
     sim.step(period);
-    const auto fed = stream.feed(sim.take_output(), TimePoint(sim.now()),
+    const auto bytes = sim.take_output();
+    const auto now = runner_epoch + sim.now();
+    recorder.from_robot(bytes, now);
+    const auto fed = stream.feed(bytes, TimePoint(now),
                                  [&frame](const SensorFrame& decoded) { frame = decoded; });
-    if (fed.hazard_claims > 0) sim.receive(oi::drive_direct_command(DriveCommand::stop()).view());
-    sim_clock = sim.now();
+    if (fed.hazard_claims > 0) {
+      const auto stop = oi::drive_direct_command(DriveCommand::stop());
+      recorder.to_robot(stop.view(), now);
+      sim.receive(stop.view());
+    }
+    sim_clock = now;
     // The tick's whole effect, sent as the daemon sends it.
-    const auto out = controller.step(frame, TimePoint(sim.now()));
-    for (const auto& command : out.commands)
+    const auto out = controller.step(frame, TimePoint(now));
+    for (const auto& command : out.commands) {
+      recorder.to_robot(command.view(), now);
       sim.receive(command.view());
+    }
+    recorder.decision(out, names, now);
     const std::string who = out.winner >= 0 ? names[static_cast<std::size_t>(out.winner)]
                                             : std::string(out.action.view());
     in_control[who] += seconds(period);

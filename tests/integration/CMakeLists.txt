@@ -22,8 +22,10 @@ target_link_libraries(integration_api PRIVATE nlohmann_json::nlohmann_json behav
 target_compile_definitions(integration_api PRIVATE
   BEHAVE_DAEMON_BIN="$<TARGET_FILE:behaved>"
   BEHAVE_CTL_BIN="$<TARGET_FILE:behavectl>"
+  BEHAVE_SHIPPED_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins"
   BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")
-add_dependencies(integration_api behaved behavectl test_scripted)
+add_dependencies(integration_api behaved behavectl test_scripted docking obstacle_avoidance
+                 wall_following)
 
 # The installed behaved loads the out-of-tree example plugin by name (needs the fixtures of
 # tests/CMakeLists.txt: the scratch install and the example built against it).

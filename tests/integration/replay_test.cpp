@@ -12,8 +12,13 @@
 
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
 
+#include "behave/oi/frame_digest.hpp"
 #include "behave/oi/recording.hpp"
+#include "behave/oi/sensor_stream.hpp"
 #include "support/daemon_rig.hpp"
 
 namespace behave {
@@ -160,6 +165,185 @@ TEST(SimReplay, BehavedRunsOnAReplayAndDecidesAsItDidLive) {
   for (const auto& d : of_kind(replayed, oi::RecordKind::decision))
     same += std::string(d.text()).starts_with("auto drive scripted - 100.0 100.0 1 ");
   EXPECT_GE(same + 10, live_decisions.size());
+}
+
+// The shipped config and plugins, as a robot runs them, with `seed` and the start in auto.
+std::string shipped_config(const std::string& dir, int seed) {
+  std::ifstream in(std::string(BEHAVE_SOURCE_DIR) + "/config/behaved.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string config = text.str();
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"^seed = 0", "seed = " + std::to_string(seed)},
+           {"^start_mode = \"idle\"", "start_mode = \"auto\""},
+           {"^realtime_priority = 50", "realtime_priority = 0"},
+           {"^lock_memory = true", "lock_memory = false"},
+           {"^state_dir = \"\"", "state_dir = \"" + dir + "/state\""}})
+    config = std::regex_replace(config, std::regex(from, std::regex::multiline), to);
+  const auto path = dir + "/behaved.toml";
+  std::ofstream(path) << config;
+  return path;
+}
+
+std::vector<std::string> sim_run(const std::vector<std::string>& args, int& code) {
+  std::vector<std::string> argv{BEHAVE_SIM_BIN, "run"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  Process run(argv);
+  std::vector<std::string> lines;
+  while (auto line = run.read_line(120s))
+    lines.push_back(*line);
+  code = run.wait_exit(30s).value_or(-1);
+  return lines;
+}
+
+TEST(SimReplay, ARecordedTrialReplaysInLockstepWithEveryDecisionTheSame) {
+  const auto dir = test::scratch_dir();
+  const auto config = shipped_config(dir, 4);
+  int code = -1;
+  sim_run({"--world", std::string(BEHAVE_SOURCE_DIR) + "/config/worlds/room.toml", "--config",
+           config, "--plugin-dir", BEHAVE_SHIPPED_PLUGIN_DIR, "--trials", "1", "--seed", "4",
+           "--time-limit", "30", "--hold", "2", "--record", dir},
+          code);
+  ASSERT_EQ(code, 0);
+  const auto replayed = sim_run({"--replay", dir + "/trial-4.bhr", "--config", config,
+                                 "--plugin-dir", BEHAVE_SHIPPED_PLUGIN_DIR, "--json"},
+                                code);
+  EXPECT_EQ(code, 0);
+  ASSERT_EQ(replayed.size(), 1U);
+  const auto report = nlohmann::json::parse(replayed[0]);
+  EXPECT_GT(report["decisions"].get<int>(), 1000);  // 30 s at 66.7 Hz, or to the dock
+  EXPECT_EQ(report["same"], report["decisions"]);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SimReplay, ABehaviourChangedSinceTheRecordingShowsWhereItsDecisionsDiffer) {
+  const auto dir = test::scratch_dir();
+  const auto config = shipped_config(dir, 4);
+  int code = -1;
+  sim_run({"--world", std::string(BEHAVE_SOURCE_DIR) + "/config/worlds/room.toml", "--config",
+           config, "--plugin-dir", BEHAVE_SHIPPED_PLUGIN_DIR, "--trials", "1", "--seed", "4",
+           "--time-limit", "20", "--hold", "2", "--record", dir},
+          code);
+  ASSERT_EQ(code, 0);
+  // Today's wall follower drives slower than the recorded one.
+  std::ifstream in(config);
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto slower = dir + "/slower.toml";
+  std::ofstream(slower) << std::regex_replace(
+      text.str(), std::regex("^speed_mm_s = 300", std::regex::multiline), "speed_mm_s = 150");
+  const auto lines = sim_run({"--replay", dir + "/trial-4.bhr", "--config", slower, "--plugin-dir",
+                              BEHAVE_SHIPPED_PLUGIN_DIR},
+                             code);
+  EXPECT_EQ(code, 1);
+  ASSERT_GE(lines.size(), 2U);
+  EXPECT_THAT(lines[0],
+              ::testing::MatchesRegex("replayed [0-9]+ decisions of .* the same \\([0-9.]+%\\)"));
+  EXPECT_THAT(lines[1],
+              ::testing::ContainsRegex(
+                  "tick [0-9]+ at [0-9.]+ s: recorded 'auto wall_following .*', now 'auto "
+                  "wall_following .*'"));
+  std::filesystem::remove_all(dir);
+}
+
+// The digest of the frame each decision was taken on, and the decision without its frame
+// time, in order: one per frame (a tick without a new frame is passed over).
+std::vector<std::pair<std::uint64_t, std::string>> decisions_by_frame(
+    const std::vector<oi::Record>& records) {
+  const auto meta = nlohmann::json::parse(records.front().text());
+  oi::SensorStream stream(oi::stream_request(
+      meta["stream_packets"].get<std::vector<std::uint8_t>>(), meta["stream_copies"].get<int>()));
+  std::map<std::int64_t, std::uint64_t> digest_at;
+  std::vector<std::pair<std::uint64_t, std::string>> out;
+  std::int64_t last_frame = -1;
+  for (const auto& r : records) {
+    if (r.kind == oi::RecordKind::from_robot)
+      stream.feed(r.payload, TimePoint(r.at), [&](const SensorFrame&) {
+        digest_at[r.at.count()] = oi::frame_digest(stream.handed_on());
+      });
+    if (r.kind != oi::RecordKind::decision) continue;
+    const std::string text(r.text());
+    const auto frame_ns = std::stoll(text.substr(text.rfind(' ') + 1));
+    const auto digest = digest_at.find(frame_ns);
+    if (frame_ns == last_frame || digest == digest_at.end()) continue;
+    last_frame = frame_ns;
+    out.emplace_back(digest->second, text.substr(0, text.rfind(' ')));
+  }
+  return out;
+}
+
+// A decision's choice (mode, behaviour, action, veto, whether the drive was sent) and its
+// wheel speeds.
+struct Choice {
+  std::string what;
+  double left_mm_s = 0, right_mm_s = 0;
+};
+Choice choice_of(const std::string& decision) {
+  std::istringstream in(decision);
+  std::string mode, behaviour, action, veto;
+  int sent = 0;
+  Choice c;
+  in >> mode >> behaviour >> action >> veto >> c.left_mm_s >> c.right_mm_s >> sent;
+  c.what = mode + ' ' + behaviour + ' ' + action + ' ' + veto + ' ' + std::to_string(sent);
+  return c;
+}
+
+// The round trip: a simulator run's recording served to the real daemon on a pty, recorded
+// again there; on every frame they both took, behaved decided what the lockstep run did.
+TEST(SimReplay, ASimulatorRunReplayedIntoBehavedGetsTheSameDecisions) {
+  DaemonRig rig(test::shipped_world("seed-arena"));
+  const auto config = shipped_config(rig.dir(), 6);
+  int code = -1;
+  sim_run({"--world", std::string(BEHAVE_SOURCE_DIR) + "/config/worlds/room.toml", "--config",
+           config, "--plugin-dir", BEHAVE_SHIPPED_PLUGIN_DIR, "--trials", "1", "--seed", "6",
+           "--time-limit", "8", "--hold", "1", "--record", rig.dir()},
+          code);
+  ASSERT_EQ(code, 0);
+  const auto link = rig.dir() + "/replayed";
+  Process player({BEHAVE_SIM_BIN, "replay", rig.dir() + "/trial-6.bhr", "--link", link});
+  ASSERT_TRUE(player.read_line(10s));
+  rig.start_daemon(config, {"--device", link, "--socket", rig.socket_path(), "--plugin-dir",
+                            BEHAVE_SHIPPED_PLUGIN_DIR});
+  ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
+  record(rig.socket_path(), rig.dir() + "/behaved.bhr", "10");
+  EXPECT_EQ(player.wait_exit(10s), 0) << player.stderr_text();
+  const auto lockstep = decisions_by_frame(read_recording(rig.dir() + "/trial-6.bhr"));
+  const auto live = decisions_by_frame(read_recording(rig.dir() + "/behaved.bhr"));
+  ASSERT_GT(live.size(), 300U);  // 8 s, less the moment before its socket was up
+  // behaved's recording began a few frames in: line the two up on the first of its frames
+  // that the lockstep run saw once only (a robot standing still sends the same frame again).
+  std::map<std::uint64_t, int> seen;
+  for (const auto& d : lockstep)
+    ++seen[d.first];
+  auto first =
+      std::find_if(live.begin(), live.end(), [&](const auto& d) { return seen[d.first] == 1; });
+  ASSERT_NE(first, live.end());
+  auto at = std::find_if(lockstep.begin(), lockstep.end(),
+                         [&](const auto& d) { return d.first == first->first; });
+  ASSERT_GE(at - lockstep.begin(), first - live.begin());
+  at -= first - live.begin();
+  // Every choice is the same. The wheel speeds are too, within 5 mm/s on all but a few
+  // frames: behaved measures each tick's period (a few hundred microseconds of jitter),
+  // which the wall follower's PID derivative sees; the lockstep's period is exact.
+  std::size_t compared = 0, same = 0, close = 0;
+  std::string first_difference;
+  for (std::size_t i = 0; i < live.size() && at + static_cast<std::ptrdiff_t>(i) != lockstep.end();
+       ++i) {
+    const auto& expected = *(at + static_cast<std::ptrdiff_t>(i));
+    ++compared;
+    const auto want = choice_of(expected.second), got = choice_of(live[i].second);
+    close += std::abs(want.left_mm_s - got.left_mm_s) <= 5.0 &&
+             std::abs(want.right_mm_s - got.right_mm_s) <= 5.0;
+    if (expected.first == live[i].first && want.what == got.what) {
+      ++same;
+    } else if (std::count(first_difference.begin(), first_difference.end(), '\n') < 12) {
+      first_difference += "frame " + std::to_string(i) + ": lockstep '" + expected.second +
+                          "', behaved '" + live[i].second + "'\n";
+    }
+  }
+  EXPECT_GT(compared, 300U);
+  EXPECT_EQ(same, compared) << first_difference;
+  EXPECT_GE(close, compared * 98 / 100);
 }
 
 }  // namespace

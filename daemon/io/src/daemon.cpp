@@ -84,6 +84,7 @@ Status Daemon::init() {
     apply_persisted_quarantines(*behaviours);
   }
   const auto seed = seed_from(config_.seed);
+  seed_ = seed;
   controller_ =
       std::make_unique<core::Controller>(core::controller_config(config_, seed),
                                          std::move(*behaviours), thread_cpu_now, monotonic_now);
@@ -404,7 +405,8 @@ nlohmann::json Daemon::recording_meta() const {
           {"period_ms", config_.period_ms},
           {"oi_mode", config_.oi_mode},
           {"config", options_.config_path},
-          {"behaviours", names_}};
+          {"behaviours", names_},
+          {"seed", seed_}};
 }
 
 // Checked and loaded on the reload worker, off both hot threads; the control thread swaps

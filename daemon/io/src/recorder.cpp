@@ -2,16 +2,14 @@
 // Copyright (c) 2026, The behave authors
 #include "behave/io/recorder.hpp"
 
+#include "behave/core/decision_text.hpp"
+
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
 namespace behave::io {
 
 namespace {
-
-std::string_view or_dash(std::string_view text) {
-  return text.empty() ? std::string_view("-") : text;
-}
 
 std::string_view mode_request_name(core::ModeRequest m) {
   switch (m) {
@@ -32,19 +30,6 @@ std::string_view mode_request_name(core::ModeRequest m) {
 }
 
 }  // namespace
-
-std::string decision_text(const core::ControlOutput& out, const std::vector<std::string>& names) {
-  const bool named = out.winner >= 0 && static_cast<std::size_t>(out.winner) < names.size();
-  const std::string behaviour = named ? names[static_cast<std::size_t>(out.winner)] : "-";
-  const auto veto =
-      out.vetoed_by == core::Veto::none ? std::string_view("-") : core::name(out.vetoed_by);
-  char wheels[96];
-  std::snprintf(wheels, sizeof wheels, " %.1f %.1f %d %lld", out.drive.left_mm_s,
-                out.drive.right_mm_s, out.send_drive ? 1 : 0,
-                static_cast<long long>(out.frame_stamp.time_since_epoch().count()));
-  return std::string(core::name(out.mode)) + ' ' + behaviour + ' ' +
-         std::string(or_dash(out.action.view())) + ' ' + std::string(veto) + wheels;
-}
 
 std::string request_text(const core::ApiRequest& r) {
   using Kind = core::ApiRequest::Kind;
@@ -89,7 +74,7 @@ void Recorder::to_robot(std::span<const std::uint8_t> command, TimePoint at) {
 void Recorder::decision(const core::ControlOutput& out, const std::vector<std::string>& names,
                         TimePoint at) {
   if (!active_) return;
-  const auto text = decision_text(out, names);
+  const auto text = core::decision_text(out, names);
   oi::append_record(pending_, oi::RecordKind::decision, at.time_since_epoch(), text);
 }
 

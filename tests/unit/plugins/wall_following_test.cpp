@@ -75,6 +75,26 @@ TEST(WallFollowing, AWallAheadTurnsAwayFromTheFollowedSide) {
   EXPECT_GT(p.value().drive.turn_rate_rad_s(), 0);
 }
 
+// On the robot the clock is the board's uptime, far from 0: "no wall for seek_after_s" and
+// "following for leave_after_s" count from the behaviour's first step, not from the epoch
+// (the lockstep runner's clock once started at 0 and hid this; the replay round trip found it).
+TEST(WallFollowing, ItsTimersCountFromItsFirstStepNotFromTheClocksEpoch) {
+  PluginRig rig("wall_following", {{"seek_after_s", 2.0}, {"leave_after_s", 3.0}});
+  rig.advance(std::chrono::hours(24));  // a board up for a day
+  std::optional<Proposal> p;
+  for (int i = 0; i < 100; ++i)
+    p = rig.step(side_signal(0));                     // 1.5 s, never a wall
+  EXPECT_EQ(p.value().action.view(), "follow_wall");  // not seeking yet
+  for (int i = 0; i < 40; ++i)
+    p = rig.step(side_signal(0));
+  EXPECT_EQ(p.value().action.view(), "seek_wall");  // 2.1 s after its first step
+  PluginRig following("wall_following", {{"leave_after_s", 3.0}});
+  following.advance(std::chrono::hours(24));
+  for (int i = 0; i < 100; ++i)  // a wall at the set distance from the first step, 1.5 s
+    p = following.step(side_signal(700));
+  EXPECT_EQ(p.value().action.view(), "follow_wall");  // it does not leave the first wall at once
+}
+
 TEST(WallFollowing, SeeksStraightAheadWhenNoWallIsSeenForLong) {
   PluginRig rig("wall_following", {{"seek_after_s", 2.0}});
   rig.step(side_signal(100));  // a wall glimpsed, never near (a near one would be rounded)

@@ -21,8 +21,14 @@ struct RunOptions {
   int start_index = -1;
   std::string trace_path;                    // every tick of every trial, for debugging a behaviour
   std::vector<std::string> world_overrides;  // --set table.key=value
+  std::string record_dir;                    // each trial's recording as DIR/trial-SEED.bhr
+  std::string replay_path;  // instead of trials: a recording's decisions taken again
 };
 
 int run_command(const RunOptions& options);
+// behave-sim run --replay: the recording's frames and requests through the controller and the
+// config's plugins in lockstep; says where today's decisions differ from the recorded ones.
+// 0: all the same; 1: some differ (or the recording or config could not be used).
+int replay_decisions_command(const RunOptions& options);
 
 }  // namespace behave::sim

@@ -23,6 +23,9 @@ struct TrialOptions {
   double hold_after_charge_s = 60.0;
   int start_index = -1;
   std::ostream* trace = nullptr;  // one line per tick: time, pose, who, action, IR, bumps
+  // If set: the trial as a recording (docs/recording.md), as behaved would record it, for
+  // `behave-sim run --replay` or `behave-sim replay`.
+  std::vector<std::uint8_t>* recording = nullptr;
 };
 
 struct TrialResult {

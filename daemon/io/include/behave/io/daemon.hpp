@@ -100,9 +100,11 @@ class Daemon {
   std::vector<core::QuarantineRecord> persisted_;  // quarantines the store holds
   std::vector<TickOutput> drained_;                // one drain's outputs, reused
   core::Histogram sense_to_act_;                   // frame arrival to its drive being written
-  Recorder recorder_;                              // for the API's recording clients
-  StatusSnapshot status_;                          // the newest the control thread published
-  ChangeDone reload_done_;                         // a reload waiting for its set to run
+  Recorder recorder_;
+  std::uint64_t seed_ = 0;  // the controller's, for a recording's meta record // for the API's
+                            // recording clients
+  StatusSnapshot status_;   // the newest the control thread published
+  ChangeDone reload_done_;  // a reload waiting for its set to run
   std::vector<std::string> reload_names_;
   std::vector<std::pair<std::string, core::FileIdentity>> reload_plugin_files_;
 };

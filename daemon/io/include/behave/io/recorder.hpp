@@ -16,11 +16,6 @@
 
 namespace behave::io {
 
-// A tick's decision as a decision record's text:
-//   "<mode> <behaviour or -> <action or -> <veto or -> <left_mm_s> <right_mm_s> <sent 0/1>
-//    <frame_ns>", frame_ns being the acted-on frame's arrival (its last from_robot record's
-//   time), so a replay can tell which frame each decision was taken on.
-std::string decision_text(const core::ControlOutput& out, const std::vector<std::string>& names);
 // An API change as a request record's text: its JSON without the id.
 std::string request_text(const core::ApiRequest& request);
 
