@@ -131,6 +131,30 @@ TEST(SimReplay, ARawOiClientGetsTheRecordedBytesExactlyAndNoSoonerThanRecorded) 
   EXPECT_THAT(*summary, HasSubstr("the host sent 2 bytes"));  // Start and Safe, counted
 }
 
+// --speed 8: the same bytes, served eight times faster than recorded, and never sooner.
+TEST(SimReplay, AtSpeedEightTheSameBytesComeAtAnEighthOfTheRecordedPace) {
+  DaemonRig rig(test::shipped_world("seed-arena"));
+  const auto file = record_a_live_run(rig);
+  const auto from_robot = of_kind(read_recording(file), oi::RecordKind::from_robot);
+  ASSERT_GT(from_robot.size(), 100U);
+  std::vector<std::uint8_t> recorded;
+  for (const auto& r : from_robot)
+    recorded.insert(recorded.end(), r.payload.begin(), r.payload.end());
+  const auto span = from_robot.back().at - from_robot.front().at;
+  const auto link = rig.dir() + "/replayed";
+  Process player({BEHAVE_SIM_BIN, "replay", file, "--link", link, "--speed", "8"});
+  ASSERT_TRUE(player.read_line(10s));
+  RawOiClient client(link);
+  ASSERT_TRUE(client.opened());
+  const auto served = client.read_to_end(30s);
+  EXPECT_EQ(player.wait_exit(10s), 0) << player.stderr_text();
+  EXPECT_TRUE(served == recorded);
+  EXPECT_GE(client.last_byte_at - client.first_byte_at, span / 8 - 20ms);
+  // At speed 1 a 2 s recording takes 2 s; eight times faster it must end well before that
+  // (a loaded machine may stretch it, never past the pace of speed 1).
+  EXPECT_LT(client.last_byte_at - client.first_byte_at, span);
+}
+
 TEST(SimReplay, BehavedRunsOnAReplayAndDecidesAsItDidLive) {
   DaemonRig live(test::shipped_world("seed-arena"));
   const auto file = record_a_live_run(live);
