@@ -31,37 +31,14 @@ struct Replayed {
   std::vector<nlohmann::json> differences;  // the first few
 };
 
-// An API change as the daemon's ControlApi hands it to the control thread.
-std::optional<core::ControlRequest> control_request(std::string_view text,
-                                                    const std::vector<std::string>& names) {
+// A recorded API change as the daemon's ControlApi handed it to the control thread.
+std::optional<core::ControlRequest> api_change(std::string_view text,
+                                               const std::vector<std::string>& names) {
   const auto r = core::parse_api_request(text);
   if (!r) return std::nullopt;
-  core::ControlRequest c;
-  using Kind = core::ApiRequest::Kind;
-  switch (r->kind) {
-    case Kind::mode:
-      c.kind = core::ControlRequest::Kind::mode;
-      c.mode = r->mode;
-      return c;
-    case Kind::enable:
-    case Kind::disable: {
-      c.kind = r->kind == Kind::enable ? core::ControlRequest::Kind::enable
-                                       : core::ControlRequest::Kind::disable;
-      const auto it = std::find(names.begin(), names.end(), r->name);
-      if (it == names.end()) return std::nullopt;
-      c.behaviour = static_cast<int>(it - names.begin());
-      return c;
-    }
-    case Kind::drive:
-      c.kind = core::ControlRequest::Kind::drive;
-      c.drive = {r->left_mm_s, r->right_mm_s};
-      if (r->for_s)
-        c.drive_for = std::chrono::duration_cast<std::chrono::nanoseconds>(
-            std::chrono::duration<double>(std::min(*r->for_s, 3600.0)));
-      return c;
-    default:
-      return std::nullopt;
-  }
+  auto c = core::to_control_request(*r, names);
+  if (!c) return std::nullopt;
+  return *c;
 }
 
 class DecisionReplay {
@@ -96,7 +73,7 @@ class DecisionReplay {
   }
 
   void request(const oi::Record& r) {
-    if (auto c = control_request(r.text(), names_)) {
+    if (auto c = api_change(r.text(), names_)) {
       c->ticket = ++tickets_;
       pending_.push_back(*c);
       ++done_.requests;

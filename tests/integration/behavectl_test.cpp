@@ -14,6 +14,7 @@
 
 #include "behave/oi/recording.hpp"
 #include "support/daemon_rig.hpp"
+#include "support/recording_file.hpp"
 
 namespace behave {
 namespace {
@@ -67,16 +68,7 @@ TEST(Behavectl, StatusPrintsAnAlignedTable) {
   EXPECT_THAT(out, HasSubstr("drive                 yes      in control"));
 }
 
-// Every record of a file, read back with the format's own checks.
-std::vector<oi::Record> read_recording(const std::string& path, std::string& ended) {
-  std::ifstream in(path, std::ios::binary);
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                                        std::istreambuf_iterator<char>());
-  oi::RecordingDecoder decoder;
-  auto records = decoder.feed(bytes);
-  ended = decoder.finish();
-  return records;
-}
+using test::read_recording;
 
 // The recording holds both directions of the link and a decision for every tick, each on
 // the frame it was taken on.

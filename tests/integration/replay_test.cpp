@@ -20,6 +20,7 @@
 #include "behave/oi/recording.hpp"
 #include "behave/oi/sensor_stream.hpp"
 #include "support/daemon_rig.hpp"
+#include "support/recording_file.hpp"
 
 namespace behave {
 namespace {
@@ -29,22 +30,15 @@ using test::Process;
 using ::testing::HasSubstr;
 using namespace std::chrono_literals;
 
+// A recording that must read to its end.
 std::vector<oi::Record> read_recording(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                                        std::istreambuf_iterator<char>());
-  oi::RecordingDecoder decoder;
-  auto records = decoder.feed(bytes);
-  EXPECT_EQ(decoder.finish(), "") << path;
+  std::string ended;
+  auto records = test::read_recording(path, ended);
+  EXPECT_EQ(ended, "") << path;
   return records;
 }
 
-std::vector<oi::Record> of_kind(const std::vector<oi::Record>& records, oi::RecordKind kind) {
-  std::vector<oi::Record> out;
-  for (const auto& r : records)
-    if (r.kind == kind) out.push_back(r);
-  return out;
-}
+using test::of_kind;
 
 // behavectl record for `seconds` against the daemon on `socket`.
 void record(const std::string& socket, const std::string& file, const std::string& seconds) {
@@ -107,9 +101,7 @@ TEST(SimReplay, ARawOiClientGetsTheRecordedBytesExactlyAndNoSoonerThanRecorded) 
   const auto file = record_a_live_run(rig);
   const auto from_robot = of_kind(read_recording(file), oi::RecordKind::from_robot);
   ASSERT_GT(from_robot.size(), 100U);
-  std::vector<std::uint8_t> recorded;
-  for (const auto& r : from_robot)
-    recorded.insert(recorded.end(), r.payload.begin(), r.payload.end());
+  const auto recorded = test::robot_bytes(from_robot);
   const auto span = from_robot.back().at - from_robot.front().at;
 
   const auto link = rig.dir() + "/replayed";
@@ -137,9 +129,7 @@ TEST(SimReplay, AtSpeedEightTheSameBytesComeAtAnEighthOfTheRecordedPace) {
   const auto file = record_a_live_run(rig);
   const auto from_robot = of_kind(read_recording(file), oi::RecordKind::from_robot);
   ASSERT_GT(from_robot.size(), 100U);
-  std::vector<std::uint8_t> recorded;
-  for (const auto& r : from_robot)
-    recorded.insert(recorded.end(), r.payload.begin(), r.payload.end());
+  const auto recorded = test::robot_bytes(from_robot);
   const auto span = from_robot.back().at - from_robot.front().at;
   const auto link = rig.dir() + "/replayed";
   Process player({BEHAVE_SIM_BIN, "replay", file, "--link", link, "--speed", "8"});
@@ -174,11 +164,8 @@ TEST(SimReplay, BehavedRunsOnAReplayAndDecidesAsItDidLive) {
   EXPECT_EQ(player.wait_exit(10s), 0) << player.stderr_text();
   const auto replayed = read_recording(replayed_file);
   // The recorded robot's bytes reached the second daemon in full, in order.
-  std::vector<std::uint8_t> sent, got;
-  for (const auto& r : live_frames)
-    sent.insert(sent.end(), r.payload.begin(), r.payload.end());
-  for (const auto& r : of_kind(replayed, oi::RecordKind::from_robot))
-    got.insert(got.end(), r.payload.begin(), r.payload.end());
+  const auto sent = test::robot_bytes(live_frames);
+  const auto got = test::robot_bytes(replayed);
   // (It began recording once its socket was up, after the replay had begun.)
   ASSERT_GT(got.size(), sent.size() / 2);
   const std::string all(sent.begin(), sent.end()), middle(got.begin() + 200, got.end() - 200);

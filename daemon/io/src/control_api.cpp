@@ -41,50 +41,18 @@ json ControlApi::stats() {
   return sources_.stats();
 }
 
-int ControlApi::behaviour_index(const std::string& name) const {
-  const auto& names = sources_.names;
-  const auto it = std::find(names.begin(), names.end(), name);
-  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
-}
-
 void ControlApi::change(const core::ApiRequest& r, ChangeDone done) {
-  using Kind = core::ApiRequest::Kind;
   if (sources_.asked) sources_.asked(r);
-  core::ControlRequest request;
-  switch (r.kind) {
-    case Kind::mode:
-      request.kind = core::ControlRequest::Kind::mode;
-      request.mode = r.mode;
-      break;
-    case Kind::enable:
-    case Kind::disable:
-      request.kind = r.kind == Kind::enable ? core::ControlRequest::Kind::enable
-                                            : core::ControlRequest::Kind::disable;
-      request.behaviour = behaviour_index(r.name);
-      if (request.behaviour < 0) {
-        std::string known;
-        for (const auto& n : sources_.names)
-          known += (known.empty() ? "" : ", ") + n;
-        done({"no behaviour '" + r.name + "' (" + known + ")"});
-        return;
-      }
-      break;
-    case Kind::drive:
-      request.kind = core::ControlRequest::Kind::drive;
-      request.drive = {r.left_mm_s, r.right_mm_s};
-      // The core caps it at the dead-man timeout; an hour keeps the conversion in range.
-      if (r.for_s)
-        request.drive_for = std::chrono::duration_cast<std::chrono::nanoseconds>(
-            std::chrono::duration<double>(std::min(*r.for_s, 3600.0)));
-      break;
-    case Kind::reload:
-      sources_.reload(std::move(done));
-      return;
-    default:
-      done({"not a change"});
-      return;
+  if (r.kind == core::ApiRequest::Kind::reload) {
+    sources_.reload(std::move(done));
+    return;
   }
-  submit(request, std::move(done));
+  auto request = core::to_control_request(r, sources_.names);
+  if (!request) {
+    done({request.error()});
+    return;
+  }
+  submit(*request, std::move(done));
 }
 
 void ControlApi::submit(core::ControlRequest request, ChangeDone done) {

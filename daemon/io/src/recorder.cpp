@@ -9,34 +9,12 @@
 
 namespace behave::io {
 
-namespace {
-
-std::string_view mode_request_name(core::ModeRequest m) {
-  switch (m) {
-    case core::ModeRequest::idle:
-      return "idle";
-    case core::ModeRequest::automatic:
-      return "auto";
-    case core::ModeRequest::manual:
-      return "manual";
-    case core::ModeRequest::dock:
-      return "dock";
-    case core::ModeRequest::undock:
-      return "undock";
-    case core::ModeRequest::none:
-      break;
-  }
-  return "none";
-}
-
-}  // namespace
-
 std::string request_text(const core::ApiRequest& r) {
   using Kind = core::ApiRequest::Kind;
   nlohmann::json j{{"class", std::string(core::name(r.kind))}};
   switch (r.kind) {
     case Kind::mode:
-      j["mode"] = std::string(mode_request_name(r.mode));
+      j["mode"] = std::string(core::name(r.mode));
       break;
     case Kind::enable:
     case Kind::disable:

@@ -98,5 +98,40 @@ TEST(ApiRequest, HugeNumbersAreNotFinite) {
   EXPECT_FALSE(parse_api_request(R"({"class":"drive","left_mm_s":1e999,"right_mm_s":1})"));
 }
 
+// The one conversion the daemon's API and a replayed recording share.
+TEST(ApiRequest, AChangeBecomesTheControlRequestTheControlThreadTakes) {
+  const std::vector<std::string> names{"docking", "avoid", "wall"};
+  const auto convert = [&](std::string_view line) {
+    return to_control_request(*parse_api_request(line), names);
+  };
+  const auto mode = convert(R"({"class":"mode","mode":"dock"})");
+  ASSERT_TRUE(mode);
+  EXPECT_EQ(mode->kind, ControlRequest::Kind::mode);
+  EXPECT_EQ(mode->mode, ModeRequest::dock);
+  const auto off = convert(R"({"class":"disable","name":"wall"})");
+  ASSERT_TRUE(off);
+  EXPECT_EQ(off->kind, ControlRequest::Kind::disable);
+  EXPECT_EQ(off->behaviour, 2);
+  const auto drive = convert(R"({"class":"drive","left_mm_s":-50,"right_mm_s":80,"for_s":1.5})");
+  ASSERT_TRUE(drive);
+  EXPECT_EQ(drive->drive.left_mm_s, -50);
+  EXPECT_EQ(drive->drive.right_mm_s, 80);
+  EXPECT_EQ(drive->drive_for, std::chrono::milliseconds(1500));
+  const auto untimed = convert(R"({"class":"drive","left_mm_s":1,"right_mm_s":1})");
+  ASSERT_TRUE(untimed);
+  EXPECT_LT(untimed->drive_for.count(), 0);  // as long as the dead-man allows
+  const auto unknown = convert(R"({"class":"enable","name":"spiral"})");
+  ASSERT_FALSE(unknown);
+  EXPECT_EQ(unknown.error(), "no behaviour 'spiral' (docking, avoid, wall)");
+  EXPECT_FALSE(convert(R"({"class":"reload"})"));
+  EXPECT_FALSE(convert(R"({"class":"status"})"));
+}
+
+TEST(ApiRequest, ModeRequestsAreNamedAsTheApiSpellsThem) {
+  for (const auto* text : {"idle", "auto", "manual", "dock", "undock"})
+    EXPECT_EQ(name(*parse_mode_request(text)), text);
+  EXPECT_EQ(name(ModeRequest::none), "none");
+}
+
 }  // namespace
 }  // namespace behave::core

@@ -2,6 +2,7 @@
 // Copyright (c) 2026, The behave authors
 #include "behave/core/api_request.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -133,6 +134,42 @@ Result<ApiRequest> parse_api_request(std::string_view line) {
   }
   return Error{"unknown class '" + text.substr(0, 64) +
                "' (status, watch, mode, enable, disable, drive, reload, stats, record)"};
+}
+
+Result<ControlRequest> to_control_request(const ApiRequest& r,
+                                          std::span<const std::string> behaviour_names) {
+  using Kind = ApiRequest::Kind;
+  ControlRequest c;
+  switch (r.kind) {
+    case Kind::mode:
+      c.kind = ControlRequest::Kind::mode;
+      c.mode = r.mode;
+      return c;
+    case Kind::enable:
+    case Kind::disable: {
+      c.kind =
+          r.kind == Kind::enable ? ControlRequest::Kind::enable : ControlRequest::Kind::disable;
+      const auto it = std::find(behaviour_names.begin(), behaviour_names.end(), r.name);
+      if (it == behaviour_names.end()) {
+        std::string known;
+        for (const auto& n : behaviour_names)
+          known += (known.empty() ? "" : ", ") + n;
+        return Error{"no behaviour '" + r.name + "' (" + known + ")"};
+      }
+      c.behaviour = static_cast<int>(it - behaviour_names.begin());
+      return c;
+    }
+    case Kind::drive:
+      c.kind = ControlRequest::Kind::drive;
+      c.drive = {r.left_mm_s, r.right_mm_s};
+      // The core caps it at the dead-man timeout; an hour keeps the conversion in range.
+      if (r.for_s)
+        c.drive_for = std::chrono::duration_cast<std::chrono::nanoseconds>(
+            std::chrono::duration<double>(std::min(*r.for_s, 3600.0)));
+      return c;
+    default:
+      return Error{"not a change"};
+  }
 }
 
 }  // namespace behave::core

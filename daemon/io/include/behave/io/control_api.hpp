@@ -66,7 +66,6 @@ class ControlApi : public ApiBackend {
   void expire();
   nlohmann::json state_of(const core::RequestReply& reply) const;
   std::string refusal_text(const core::RequestReply& reply) const;
-  int behaviour_index(const std::string& name) const;
 
   LoopChannels& channels_;
   ApiSources sources_;

@@ -5,10 +5,12 @@
 // unit-tested and fuzzed on its own.
 #include <chrono>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
 #include "behave/core/modes.hpp"
+#include "behave/core/requests.hpp"
 #include "behave/result.hpp"
 
 namespace behave::core {
@@ -46,6 +48,13 @@ std::string_view name(ApiRequest::Kind kind);
 
 // Errors say what was wrong with the line, for the ERROR reply.
 Result<ApiRequest> parse_api_request(std::string_view line);
+
+// A change as the control thread takes it, with the behaviour named by its index in
+// priority order. Errors name the behaviours there are. The daemon's API and the replay of
+// a recording both convert here, so a replay asks the controller exactly what the API did.
+// Reload and the read-only kinds are not control requests.
+Result<ControlRequest> to_control_request(const ApiRequest& request,
+                                          std::span<const std::string> behaviour_names);
 
 // The line's "id" if it has a valid one, for an ERROR reply to a line that failed otherwise.
 std::string request_id(std::string_view line);

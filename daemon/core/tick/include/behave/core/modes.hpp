@@ -37,6 +37,25 @@ constexpr std::string_view name(DaemonMode mode) {
   return "?";
 }
 
+// As the API spells it; "none" for no request.
+constexpr std::string_view name(ModeRequest request) {
+  switch (request) {
+    case ModeRequest::idle:
+      return "idle";
+    case ModeRequest::automatic:
+      return "auto";
+    case ModeRequest::manual:
+      return "manual";
+    case ModeRequest::dock:
+      return "dock";
+    case ModeRequest::undock:
+      return "undock";
+    case ModeRequest::none:
+      break;
+  }
+  return "none";
+}
+
 constexpr std::optional<DaemonMode> parse_start_mode(std::string_view text) {
   if (text == "idle") return DaemonMode::idle;
   if (text == "auto") return DaemonMode::automatic;
