@@ -8,11 +8,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <random>
 
 #include "../common/turn_history.hpp"
 #include "../common/units.hpp"
 #include "../common/visit_map.hpp"
+#include "../common/wall_marks.hpp"
 #include "behave/encoder_odometry.hpp"
 #include "behave/geometry.hpp"
 #include "behave/param_binder.hpp"
@@ -52,6 +55,16 @@ constexpr double round_within_s = 1.0;
 constexpr double round_max_deg = 300.0;
 // A full turn towards the wall, less what odometry and the outline's own wiggles take off.
 constexpr double island_turns = 0.9;
+// Where a held wall is marked: this far out from the robot's centre towards it (the radius,
+// the gap held and a little), and a wall met head on this far ahead.
+constexpr double wall_mark_mm = 250.0;
+constexpr double wall_ahead_mark_mm = 220.0;
+// Leaving a wall: each 400 mm of a way out that a known wall blocks counts as much as this
+// many visits, so open ground wins over any ground merely known.
+constexpr int blocked_cost = 32;
+constexpr double visit_cell_mm = 400.0;
+// A way out is looked along from this far out (the robot's own radius).
+constexpr double look_from_mm = 180.0;
 
 struct Settings {
   bool left_side = false;          // side: "right" (default) or "left"
@@ -192,6 +205,7 @@ class WallFollowing : public behave::Behaviour {
     // derivative or trip the thresholds; at the default weight the lag is about one tick.
     lights_.update(f, s_.signal_filter);
     const Sides sides = sides_seen();
+    mark_walls(sides);
     if (corner_escape_pending_ && ctx.won_last_tick && !f.any_bump()) {
       corner_escape_pending_ = false;
       return turn_away_and_seek(ctx, s_.corner_escape_deg);
@@ -236,6 +250,17 @@ class WallFollowing : public behave::Behaviour {
     v.near = v.side > s_.setpoint / 2.0 || v.front_side > s_.setpoint / 2.0;
     return v;
   }
+  // The walls held and met, for the ways out of a later leave.
+  void mark_walls(const Sides& v) {
+    const double x = odometry_.x_mm(), y = odometry_.y_mm(), h = odometry_.heading_rad();
+    if (phase_ == Phase::follow && v.side > s_.setpoint / 2.0) {
+      const double side = h + toward() * std::numbers::pi / 2.0;
+      walls_.mark(x + wall_mark_mm * std::cos(side), y + wall_mark_mm * std::sin(side));
+    }
+    if (v.front > s_.front_stop)
+      walls_.mark(x + wall_ahead_mark_mm * std::cos(h), y + wall_ahead_mark_mm * std::sin(h));
+  }
+
   // Turns towards the followed side (CCW is positive).
   double toward() const { return s_.left_side ? 1.0 : -1.0; }
   double spot_turn_rad_s() const { return s_.max_turn_rad_s * spot_turn_share; }
@@ -417,14 +442,20 @@ class WallFollowing : public behave::Behaviour {
            odometry_.travelled_mm() - left_at_mm_ >= s_.loop_min_mm;
   }
 
-  // Turns away from the wall by a random angle, towards the least known ground of a few
-  // drawn, then seeks straight until another wall.
+  // Turns by a random angle towards the most open and least known ground of a few drawn,
+  // then seeks straight until another wall. The turns are away from the wall; with no wall
+  // beside the robot (leaving as it rounds a wall's end) they may be towards that side too,
+  // on round the end: in a pocket between a wall and a sofa, away is back to the wall it
+  // came down, into the pocket again.
   std::optional<Proposal> leave_wall(const Context& ctx) {
+    const bool side_clear = sides_seen().side <= s_.wall_seen;
     std::uniform_real_distribution<double> draw(s_.leave_min_deg, s_.leave_max_deg);
-    double best_deg = draw(ctx.rng);
-    int best_known = known_after_turning(best_deg);
-    for (int i = 1; i < s_.leave_choices; ++i) {
-      const double angle_deg = draw(ctx.rng);
+    double best_deg = 0.0;
+    int best_known = std::numeric_limits<int>::max();
+    for (int i = 0; i < s_.leave_choices; ++i) {
+      // Away for the even draws; towards for the odd ones when the side is clear.
+      const double sign = (i % 2 == 1 && side_clear) ? -1.0 : 1.0;
+      const double angle_deg = sign * draw(ctx.rng);
       const int known = known_after_turning(angle_deg);
       if (known < best_known) {
         best_deg = angle_deg;
@@ -433,19 +464,24 @@ class WallFollowing : public behave::Behaviour {
     }
     return turn_away_and_seek(ctx, best_deg);
   }
-  // How well the path knows the ground ahead once turned `angle_deg` away from the wall.
+  // How well the path knows the ground ahead once turned `angle_deg` away from the wall,
+  // and how much of it a wall followed before blocks.
   int known_after_turning(double angle_deg) const {
     const double heading = odometry_.heading_rad() - toward() * radians(angle_deg);
-    return visits_.known_along(odometry_.x_mm(), odometry_.y_mm(), heading, s_.look_ahead_mm);
+    const double x = odometry_.x_mm(), y = odometry_.y_mm();
+    const double open_mm = walls_.free_mm(x, y, heading, s_.look_ahead_mm, look_from_mm);
+    const int blocked_cells = static_cast<int>((s_.look_ahead_mm - open_mm) / visit_cell_mm);
+    return visits_.known_along(x, y, heading, open_mm) + blocked_cost * blocked_cells;
   }
+  // A negative angle turns towards the wall's side.
   std::optional<Proposal> turn_away_and_seek(const Context& ctx, double angle_deg) {
-    timed_turn(ctx, angle_deg, -toward(), "leave_wall");
+    timed_turn(ctx, std::abs(angle_deg), angle_deg < 0 ? toward() : -toward(), "leave_wall");
     if (phase_ != Phase::cliff_turn) phase_ = Phase::leave;  // a cliff turn leaves when done
     lost_old_wall_ = false;
     left_at_mm_ = odometry_.travelled_mm();
     turns_.clear();  // the turn that led here is spent
     start_following(ctx.now);
-    return turn(-toward() * spot_turn_rad_s(), 0.0, "leave_wall");
+    return turn(escape_sign_ * spot_turn_rad_s(), 0.0, "leave_wall");
   }
 
   // Obstacle avoidance turns away from the side bumped, this behaviour back towards its
@@ -523,7 +559,8 @@ class WallFollowing : public behave::Behaviour {
   std::size_t bump_count_ = 0;
   double cliff_heading_rad_ = 0.0;
   behave::EncoderOdometry odometry_;
-  behave::plugins::VisitMap visits_;
+  behave::plugins::VisitMap visits_{visit_cell_mm};
+  behave::plugins::WallMarks walls_;
   behave::plugins::TurnHistory turns_;
   double left_at_mm_ = 0.0;  // odometry's travel when it last left a wall
   LightBumps lights_;

@@ -10,6 +10,7 @@
 #include "../../plugins/common/trail.hpp"
 #include "../../plugins/common/turn_history.hpp"
 #include "../../plugins/common/visit_map.hpp"
+#include "../../plugins/common/wall_marks.hpp"
 
 namespace behave::plugins {
 namespace {
@@ -60,6 +61,31 @@ TEST(VisitMap, OldVisitsFade) {
     map.visit(1000.0 * i, 5000.0);
   EXPECT_EQ(map.visits(0, 0), 0);  // 1, halved once at the eighth sample
   EXPECT_EQ(map.visits(7000, 5000), 0);
+}
+
+// A wall marked along y = 1000 from x = 0 to 3000: a way out north from below stops at it,
+// one south or past its end does not; the ground beside the robot is not looked at.
+TEST(WallMarks, AWayOutEndsAtAWallFollowedBefore) {
+  WallMarks walls(100.0);
+  for (double x = 0; x <= 3000; x += 50)
+    walls.mark(x, 1000.0);
+  EXPECT_EQ(walls.marks(), 31U);  // once per cell of travel
+  EXPECT_TRUE(walls.wall_at(1500, 1000));
+  EXPECT_FALSE(walls.wall_at(1500, 800));
+  EXPECT_NEAR(walls.free_mm(1500, 0, pi / 2, 2400, 180), 1000, 60);
+  EXPECT_EQ(walls.free_mm(1500, 0, -pi / 2, 2400, 180), 2400);
+  EXPECT_EQ(walls.free_mm(4000, 0, pi / 2, 2400, 180), 2400);
+  EXPECT_EQ(walls.free_mm(1500, 950, pi / 2, 2400, 180), 2400);  // within from_mm: not seen
+}
+
+// Odometry drifts over hours: old marks halve away.
+TEST(WallMarks, OldWallsFade) {
+  WallMarks walls(100.0, 4);
+  walls.mark(0, 0);
+  for (int i = 1; i <= 3; ++i)
+    walls.mark(1000.0 * i, 0);
+  EXPECT_FALSE(walls.wall_at(0, 0));
+  EXPECT_FALSE(walls.wall_at(3000, 0));
 }
 
 TEST(TurnHistory, AFullTurnOneWayWithinTheDistanceIsSeenTheOtherWayIsNot) {

@@ -306,6 +306,40 @@ TEST(WallFollowing, AFullTurnTowardsTheWallIsAnIslandWhereverThePathEnds) {
   EXPECT_LT(turned_rad, 2 * std::numbers::pi);
 }
 
+// A pocket between a wall and a sofa: the robot came down the wall on its right, turned at
+// the pocket's end and came back up the sofa's face. Leaving as it rounds the sofa's end,
+// away from the sofa is back to the wall it came down (which would lead into the pocket
+// again); it turns on round the end instead, towards open ground.
+TEST(WallFollowing, LeavingAsItRoundsAWallsEndItTurnsOnRoundRatherThanBackToAWallItHeld) {
+  PluginRig rig("wall_following", {{"leave_after_s", 4.0}});
+  Wheels wheels;
+  const auto started = rig.now();
+  std::optional<Proposal> p;
+  for (int i = 0; i < 150; ++i) {  // down the wall (on the right, along +x): it is marked
+    p = rig.step(wheels.frame(side_signal(700)));
+    wheels.drive(p);
+  }
+  const double quarter_mm = std::numbers::pi / 4.0 * create2::wheelbase_mm;
+  for (const auto& [left_mm, right_mm] :
+       {std::pair{-quarter_mm, quarter_mm}, std::pair{400.0, 400.0},
+        std::pair{-quarter_mm, quarter_mm}}) {
+    wheels.left_mm += left_mm;  // the pocket's end: round to face back, 400 mm over
+    wheels.right_mm += right_mm;
+    rig.step(wheels.frame(side_signal(700)));
+  }
+  ASSERT_NEAR(wheels.heading_deg(), 180.0, 1.0);
+  while (rig.now() - started < 3700ms) {  // up the sofa's face, on the right again
+    p = rig.step(wheels.frame(side_signal(700)));
+    wheels.drive(p);
+  }
+  for (int i = 0; i < 100 && p.value().action.view() != "leave_wall"; ++i) {
+    wheels.drive(p);
+    p = rig.step(wheels.frame(side_signal(0)));  // the sofa's end
+  }
+  ASSERT_EQ(p.value().action.view(), "leave_wall");
+  EXPECT_LT(p.value().drive.turn_rate_rad_s(), 0.0);  // clockwise: on round, towards the right
+}
+
 TEST(WallFollowing, TurningForALostWallThatNeverComesBackGivesWayToSeeking) {
   PluginRig rig("wall_following");
   Wheels wheels;
