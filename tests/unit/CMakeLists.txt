@@ -86,3 +86,6 @@ behave_unit_test(unit_io io/mailbox_test.cpp io/control_loop_test.cpp io/log_tes
                  io/log_limiter_test.cpp io/device_watch_test.cpp io/latency_timer_test.cpp
                  io/status_line_test.cpp io/robot_wire_test.cpp io/fatal_stop_test.cpp)
 target_link_libraries(unit_io PRIVATE behave_io behave_test_support)
+
+behave_unit_test(unit_mqtt mqtt/bridge_config_test.cpp mqtt/messages_test.cpp)
+target_link_libraries(unit_mqtt PRIVATE behave::mqtt_messages)
