@@ -60,7 +60,7 @@ void Bridge::try_behaved(Clock::time_point now) {
 void Bridge::behaved_lost(const std::string& why, Clock::time_point now) {
   log("lost behaved (" + why + "); retrying");
   behaved_.close();
-  behaved_error_.clear();
+  behaved_error_ = "lost behaved (" + why + ")";
   behaved_backoff_.failed(now);
   for (const auto& [n, p] : pending_)
     broker_.publish(topics_.result(), command_refusal(p.id, p.command, "behaved went away: " + why),

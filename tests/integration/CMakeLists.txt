@@ -44,3 +44,15 @@ gtest_discover_tests(integration_sdk DISCOVERY_TIMEOUT 30
                      # properties. The example's build itself requires the install.
                      PROPERTIES FIXTURES_REQUIRED example_plugin
                                 RESOURCE_LOCK install_prefix)
+
+# behave-mqtt against a real mosquitto (started by each test) and the real behaved.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MOSQUITTO REQUIRED IMPORTED_TARGET libmosquitto)
+behave_integration_test(integration_mqtt mqtt_test.cpp)
+target_link_libraries(integration_mqtt PRIVATE nlohmann_json::nlohmann_json behave::oi
+                                               PkgConfig::MOSQUITTO)
+target_compile_definitions(integration_mqtt PRIVATE
+  BEHAVE_DAEMON_BIN="$<TARGET_FILE:behaved>"
+  BEHAVE_MQTT_BIN="$<TARGET_FILE:behave-mqtt>"
+  BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")
+add_dependencies(integration_mqtt behaved behave-mqtt test_scripted)
