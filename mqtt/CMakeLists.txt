@@ -22,3 +22,7 @@ target_compile_definitions(behave-mqtt PRIVATE BEHAVE_VERSION="${PROJECT_VERSION
 behave_warnings(behave-mqtt)
 
 install(TARGETS behave-mqtt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+include(${PROJECT_SOURCE_DIR}/cmake/ManPage.cmake)
+behave_man_page(behave-mqtt 8 "bridge from behaved to an MQTT broker, with Home Assistant discovery"
+                INCLUDE ${PROJECT_SOURCE_DIR}/docs/man/behave-mqtt.h2m)

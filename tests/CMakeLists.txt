@@ -51,6 +51,9 @@ add_test(NAME Package.DebsUnpackWithEveryFileAndWorkingMaintainerScripts
 add_test(NAME Systemd.UnitVerifiesAndExposureIsAtMostTwo
          COMMAND bash ${packaging}/systemd_test.sh ${CMAKE_BINARY_DIR}/systemd/behaved.service
                  ${PROJECT_SOURCE_DIR})
+add_test(NAME Systemd.TheMqttUnitVerifiesRunsAsBehavedAndExposureIsAtMostTwo
+         COMMAND bash ${packaging}/mqtt_unit_test.sh
+                 ${CMAKE_BINARY_DIR}/systemd/behave-mqtt.service)
 set_tests_properties(Install.EveryFileInItsPlaceAndTheDaemonFindsThem PROPERTIES
                      FIXTURES_SETUP installed RESOURCE_LOCK install_prefix)
 set_tests_properties(Sdk.TheExamplePluginBuildsAgainstTheInstalledSdk PROPERTIES

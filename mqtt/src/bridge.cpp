@@ -46,6 +46,8 @@ void Bridge::log(const std::string& line) {
 
 void Bridge::try_behaved(Clock::time_point now) {
   if (behaved_.connected() || now < behaved_backoff_.next) return;
+  // Searched again each time: behaved may make its socket after the bridge started.
+  if (config_.socket.empty()) socket_path_ = default_socket_path_to_connect();
   if (const auto error = behaved_.open(socket_path_, config_.rate_hz)) {
     if (*error != behaved_error_) log(*error + "; retrying");
     behaved_error_ = *error;

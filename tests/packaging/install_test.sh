@@ -18,6 +18,8 @@ for f in bin/behaved bin/behavectl bin/behave-sim \
     lib/sysusers.d/behaved.conf lib/tmpfiles.d/behaved.conf \
     share/man/man8/behaved.8.gz share/man/man1/behavectl.1.gz share/man/man1/behave-sim.1.gz \
     share/man/man5/behaved.toml.5.gz \
+    bin/behave-mqtt etc/behaved/behave-mqtt.toml lib/systemd/system/behave-mqtt.service \
+    share/man/man8/behave-mqtt.8.gz \
     share/bash-completion/completions/behavectl \
     include/behave/plugin.hpp include/behave/behaviour.hpp include/behave/sensor_frame.hpp \
     share/cmake/behave/behaveConfig.cmake share/cmake/behave/behaveConfigVersion.cmake \
@@ -56,6 +58,8 @@ done
 unit=$prefix/lib/systemd/system/behaved.service
 expect_grep "^ExecStart=$prefix/bin/behaved --config $prefix/etc/behaved/behaved.toml$" "$unit"
 expect_grep "^ExecStopPost=-$prefix/bin/behaved --safe-stop --config $prefix/etc/behaved/behaved.toml$" "$unit"
+expect_grep "^ExecStart=$prefix/bin/behave-mqtt --config $prefix/etc/behaved/behave-mqtt.toml$" \
+  "$prefix/lib/systemd/system/behave-mqtt.service"
 
 # No --config and no --plugin-dir: the installed daemon uses <prefix>/etc and <prefix>/lib.
 out=$(cd / && "$prefix/bin/behaved" --check-config 2>&1) || fail "installed --check-config: $out"

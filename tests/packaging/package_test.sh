@@ -24,6 +24,8 @@ for f in usr/bin/behaved usr/bin/behavectl usr/bin/behave-sim \
     usr/lib/behave/plugins/docking.so usr/lib/behave/plugins/obstacle_avoidance.so \
     usr/lib/behave/plugins/wall_following.so etc/behaved/behaved.toml \
     usr/lib/systemd/system/behaved.service usr/lib/udev/rules.d/60-create2.rules \
+    usr/bin/behave-mqtt etc/behaved/behave-mqtt.toml usr/lib/systemd/system/behave-mqtt.service \
+    usr/share/man/man8/behave-mqtt.8.gz \
     usr/lib/sysusers.d/behaved.conf usr/lib/tmpfiles.d/behaved.conf \
     usr/share/man/man8/behaved.8.gz usr/share/man/man1/behavectl.1.gz \
     usr/share/man/man1/behave-sim.1.gz usr/share/man/man5/behaved.toml.5.gz \
@@ -48,12 +50,16 @@ dpkg-deb -c "$deb" | awk '{print $6}' | grep -vE '^\./$|^\./(usr|etc)/' && fail 
 dpkg-deb -c "$deb" | grep -q include/behave && fail "SDK headers in the daemon package"
 expect_grep "^ExecStart=/usr/bin/behaved --config /etc/behaved/behaved.toml$" \
   "$root/usr/lib/systemd/system/behaved.service"
+expect_grep "^ExecStart=/usr/bin/behave-mqtt --config /etc/behaved/behave-mqtt.toml$" \
+  "$root/usr/lib/systemd/system/behave-mqtt.service"
 
 control=$work/control
 dpkg-deb -e "$deb" "$control"
 expect_grep "^Package: behave$" "$control/control"
 expect_grep "^Depends: .*libspdlog" "$control/control"
 expect_grep "^/etc/behaved/behaved.toml$" "$control/conffiles"
+expect_grep "^/etc/behaved/behave-mqtt.toml$" "$control/conffiles"
+expect_grep "^Depends: .*libmosquitto1" "$control/control"
 for script in postinst prerm postrm; do
   [ -x "$control/$script" ] || fail "$script is not executable"
   sh -n "$control/$script" || fail "$script has a syntax error"
@@ -71,6 +77,8 @@ assert callable(behave.connect)" || fail "the unpacked python3-behave does not i
 out=$("$root/usr/bin/behaved" --check-config --config "$root/etc/behaved/behaved.toml" 2>&1) ||
   fail "unpacked behaved: $out"
 grep -q "3 behaviours loaded from .*:$root/usr/lib/behave/plugins" <<<"$out" || fail "$out"
+out=$("$root/usr/bin/behave-mqtt" --check-config --config "$root/etc/behaved/behave-mqtt.toml" 2>&1) ||
+  fail "unpacked behave-mqtt: $out"
 
 # Each plugin exports its descriptor and nothing else (no weak std:: template instances).
 for so in "$root"/usr/lib/behave/plugins/*.so; do
@@ -107,6 +115,7 @@ else
   echo "  reloads only under a running systemd)"
   grep -q "^systemctl daemon-reload$" "$work/calls" && fail "daemon-reload without systemd"
 fi
+grep -q "behave-mqtt" "$work/calls" && fail "a fresh install must not enable behave-mqtt (it needs a broker)"
 grep -qE "(systemctl|deb-systemd-invoke) .*start" "$work/calls" &&
   fail "a fresh install must not start the robot"
 # Without systemd-sysusers the user comes from adduser, in dialout.
@@ -118,6 +127,12 @@ rm "$work/calls"
 PATH=$stubs /bin/sh "$control/postrm" purge
 expect_grep "^udevadm control --reload-rules$" "$work/calls"
 expect_grep "^deb-systemd-helper purge behaved.service$" "$work/calls"
+expect_grep "^deb-systemd-helper purge behave-mqtt.service$" "$work/calls"
+rm "$work/calls"
+PATH=$stubs /bin/sh "$control/prerm" remove
+if [ -d /run/systemd/system ]; then
+  expect_grep "^deb-systemd-invoke stop behave-mqtt.service$" "$work/calls"
+fi
 echo "packages: $(basename "$deb") and $(basename "$dev") unpack with every file in place;" \
   "the unpacked daemon loads its plugins; the maintainer scripts create the user and" \
   "reload systemd and udev"
