@@ -2,8 +2,6 @@
 // Copyright (c) 2026, The behave authors
 #include "behave/mqtt/messages.hpp"
 
-#include <cmath>
-
 namespace behave::mqtt {
 namespace {
 
@@ -21,16 +19,6 @@ bool flag_of(const json& status, const char* key) {
 
 const char* on_off(bool on) {
   return on ? "ON" : "OFF";
-}
-
-std::optional<int> battery_percent(const json& status) {
-  const auto it = status.find("battery");
-  if (it == status.end() || !it->is_object()) return std::nullopt;
-  const auto p = it->find("percent");
-  if (p == it->end() || !p->is_number()) return std::nullopt;
-  const double percent = p->get<double>();
-  if (!std::isfinite(percent)) return std::nullopt;
-  return static_cast<int>(std::lround(std::clamp(percent, 0.0, 100.0)));
 }
 
 std::string behaviour_in_control(const json& status) {
@@ -101,9 +89,9 @@ std::string vacuum_state(const json& status, bool returning) {
 std::vector<Publication> state_publications(const json& status, const Topics& topics,
                                             bool returning) {
   std::vector<Publication> out;
-  json state{{"state", vacuum_state(status, returning)}};
-  const auto percent = battery_percent(status);
-  if (percent) state["battery_level"] = *percent;
+  // The battery is its own sensor: Home Assistant deprecated the vacuum's battery_level in
+  // 2025.8 and stopped reading it in 2026.8.
+  const json state{{"state", vacuum_state(status, returning)}};
   out.push_back({topics.of("state"), state.dump(), true});
   out.push_back({topics.of("mode"), text_of(status, "mode", "idle"), true});
   out.push_back({topics.of("oi_mode"), text_of(status, "oi_mode", "off"), true});
@@ -126,8 +114,7 @@ std::vector<Publication> discovery_publications(const BridgeConfig& config, cons
   vacuum["schema"] = "state";
   vacuum["state_topic"] = topics.of("state");
   vacuum["command_topic"] = topics.command();
-  vacuum["supported_features"] =
-      json::array({"start", "stop", "pause", "return_home", "status", "battery"});
+  vacuum["supported_features"] = json::array({"start", "stop", "pause", "return_home", "status"});
   out.push_back(discovery(config, topics, "vacuum", "vacuum", vacuum));
 
   auto battery = entity(config, topics, version, "battery", "Battery");

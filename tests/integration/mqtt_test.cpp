@@ -80,7 +80,10 @@ TEST(MqttBridge, PublishesTheDaemonsStateRetainedWithItsDiscovery) {
   ASSERT_TRUE(state);
   const auto s = json::parse(state->payload);
   EXPECT_EQ(s["state"], "idle");
-  EXPECT_GT(s["battery_level"].get<int>(), 0);
+  EXPECT_FALSE(s.contains("battery_level"));  // the battery sensor carries it
+  const auto battery = late.wait_for("behave/r1/battery", [](const auto&) { return true; });
+  ASSERT_TRUE(battery);
+  EXPECT_GT(json::parse(battery->payload)["percent"].get<double>(), 0);
   EXPECT_TRUE(late.wait_for("behave/r1/mode", "idle"));
   EXPECT_TRUE(late.wait_for("behave/r1/link", "up"));
   EXPECT_TRUE(late.wait_for("behave/r1/behaviour", "none"));

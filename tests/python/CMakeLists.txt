@@ -10,6 +10,7 @@ set(python_env
   BEHAVE_SIM_BIN=$<TARGET_FILE:behave-sim>
   BEHAVE_DAEMON_BIN=$<TARGET_FILE:behaved>
   BEHAVE_CTL_BIN=$<TARGET_FILE:behavectl>
+  BEHAVE_MQTT_BIN=$<TARGET_FILE:behave-mqtt>
   BEHAVE_PLUGIN_DIR=${CMAKE_BINARY_DIR}/plugins
   BEHAVE_SOURCE_DIR=${PROJECT_SOURCE_DIR}
   PYTHONPATH=${PROJECT_SOURCE_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}
@@ -28,8 +29,12 @@ foreach(test
     test_schema.SchemaTest.test_the_session_made_every_kind_of_message
     test_schema.SchemaTest.test_every_request_the_client_sent_is_valid_and_the_bad_ones_are_not
     test_schema.SchemaTest.test_the_schema_refuses_what_the_daemon_must_not_send
-    test_schema.RawSocketTest.test_raw_lines_are_valid_too)
-  string(REGEX REPLACE "^test_[a-z]+\\." "" name ${test})
+    test_schema.RawSocketTest.test_raw_lines_are_valid_too
+    test_mqtt_discovery.DiscoveryTest.test_every_payload_is_valid_for_its_component
+    test_mqtt_discovery.DiscoveryTest.test_the_vacuum_takes_home_assistants_command_words_on_the_bridges_topic
+    test_mqtt_discovery.DiscoveryTest.test_prefixes_and_names_from_the_config_are_used
+    test_mqtt_discovery.DiscoveryTest.test_the_schema_refuses_what_home_assistant_would_not_take)
+  string(REGEX REPLACE "^test_[a-z_]+\\." "" name ${test})
   add_test(NAME Python.${name}
            COMMAND ${BEHAVE_PYTHON3} -W error::ResourceWarning -m unittest -v ${test}
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -32,8 +32,7 @@ std::map<std::string, std::string> by_topic(const std::vector<Publication>& ps) 
 
 TEST(MqttState, EveryStateTopicCarriesItsPartOfTheStatus) {
   const auto t = by_topic(state_publications(status_driving(), Topics("behave", "r1"), false));
-  EXPECT_EQ(json::parse(t.at("behave/r1/state")),
-            json::parse(R"({"state":"cleaning","battery_level":91})"));
+  EXPECT_EQ(json::parse(t.at("behave/r1/state")), json::parse(R"({"state":"cleaning"})"));
   EXPECT_EQ(t.at("behave/r1/mode"), "auto");
   EXPECT_EQ(t.at("behave/r1/oi_mode"), "safe");
   EXPECT_EQ(t.at("behave/r1/link"), "up");
