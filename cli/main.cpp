@@ -154,6 +154,8 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   auto* reload =
       app.add_subcommand("reload", "re-read the config (like SIGHUP); fails if it was refused");
+  auto* locate =
+      app.add_subcommand("locate", "the robot plays a short chirp, to be found; it does not move");
   auto* stats =
       app.add_subcommand("stats", "loop timing, behaviour step times, link and API counters");
   behave::cli::RecordOptions recording;
@@ -189,6 +191,7 @@ int main(int argc, char** argv) {
   if (*disable) return simple(client, o, {{"class", "disable"}, {"name", o.argument}}, nullptr);
   if (*drive_cmd) return drive(client, o);
   if (*reload) return simple(client, o, {{"class", "reload"}}, nullptr);
+  if (*locate) return simple(client, o, {{"class", "locate"}}, nullptr);
   if (*record_cmd) return behave::cli::record(client, recording, interrupted);
   return exit_usage;
 }

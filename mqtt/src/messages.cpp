@@ -61,6 +61,8 @@ std::optional<Command> word_command(std::string_view word) {
     c.request = {{"class", "mode"}, {"mode", "auto"}};
   } else if (word == "stop" || word == "pause") {
     c.request = {{"class", "mode"}, {"mode", "idle"}};
+  } else if (word == "locate") {
+    c.request = {{"class", "locate"}};
   } else if (word == "return_to_base" || word == "dock") {
     c.request = {{"class", "mode"}, {"mode", "dock"}};
     c.returning = true;
@@ -114,7 +116,8 @@ std::vector<Publication> discovery_publications(const BridgeConfig& config, cons
   vacuum["schema"] = "state";
   vacuum["state_topic"] = topics.of("state");
   vacuum["command_topic"] = topics.command();
-  vacuum["supported_features"] = json::array({"start", "stop", "pause", "return_home", "status"});
+  vacuum["supported_features"] =
+      json::array({"start", "stop", "pause", "return_home", "status", "locate"});
   out.push_back(discovery(config, topics, "vacuum", "vacuum", vacuum));
 
   auto battery = entity(config, topics, version, "battery", "Battery");
@@ -146,7 +149,7 @@ std::variant<Command, CommandError> parse_command(std::string_view payload) {
   if (payload.empty() || payload.front() != '{') {
     if (auto c = word_command(payload)) return *c;
     return CommandError{"", "unknown command '" + std::string(payload.substr(0, 64)) +
-                                "' (start, stop, pause, return_to_base, or a JSON object)"};
+                                "' (start, stop, pause, return_to_base, locate, or a JSON object)"};
   }
   const json j = json::parse(payload, nullptr, false);
   if (!j.is_object()) return CommandError{"", "a command is a word or a JSON object"};
@@ -182,7 +185,7 @@ std::variant<Command, CommandError> parse_command(std::string_view payload) {
     return *plain;
   } else {
     return CommandError{id, "unknown command '" + word.substr(0, 64) +
-                                "' (mode, start, stop, pause, dock, enable, disable)"};
+                                "' (mode, start, stop, pause, dock, locate, enable, disable)"};
   }
   return c;
 }

@@ -72,6 +72,25 @@ Command drive_direct_command(const DriveCommand& drive) {
   return c;
 }
 
+Command song_command(std::uint8_t song_number, std::span<const SongNote> notes) {
+  Command c = one_byte(Opcode::song);
+  const auto count = std::clamp<std::size_t>(notes.size(), 1, max_command_song_notes);
+  c.bytes[c.size++] = std::min(song_number, max_song_number);
+  c.bytes[c.size++] = static_cast<std::uint8_t>(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const SongNote note = i < notes.size() ? notes[i] : SongNote{};
+    c.bytes[c.size++] = note.midi_note;
+    c.bytes[c.size++] = note.duration_64ths;
+  }
+  return c;
+}
+
+Command play_command(std::uint8_t song_number) {
+  Command c = one_byte(Opcode::play);
+  c.bytes[c.size++] = std::min(song_number, max_song_number);
+  return c;
+}
+
 void append_i16(Bytes& out, int value) {
   const auto word = static_cast<std::uint16_t>(static_cast<std::int16_t>(value));
   out.push_back(static_cast<std::uint8_t>(word >> 8));

@@ -129,6 +129,10 @@ class Client:
     def reload(self):
         return self.request({"class": "reload"})
 
+    def locate(self):
+        """The robot plays a short chirp so that it can be found; it does not move."""
+        return self.request({"class": "locate"})
+
     def watch(self, rate_hz=10.0, timeout=None):
         """Yields every STATUS (at rate_hz) and EVENT, until the caller stops iterating.
         `timeout` (seconds) bounds the wait for each message; None: the client's timeout."""

@@ -67,7 +67,8 @@ TEST(Api, GreetsEveryClientWithTheProtocolVersion) {
   ASSERT_TRUE(version);
   EXPECT_EQ((*version)["class"], "VERSION");
   EXPECT_EQ((*version)["proto_major"], 1);
-  EXPECT_EQ((*version)["proto_minor"], 1);  // 1.1: record, and STATUS time, frame age, pose
+  EXPECT_EQ((*version)["proto_minor"],
+            2);  // 1.1: record, STATUS time, frame age, pose; 1.2: locate
   EXPECT_EQ((*version)["release"], "0.1.0");
 }
 
@@ -194,6 +195,26 @@ TEST(Api, AManualDriveRunsAndLapsesWhenTheClientGoesSilent) {
   const auto stopped = api.rig.wait_for([](const Rx& rx) { return drives(rx, {0, 0, 0, 0}); });
   ASSERT_TRUE(stopped);
   EXPECT_LT(stopped->t - driving->t, 0.5 + 0.1);
+}
+
+TEST(Api, LocateMakesTheRobotSingWhereItStandsInAnyMode) {
+  ApiRig api;
+  auto c = api.client();
+  ASSERT_EQ((*c->request({{"class", "mode"}, {"mode", "idle"}}))["class"], "OK");
+  const auto mark = DaemonRig::mark();
+  const auto ok = c->request({{"class", "locate"}, {"id", "here"}});
+  ASSERT_TRUE(ok);
+  EXPECT_EQ((*ok)["class"], "OK");
+  EXPECT_EQ((*ok)["request"], "locate");
+  EXPECT_EQ((*ok)["mode"], "idle");
+  EXPECT_EQ((*ok)["id"], "here");
+  // The simulator saw the song defined, then played.
+  const auto defined = api.rig.wait_for_after(mark, [](const Rx& rx) { return rx.op == 140; });
+  ASSERT_TRUE(defined);
+  EXPECT_EQ(defined->data, (std::vector<int>{3, 2, 79, 16, 86, 24}));
+  const auto played = api.rig.wait_for_after(mark, [](const Rx& rx) { return rx.op == 141; });
+  ASSERT_TRUE(played);
+  EXPECT_EQ(played->data, (std::vector<int>{3}));
 }
 
 TEST(Api, ReloadSaysWhetherTheNewConfigWasTaken) {

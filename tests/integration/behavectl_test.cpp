@@ -149,6 +149,8 @@ TEST(Behavectl, ModeDriveAndTheirRefusalsHaveTheirExitCodes) {
   EXPECT_EQ(ctl.run({"disable", "ghost"}).first, 1);
   EXPECT_EQ(ctl.run({"enable", "drive"}).first, 0);
   EXPECT_EQ(ctl.run({"reload"}).first, 0);
+  EXPECT_EQ(ctl.run({"locate"}).first, 0);
+  EXPECT_TRUE(ctl.rig.wait_for([](const test::Rx& rx) { return rx.op == 141; }));
 }
 
 TEST(Behavectl, UsageErrorsExitTwoAndAnUnreachableDaemonThree) {

@@ -52,6 +52,12 @@ struct Rig {
   bool up = false;
 };
 
+// A result's id; a command without one (Home Assistant's plain words) has a null id.
+std::string id_of(const std::string& payload) {
+  const auto id = json::parse(payload)["id"];
+  return id.is_string() ? id.get<std::string>() : "";
+}
+
 json stats_of(const std::string& socket) {
   test::ApiClient api(socket);
   api.receive();  // VERSION
@@ -116,9 +122,8 @@ TEST(MqttBridge, ACommandAndARefusalEachComeBackWithTheirId) {
   ASSERT_TRUE(client.wait_for("behave/r1/availability", "online"));
   ASSERT_TRUE(client.wait_for("behave/r1/mode", "idle"));
   client.publish("behave/r1/command", R"({"id":"c-1","command":"mode","mode":"auto"})");
-  const auto done = client.wait_for("behave/r1/result", [](const auto& m) {
-    return json::parse(m.payload).value("id", "") == "c-1";
-  });
+  const auto done =
+      client.wait_for("behave/r1/result", [](const auto& m) { return id_of(m.payload) == "c-1"; });
   ASSERT_TRUE(done);
   const auto result = json::parse(done->payload);
   EXPECT_TRUE(result["ok"].get<bool>()) << done->payload;
@@ -134,24 +139,28 @@ TEST(MqttBridge, ACommandAndARefusalEachComeBackWithTheirId) {
   }));
   // behaved refuses this one; the refusal carries the id and behaved's reason.
   client.publish("behave/r1/command", R"({"id":"c-2","command":"disable","name":"ghost"})");
-  const auto refused = client.wait_for("behave/r1/result", [](const auto& m) {
-    return json::parse(m.payload).value("id", "") == "c-2";
-  });
+  const auto refused =
+      client.wait_for("behave/r1/result", [](const auto& m) { return id_of(m.payload) == "c-2"; });
   ASSERT_TRUE(refused);
   EXPECT_FALSE(json::parse(refused->payload)["ok"].get<bool>());
   EXPECT_THAT(json::parse(refused->payload)["error"].get<std::string>(),
               HasSubstr("no behaviour 'ghost'"));
   // The bridge refuses this one itself.
   client.publish("behave/r1/command", R"({"id":"c-3","command":"mode"})");
-  const auto malformed = client.wait_for("behave/r1/result", [](const auto& m) {
-    return json::parse(m.payload).value("id", "") == "c-3";
-  });
+  const auto malformed =
+      client.wait_for("behave/r1/result", [](const auto& m) { return id_of(m.payload) == "c-3"; });
   ASSERT_TRUE(malformed);
   EXPECT_THAT(json::parse(malformed->payload)["error"].get<std::string>(),
               HasSubstr("needs \"mode\""));
-  // Home Assistant's plain stop.
+  // Home Assistant's plain stop, then locate: the robot sings where it stands.
   client.publish("behave/r1/command", "stop");
   EXPECT_TRUE(client.wait_for("behave/r1/mode", "idle"));
+  client.publish("behave/r1/command", R"({"id":"c-4","command":"locate"})");
+  const auto located =
+      client.wait_for("behave/r1/result", [](const auto& m) { return id_of(m.payload) == "c-4"; });
+  ASSERT_TRUE(located);
+  EXPECT_TRUE(json::parse(located->payload)["ok"].get<bool>()) << located->payload;
+  EXPECT_TRUE(rig.daemon.wait_for([](const test::Rx& rx) { return rx.op == 141; }));
 }
 
 TEST(MqttBridge, ABrokerKilledAndRestartedIsRejoinedAndBehavedMissesNoTickForIt) {
@@ -237,9 +246,8 @@ TEST(MqttBridge, WithBehavedGoneTheRobotIsOfflineAndACommandIsRefusedSayingWhy) 
   ASSERT_TRUE(rig.bridge->wait_for_stderr("lost behaved", 15s));
   ASSERT_TRUE(rig.bridge->wait_for_stderr("cannot connect to", 15s)) << rig.bridge->stderr_text();
   client.publish("behave/r1/command", R"({"id":"c-9","command":"start"})");
-  const auto refused = client.wait_for("behave/r1/result", [](const auto& m) {
-    return json::parse(m.payload).value("id", "") == "c-9";
-  });
+  const auto refused =
+      client.wait_for("behave/r1/result", [](const auto& m) { return id_of(m.payload) == "c-9"; });
   ASSERT_TRUE(refused);
   EXPECT_THAT(json::parse(refused->payload)["error"].get<std::string>(),
               HasSubstr("cannot connect to"));

@@ -44,6 +44,7 @@ class ClientTest(unittest.TestCase):
         reloaded = self.robot.reload()
         self.assertEqual(reloaded["behaviours"], ["docking", "obstacle_avoidance", "wall_following"])
         self.assertEqual(self.robot.mode("idle")["mode"], "idle")
+        self.assertEqual(self.robot.locate()["request"], "locate")
 
     def test_errors_are_exceptions_with_the_daemons_message(self):
         with self.assertRaises(behave.RequestError) as refused:

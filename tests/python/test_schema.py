@@ -79,6 +79,7 @@ class SchemaTest(unittest.TestCase):
         robot.mode("manual")
         robot.drive(50, 50, for_s=0.2)
         robot.reload()
+        robot.locate()
         for refused in (lambda: robot.drive(900, 0), lambda: robot.mode("sideways"),
                         lambda: robot.enable("ghost"), lambda: robot.request({"class": "nope"})):
             try:
@@ -116,7 +117,7 @@ class SchemaTest(unittest.TestCase):
         kinds = {kind(m) for m in self.robot.received}
         for expected in [("VERSION", None), ("STATUS", None), ("STATS", None), ("WATCH", None),
                          ("ERROR", None), ("OK", "mode"), ("OK", "enable"), ("OK", "disable"),
-                         ("OK", "drive"), ("OK", "reload"), ("RECORD", None), ("REC", None),
+                         ("OK", "drive"), ("OK", "reload"), ("OK", "locate"), ("RECORD", None), ("REC", None),
                          ("EVENT", "mode_changed"),
                          ("EVENT", "stale_sensors"), ("EVENT", "sensors_fresh")]:
             self.assertIn(expected, kinds)

@@ -15,6 +15,7 @@ TEST(ApiRequest, ParsesEveryClass) {
   EXPECT_EQ(parse_api_request(R"({"class":"status"})")->kind, Kind::status);
   EXPECT_EQ(parse_api_request(R"({"class":"stats"})")->kind, Kind::stats);
   EXPECT_EQ(parse_api_request(R"({"class":"reload"})")->kind, Kind::reload);
+  EXPECT_EQ(parse_api_request(R"({"class":"locate","id":"l"})")->kind, Kind::locate);
   auto mode = parse_api_request(R"({"class":"mode","mode":"undock"})");
   ASSERT_TRUE(mode);
   EXPECT_EQ(mode->mode, ModeRequest::undock);
@@ -47,6 +48,7 @@ TEST(ApiRequest, OnlyChangesNeedPermission) {
   EXPECT_FALSE(parse_api_request(R"({"class":"record"})")->changes());  // the link, as read
   EXPECT_TRUE(parse_api_request(R"({"class":"mode","mode":"idle"})")->changes());
   EXPECT_TRUE(parse_api_request(R"({"class":"reload"})")->changes());
+  EXPECT_TRUE(parse_api_request(R"({"class":"locate"})")->changes());  // it makes a noise
 }
 
 void expect_error(const char* line, const char* message) {
@@ -120,6 +122,9 @@ TEST(ApiRequest, AChangeBecomesTheControlRequestTheControlThreadTakes) {
   const auto untimed = convert(R"({"class":"drive","left_mm_s":1,"right_mm_s":1})");
   ASSERT_TRUE(untimed);
   EXPECT_LT(untimed->drive_for.count(), 0);  // as long as the dead-man allows
+  const auto locate = convert(R"({"class":"locate"})");
+  ASSERT_TRUE(locate);
+  EXPECT_EQ(locate->kind, ControlRequest::Kind::locate);
   const auto unknown = convert(R"({"class":"enable","name":"spiral"})");
   ASSERT_FALSE(unknown);
   EXPECT_EQ(unknown.error(), "no behaviour 'spiral' (docking, avoid, wall)");

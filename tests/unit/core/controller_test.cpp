@@ -282,6 +282,50 @@ TEST(Controller, NotDrivingStopsOnceAtOnceThenRepeatsTheStopEvery16Ticks) {
   EXPECT_EQ(stop_ticks, (std::vector<int>{17, 33}));
 }
 
+ControlRequest locate_request(std::uint32_t ticket = 1) {
+  ControlRequest r;
+  r.kind = ControlRequest::Kind::locate;
+  r.ticket = ticket;
+  return r;
+}
+
+std::vector<std::vector<std::uint8_t>> song_commands(const ControlOutput& out) {
+  std::vector<std::vector<std::uint8_t>> songs;
+  for (const auto& command : out.commands)
+    if (command.opcode() == 140 || command.opcode() == 141)
+      songs.emplace_back(command.view().begin(), command.view().end());
+  return songs;
+}
+
+TEST(Controller, LocateSingsOnceBesideTheDriveAndMovesNothing) {
+  auto c = make(two_behaviours());
+  const auto locate = locate_request(7);
+  auto out = c.step(frame_at(at(0ms)), at(0ms), std::span(&locate, 1));
+  ASSERT_EQ(out.replies.size(), 1U);
+  EXPECT_EQ(out.replies.begin()->ticket, 7U);
+  EXPECT_EQ(out.replies.begin()->refusal, Refusal::none);
+  // The drive is the behaviours' as ever, and comes first; then song 3 defined and played.
+  EXPECT_EQ(out.commands[0], drive_direct(DriveCommand::straight(200)));
+  EXPECT_EQ(song_commands(out),
+            (std::vector<std::vector<std::uint8_t>>{{140, 3, 2, 79, 16, 86, 24}, {141, 3}}));
+  out = c.step(frame_at(at(15ms)), at(15ms));
+  EXPECT_TRUE(song_commands(out).empty());  // once per request
+}
+
+TEST(Controller, LocateSingsInIdleTooAndTheWheelsStayStopped) {
+  auto c = make(two_behaviours(), DaemonMode::idle);
+  c.step(frame_at(at(0ms), OiMode::passive), at(0ms));
+  const auto locate = locate_request();
+  const auto out = c.step(frame_at(at(15ms), OiMode::passive), at(15ms), std::span(&locate, 1));
+  EXPECT_EQ(song_commands(out).size(), 2U);
+  EXPECT_FALSE(out.send_drive);
+  for (const auto& command : out.commands) {
+    if (command.opcode() == 145) {
+      EXPECT_EQ(command, drive_direct(DriveCommand::stop()));
+    }
+  }
+}
+
 TEST(Controller, AtMostMaxRequestsPerTickAreAnswered) {
   auto c = make(two_behaviours());
   std::vector<ControlRequest> many(max_requests_per_tick + 4, mode_request(ModeRequest::automatic));

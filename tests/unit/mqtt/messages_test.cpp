@@ -102,6 +102,10 @@ TEST(MqttCommand, HomeAssistantsWordsBecomeModes) {
   EXPECT_EQ(mode_of("pause"), "idle");
   EXPECT_EQ(mode_of("return_to_base\n"), "dock");
   EXPECT_TRUE(std::get<Command>(parse_command("return_to_base")).returning);
+  // locate plays the robot's chirp, as Home Assistant's locate asks.
+  EXPECT_EQ(std::get<Command>(parse_command("locate")).request, json({{"class", "locate"}}));
+  EXPECT_EQ(std::get<Command>(parse_command(R"({"id":"l","command":"locate"})")).request,
+            json({{"class", "locate"}}));
   EXPECT_THAT(std::get<CommandError>(parse_command("fly")).message,
               HasSubstr("unknown command 'fly'"));
 }

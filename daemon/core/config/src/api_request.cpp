@@ -20,7 +20,7 @@ constexpr KindName kinds[] = {
     {ApiRequest::Kind::mode, "mode"},       {ApiRequest::Kind::enable, "enable"},
     {ApiRequest::Kind::disable, "disable"}, {ApiRequest::Kind::drive, "drive"},
     {ApiRequest::Kind::reload, "reload"},   {ApiRequest::Kind::stats, "stats"},
-    {ApiRequest::Kind::record, "record"}};
+    {ApiRequest::Kind::record, "record"},   {ApiRequest::Kind::locate, "locate"}};
 
 std::optional<double> finite_number(const json& object, const char* key) {
   const auto it = object.find(key);
@@ -133,7 +133,7 @@ Result<ApiRequest> parse_api_request(std::string_view line) {
     }
   }
   return Error{"unknown class '" + text.substr(0, 64) +
-               "' (status, watch, mode, enable, disable, drive, reload, stats, record)"};
+               "' (status, watch, mode, enable, disable, drive, reload, stats, record, locate)"};
 }
 
 Result<ControlRequest> to_control_request(const ApiRequest& r,
@@ -166,6 +166,9 @@ Result<ControlRequest> to_control_request(const ApiRequest& r,
       if (r.for_s)
         c.drive_for = std::chrono::duration_cast<std::chrono::nanoseconds>(
             std::chrono::duration<double>(std::min(*r.for_s, 3600.0)));
+      return c;
+    case Kind::locate:
+      c.kind = ControlRequest::Kind::locate;
       return c;
     default:
       return Error{"not a change"};

@@ -78,6 +78,9 @@ RequestReply Controller::apply(const ControlRequest& r, bool on_contacts, TimePo
       manual_until_ = now + lasts;
       break;
     }
+    case ControlRequest::Kind::locate:
+      locate_asked_ = true;
+      break;
   }
   return reply;
 }
@@ -116,6 +119,22 @@ DriveCommand Controller::choose_drive(const ModeDecision& decision, const Sensor
   return drive;
 }
 
+namespace {
+
+// The locate chirp: song 3 (the behaviours leave the songs alone), a rising fifth, 0.6 s.
+constexpr std::uint8_t locate_song = 3;
+constexpr oi::SongNote locate_notes[] = {{79, 16}, {86, 24}};
+
+}  // namespace
+
+// Defined and played at once, in any mode: the robot sings in Passive, Safe and Full alike,
+// and a song never moves it.
+void Controller::add_locate(ControlOutput& out) {
+  if (!std::exchange(locate_asked_, false)) return;
+  out.commands.push(oi::song_command(locate_song, locate_notes));
+  out.commands.push(oi::play_command(locate_song));
+}
+
 void Controller::add_commands(const ModeDecision& decision, ControlOutput& out) {
   switch (decision.oi_command) {
     case OiCommand::start:
@@ -134,6 +153,7 @@ void Controller::add_commands(const ModeDecision& decision, ControlOutput& out) 
     out.commands.push(oi::drive_direct_command(out.drive));
     drove_ = !out.drive.is_stop();
     idle_ticks_ = 0;
+    add_locate(out);
     return;
   }
   // Not driving: make sure the wheels are stopped, and say so again now and then in case a
@@ -141,6 +161,7 @@ void Controller::add_commands(const ModeDecision& decision, ControlOutput& out) 
   if (drove_ || ++idle_ticks_ % config_.idle_stop_every_ticks == 0)
     out.commands.push(oi::drive_direct_command(DriveCommand::stop()));
   drove_ = false;
+  add_locate(out);
 }
 
 ControlOutput Controller::step(const SensorFrame& frame, TimePoint now,

@@ -22,12 +22,22 @@ struct Command {
   bool operator==(const Command& other) const { return size == other.size && bytes == other.bytes; }
 };
 
+struct SongNote {
+  std::uint8_t midi_note = 0;       // 31..127; anything else is a rest
+  std::uint8_t duration_64ths = 0;  // 1/64 s
+};
+
 Command start_command();
 Command safe_command();
 Command full_command();
 Command stop_command();
 // 145: right wheel first; each wheel rounded and clamped to ±500 mm/s (a NaN is 0).
 Command drive_direct_command(const DriveCommand& drive);
+// 140: song 0..4 with the notes one Command holds (two; more are dropped, none is one rest).
+inline constexpr std::size_t max_command_song_notes = (Command::capacity - 3) / 2;
+Command song_command(std::uint8_t song_number, std::span<const SongNote> notes);
+// 141: song 0..4.
+Command play_command(std::uint8_t song_number);
 
 class CommandList {
  public:

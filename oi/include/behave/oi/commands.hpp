@@ -9,15 +9,11 @@
 #include <vector>
 
 #include "behave/drive_command.hpp"
+#include "behave/oi/command.hpp"
 
 namespace behave::oi {
 
 using Bytes = std::vector<std::uint8_t>;
-
-struct SongNote {
-  std::uint8_t midi_note = 0;       // 31..127; anything else is a rest
-  std::uint8_t duration_64ths = 0;  // 1/64 s
-};
 
 struct WheelPwm {
   int left = 0;   // -255..255

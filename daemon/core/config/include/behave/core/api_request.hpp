@@ -16,7 +16,7 @@
 namespace behave::core {
 
 inline constexpr int protocol_major = 1;
-inline constexpr int protocol_minor = 1;  // 1: record, STATUS time/frame_age_ms/pose
+inline constexpr int protocol_minor = 2;  // 1: record, STATUS time/frame_age_ms/pose; 2: locate
 
 // Bounds on the numbers a request may carry (beyond them a request is refused, not clamped,
 // except the watch rate, which is clamped into what the daemon serves).
@@ -26,7 +26,7 @@ inline constexpr double max_request_rate_hz = 1000;
 inline constexpr double min_watch_rate_hz = 0.1;
 
 struct ApiRequest {
-  enum class Kind { status, watch, mode, enable, disable, drive, reload, stats, record };
+  enum class Kind { status, watch, mode, enable, disable, drive, reload, stats, record, locate };
   Kind kind = Kind::status;
   ModeRequest mode = ModeRequest::none;  // mode
   std::string name;                      // enable, disable
@@ -40,7 +40,7 @@ struct ApiRequest {
   // Whether the request changes something (and so needs a permitted peer).
   bool changes() const {
     return kind == Kind::mode || kind == Kind::enable || kind == Kind::disable ||
-           kind == Kind::drive || kind == Kind::reload;
+           kind == Kind::drive || kind == Kind::reload || kind == Kind::locate;
   }
 };
 

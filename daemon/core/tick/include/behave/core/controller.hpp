@@ -99,8 +99,10 @@ class Controller {
   DriveCommand manual_drive_;
   TimePoint manual_until_{};
   std::atomic<int> stepping_{-1};
-  bool drove_ = false;  // the last drive sent was not a stop
-  int idle_ticks_ = 0;  // ticks since the last drive or stop was sent
+  void add_locate(ControlOutput& out);
+  bool drove_ = false;         // the last drive sent was not a stop
+  bool locate_asked_ = false;  // a locate to play with this tick's commands
+  int idle_ticks_ = 0;         // ticks since the last drive or stop was sent
 };
 
 }  // namespace behave::core

@@ -15,7 +15,8 @@
 namespace behave::core {
 
 struct ControlRequest {
-  enum class Kind : std::uint8_t { mode, enable, disable, drive };
+  // locate: play a short chirp, so that someone can find the robot (it does not move).
+  enum class Kind : std::uint8_t { mode, enable, disable, drive, locate };
   Kind kind = Kind::mode;
   ModeRequest mode = ModeRequest::none;  // mode
   int behaviour = -1;                    // enable/disable: index in priority order
