@@ -83,11 +83,14 @@ void Bridge::try_broker(Clock::time_point now) {
 }
 
 void Bridge::broker_lost(const std::string& why, Clock::time_point now) {
-  const std::string error = refused_.empty()
-                                ? "lost the broker at " + broker_.where() + " (" + why + ")"
-                                : "the broker at " + broker_.where() +
-                                      " refused the connection: " + refused_ +
-                                      " (check broker.username and broker.password)";
+  std::string error;
+  if (!refused_.empty())
+    error = "the broker at " + broker_.where() + " refused the connection: " + refused_ +
+            " (check broker.username and broker.password)";
+  else if (broker_up_)
+    error = "lost the broker at " + broker_.where() + " (" + why + ")";
+  else
+    error = "cannot connect to the broker at " + broker_.where() + " (" + why + ")";
   if (error != broker_error_) log(error + "; retrying");
   broker_error_ = error;
   broker_.disconnect();

@@ -70,8 +70,12 @@ std::optional<std::string> Broker::connect() {
         config_.key_file.empty() ? nullptr : config_.key_file.c_str(), nullptr);
     if (rc != MOSQ_ERR_SUCCESS) return "TLS set-up failed: " + std::string(mosquitto_strerror(rc));
   }
-  const int rc = mosquitto_connect(client_, config_.host.c_str(), static_cast<int>(config_.port),
-                                   static_cast<int>(config_.keepalive_s));
+  // Asynchronous: the TCP connect goes on in the poll loop, so a broker host that swallows
+  // packets does not stall the bridge for the kernel's connect timeout (the name lookup
+  // still blocks).
+  const int rc =
+      mosquitto_connect_async(client_, config_.host.c_str(), static_cast<int>(config_.port),
+                              static_cast<int>(config_.keepalive_s));
   if (rc != MOSQ_ERR_SUCCESS) {
     const std::string why = rc == MOSQ_ERR_ERRNO ? std::strerror(errno) : mosquitto_strerror(rc);
     return "cannot connect to the broker at " + where() + ": " + why;

@@ -34,17 +34,18 @@ struct Rig {
                                             "behaved.toml", "start_mode = \"idle\"\n"));
     up = broker.up() && test::wait_for_path(daemon.socket_path(), true, 10s);
   }
-  std::string bridge_config(const std::string& broker_extra = "") {
+  std::string bridge_config(const std::string& broker_extra = "",
+                            const std::string& host = "127.0.0.1") {
     const auto path = daemon.dir() + "/behave-mqtt.toml";
     std::ofstream(path) << "[behaved]\nsocket = \"" << daemon.socket_path() << "\"\nrate_hz = 10\n"
-                        << "[broker]\nhost = \"127.0.0.1\"\nport = " << broker.port()
+                        << "[broker]\nhost = \"" << host << "\"\nport = " << broker.port()
                         << "\nreconnect_min_s = 0.2\nreconnect_max_s = 0.5\n"
                         << broker_extra << "[topics]\nrobot = \"r1\"\n";
     return path;
   }
-  void start_bridge(const std::string& broker_extra = "") {
+  void start_bridge(const std::string& broker_extra = "", const std::string& host = "127.0.0.1") {
     bridge = std::make_unique<Process>(
-        std::vector<std::string>{BEHAVE_MQTT_BIN, "--config", bridge_config(broker_extra)});
+        std::vector<std::string>{BEHAVE_MQTT_BIN, "--config", bridge_config(broker_extra, host)});
   }
   DaemonRig daemon;
   Broker broker;
@@ -197,6 +198,26 @@ TEST(MqttBridge, ABrokerKilledAndRestartedIsRejoinedAndBehavedMissesNoTickForIt)
   EXPECT_LE(missed_outage, missed_up + 2)
       << "over " << ticks_outage << " ticks, against " << ticks_up;
   EXPECT_EQ(rig.daemon.daemon().wait_exit(0ms), std::nullopt);  // behaved ran on throughout
+}
+
+TEST(MqttBridge, ABrokerDownAtStartIsWaitedForAndOneThatNeverAnswersHoldsNothingUp) {
+  Rig rig;
+  ASSERT_TRUE(rig.up);
+  rig.broker.kill();
+  rig.start_bridge();
+  EXPECT_TRUE(rig.bridge->wait_for_stderr("cannot connect to the broker at mqtt://127.0.0.1", 15s))
+      << rig.bridge->stderr_text();
+  ASSERT_TRUE(rig.broker.start());
+  EXPECT_TRUE(rig.bridge->wait_for_stderr("connected to the broker", 15s))
+      << rig.bridge->stderr_text();
+  // TEST-NET-1, which a real network swallows: the connect goes on in the poll loop, so a
+  // stop is still taken at once rather than after the kernel's connect timeout. (A sandbox
+  // may refuse it at once instead; the stop must be prompt either way.)
+  rig.bridge.reset();
+  rig.start_bridge("", "192.0.2.1");
+  ASSERT_TRUE(rig.bridge->wait_for_stderr("watching behaved", 15s)) << rig.bridge->stderr_text();
+  rig.bridge->signal(SIGTERM);
+  EXPECT_EQ(rig.bridge->wait_exit(3s), 0) << rig.bridge->stderr_text();
 }
 
 TEST(MqttBridge, BadCredentialsSayWhatIsWrongAndTheRightOnesConnect) {
