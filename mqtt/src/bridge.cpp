@@ -90,7 +90,10 @@ void Bridge::broker_lost(const std::string& why, Clock::time_point now) {
   else if (broker_up_)
     error = "lost the broker at " + broker_.where() + " (" + why + ")";
   else
-    error = "cannot connect to the broker at " + broker_.where() + " (" + why + ")";
+    error = "cannot connect to the broker at " + broker_.where() + " (" + why + ")" +
+            (config_.broker.tls ? " (check broker.ca_file, and that the broker's certificate names "
+                                  "broker.host)"
+                                : "");
   if (error != broker_error_) log(error + "; retrying");
   broker_error_ = error;
   broker_.disconnect();

@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -218,6 +219,39 @@ TEST(MqttBridge, ABrokerDownAtStartIsWaitedForAndOneThatNeverAnswersHoldsNothing
   ASSERT_TRUE(rig.bridge->wait_for_stderr("watching behaved", 15s)) << rig.bridge->stderr_text();
   rig.bridge->signal(SIGTERM);
   EXPECT_EQ(rig.bridge->wait_exit(3s), 0) << rig.bridge->stderr_text();
+}
+
+TEST(MqttBridge, OverTlsTheBrokersCertificateIsCheckedAndTheStateArrives) {
+  DaemonRig daemon(test::shipped_world("seed-arena"));
+  const std::string certs = daemon.dir() + "/certs";
+  std::filesystem::create_directory(certs);
+  ASSERT_TRUE(test::make_test_certificates(certs));
+  daemon.start_daemon(daemon.write_config(test::scripted_behaviour("drive", 100, 100),
+                                          "behaved.toml", "start_mode = \"idle\"\n"));
+  Broker broker(daemon.dir(), "", "", certs);
+  ASSERT_TRUE(broker.up());
+  ASSERT_TRUE(test::wait_for_path(daemon.socket_path(), true, 10s));
+  const auto bridge_with = [&](const std::string& ca) {
+    const auto path = daemon.dir() + "/behave-mqtt.toml";
+    std::ofstream(path) << "[behaved]\nsocket = \"" << daemon.socket_path() << "\"\n"
+                        << "[broker]\nhost = \"127.0.0.1\"\nport = " << broker.tls_port()
+                        << "\ntls = true\nca_file = \"" << ca
+                        << "\"\nreconnect_min_s = 0.2\nreconnect_max_s = 0.5\n"
+                        << "[topics]\nrobot = \"r1\"\n";
+    return std::make_unique<Process>(std::vector<std::string>{BEHAVE_MQTT_BIN, "--config", path});
+  };
+  // A CA that did not sign the broker's certificate: refused, and the error says where to look.
+  auto bridge = bridge_with(certs + "/other-ca.crt");
+  EXPECT_TRUE(bridge->wait_for_stderr("check broker.ca_file", 15s)) << bridge->stderr_text();
+  EXPECT_THAT(bridge->stderr_text(), HasSubstr("mqtts://127.0.0.1"));
+  bridge.reset();
+  // The right CA: connected over TLS, and what it publishes reaches a plain subscriber.
+  bridge = bridge_with(certs + "/ca.crt");
+  EXPECT_TRUE(bridge->wait_for_stderr("connected to the broker at mqtts://127.0.0.1", 15s))
+      << bridge->stderr_text();
+  Subscriber client(broker.port(), "behave/r1/#");
+  EXPECT_TRUE(client.wait_for("behave/r1/availability", "online"));
+  EXPECT_TRUE(client.wait_for("behave/r1/mode", "idle"));
 }
 
 TEST(MqttBridge, BadCredentialsSayWhatIsWrongAndTheRightOnesConnect) {

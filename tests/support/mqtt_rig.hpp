@@ -49,13 +49,37 @@ inline bool port_answers(int port) {
   return up;
 }
 
-// mosquitto on 127.0.0.1:port, anonymous unless a user is given; stop() kills it hard.
+// A CA (ca.crt) and a certificate it signed for 127.0.0.1 (server.crt, server.key) in dir,
+// made with openssl; and a second CA (other-ca.crt) that signed nothing here.
+inline bool make_test_certificates(const std::string& dir) {
+  const std::string script =
+      "set -e; cd '" + dir +
+      "'; key='-newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes';"
+      " openssl req -x509 $key -keyout ca.key -out ca.crt -days 2 -subj /CN=behave-test-ca;"
+      " openssl req -x509 $key -keyout other-ca.key -out other-ca.crt -days 2 -subj /CN=other;"
+      " openssl req $key -keyout server.key -out server.csr -subj /CN=127.0.0.1;"
+      " printf 'subjectAltName=IP:127.0.0.1\\n' > san.ext;"
+      " openssl x509 -req -in server.csr -CA ca.crt -CAkey ca.key -CAcreateserial"
+      " -out server.crt -days 2 -extfile san.ext; chmod 0644 server.key";
+  Process openssl({"/bin/sh", "-c", script});
+  return openssl.wait_exit(30s) == 0;
+}
+
+// mosquitto on 127.0.0.1:port, anonymous unless a user is given; with a TLS directory (from
+// make_test_certificates) also a TLS listener on tls_port. kill() kills it hard.
 class Broker {
  public:
-  Broker(std::string dir, std::string user = "", std::string password = "")
+  Broker(std::string dir, std::string user = "", std::string password = "",
+         std::string tls_dir = "")
       : dir_(std::move(dir)), port_(free_tcp_port()), user_(std::move(user)) {
     std::ofstream conf(dir_ + "/mosquitto.conf");
-    conf << "listener " << port_ << " 127.0.0.1\npersistence false\n";
+    conf << "persistence false\n";
+    if (!tls_dir.empty()) {
+      tls_port_ = free_tcp_port();
+      conf << "listener " << tls_port_ << " 127.0.0.1\ncafile " << tls_dir << "/ca.crt\ncertfile "
+           << tls_dir << "/server.crt\nkeyfile " << tls_dir << "/server.key\n";
+    }
+    conf << "listener " << port_ << " 127.0.0.1\n";
     if (user_.empty()) {
       conf << "allow_anonymous true\n";
     } else {
@@ -82,11 +106,13 @@ class Broker {
     process_->wait_exit(10s);
   }
   int port() const { return port_; }
+  int tls_port() const { return tls_port_; }
   bool up() const { return up_; }
 
  private:
   std::string dir_;
   int port_;
+  int tls_port_ = 0;
   std::string user_;
   std::unique_ptr<Process> process_;
   bool up_ = false;
