@@ -56,3 +56,10 @@ target_compile_definitions(integration_mqtt PRIVATE
   BEHAVE_MQTT_BIN="$<TARGET_FILE:behave-mqtt>"
   BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")
 add_dependencies(integration_mqtt behaved behave-mqtt test_scripted)
+
+# scripts/fleet as a user runs it: real broker, simulators, daemons and bridges.
+add_test(NAME Fleet.ThreeRobotsOnOneBrokerTakeACommandAndAllStopCleanly
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fleet_test.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR})
+set_tests_properties(Fleet.ThreeRobotsOnOneBrokerTakeACommandAndAllStopCleanly PROPERTIES
+                     TIMEOUT 180)
