@@ -36,6 +36,9 @@ endfunction()
 set(BEHAVE_TEST_PREFIX ${CMAKE_BINARY_DIR}/install-test)
 add_subdirectory(integration)
 add_subdirectory(python)
+if(BEHAVE_BUILD_WEB_MAP)
+  add_subdirectory(web)
+endif()
 
 # Install, package and out-of-tree SDK tests. The install into a scratch prefix is a fixture:
 # the example plugin builds against it, and the installed daemon loads that plugin by name.

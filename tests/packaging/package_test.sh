@@ -25,7 +25,9 @@ for f in usr/bin/behaved usr/bin/behavectl usr/bin/behave-sim \
     usr/lib/behave/plugins/wall_following.so etc/behaved/behaved.toml \
     usr/lib/systemd/system/behaved.service usr/lib/udev/rules.d/60-create2.rules \
     usr/bin/behave-mqtt etc/behaved/behave-mqtt.toml usr/lib/systemd/system/behave-mqtt.service \
-    usr/share/man/man8/behave-mqtt.8.gz \
+    usr/share/man/man8/behave-mqtt.8.gz usr/share/behave/web/map/index.html \
+    usr/share/behave/web/map/map.js usr/share/behave/web/map/vendor/mqtt.min.js \
+    usr/share/behave/web/map/vendor/LICENSE-mqtt.js.md \
     usr/lib/sysusers.d/behaved.conf usr/lib/tmpfiles.d/behaved.conf \
     usr/share/man/man8/behaved.8.gz usr/share/man/man1/behavectl.1.gz \
     usr/share/man/man1/behave-sim.1.gz usr/share/man/man5/behaved.toml.5.gz \
@@ -60,6 +62,8 @@ expect_grep "^Depends: .*libspdlog" "$control/control"
 expect_grep "^/etc/behaved/behaved.toml$" "$control/conffiles"
 expect_grep "^/etc/behaved/behave-mqtt.toml$" "$control/conffiles"
 expect_grep "^Depends: .*libmosquitto1" "$control/control"
+# The vendored mqtt.js is named, with its licence, in the package's copyright file.
+expect_grep "^Files: usr/share/behave/web/map/vendor/mqtt.min.js$" "$root/usr/share/doc/behave/copyright"
 for script in postinst prerm postrm; do
   [ -x "$control/$script" ] || fail "$script is not executable"
   sh -n "$control/$script" || fail "$script has a syntax error"
