@@ -30,12 +30,13 @@ many=$(measure "$n")
 /usr/bin/python3 - "$one" "$many" <<'PY'
 import json, sys
 rows = [json.loads(a) for a in sys.argv[1:]]
-print("| robots | broker messages/s (all topics, to one '#' subscriber) | behaved wake lateness p99, median / worst robot | worst single wake | missed cycles / ticks | command to its result (mode changed in behaved), p50 / max | command to the retained mode topic (2 Hz state), p50 / max |")
-print("|---|---|---|---|---|---|---|")
+print("| robots | broker messages/s (all topics, to one '#' subscriber) | behaved wake lateness p99, median / worst robot | worst single wake | sense-to-act p99, median / worst robot | missed cycles / ticks | command to its result (mode changed in behaved), p50 / max | command to the retained mode topic (2 Hz state), p50 / max |")
+print("|---|---|---|---|---|---|---|---|")
 for r in rows:
-    print("| %d | %.1f | %d / %d µs | %.1f ms | %d / %d | %.1f / %.1f ms (%d of %d) | %.0f / %.0f ms (%d of %d) |" % (
+    print("| %d | %.1f | %d / %d µs | %.1f ms | %d / %d µs | %d / %d | %.1f / %.1f ms (%d of %d) | %.0f / %.0f ms (%d of %d) |" % (
         r["robots"], r["messages_per_s"], r["lateness_p99_us_median"], r["lateness_p99_us_max"],
-        r["lateness_max_us_max"] / 1000, r["missed_cycles"], r["ticks"],
+        r["lateness_max_us_max"] / 1000, r["sense_to_act_p99_us_median"],
+        r["sense_to_act_p99_us_max"], r["missed_cycles"], r["ticks"],
         r["to_result_ms_p50"], r["to_result_ms_max"], r["results"], r["commands"],
         r["to_mode_topic_ms_p50"], r["to_mode_topic_ms_max"], r["mode_topics"], r["commands"]))
 PY

@@ -37,7 +37,9 @@ class Broker:
                 self.latest[topic] = (payload, now)
                 if topic.endswith("/result"):
                     try:
-                        self.results[json.loads(payload).get("id")] = now
+                        result = json.loads(payload)
+                        if result.get("ok"):
+                            self.results[result.get("id")] = now
                     except ValueError:
                         pass
                 self.changed.notify_all()
@@ -59,7 +61,8 @@ def behaved_stats(ctl, sockets):
                                           capture_output=True, text=True).stdout)
         loop = stats["loop"]
         out.append({"p99_us": loop["wake_lateness"]["p99_us"], "max_us": loop["wake_lateness"]["max_us"],
-                    "missed": loop["missed_cycles"], "ticks": loop["ticks"]})
+                    "missed": loop["missed_cycles"], "ticks": loop["ticks"],
+                    "act_p99_us": loop["sense_to_act"]["p99_us"]})
     return out
 
 
@@ -97,7 +100,12 @@ def main():
             for r in robots}
     to_result, to_topic = [], []
     for i in range(args.commands):
-        robot = robots[i % len(robots)]
+        # A robot not on its dock (there only undock is taken), in turn.
+        with broker.lock:
+            free = [r for r in robots if broker.latest["behave/%s/mode" % r][0] != "docked"]
+        if not free:
+            break
+        robot = free[i % len(free)]
         mode_topic = "behave/%s/mode" % robot
         with broker.lock:
             now_mode = broker.latest[mode_topic][0]
@@ -121,6 +129,8 @@ def main():
         "lateness_p99_us_median": statistics.median(s["p99_us"] for s in stats),
         "lateness_p99_us_max": max(s["p99_us"] for s in stats),
         "lateness_max_us_max": max(s["max_us"] for s in stats),
+        "sense_to_act_p99_us_median": statistics.median(s["act_p99_us"] for s in stats),
+        "sense_to_act_p99_us_max": max(s["act_p99_us"] for s in stats),
         "missed_cycles": sum(s["missed"] for s in stats), "ticks": sum(s["ticks"] for s in stats),
         "commands": args.commands, "results": len(to_result), "mode_topics": len(to_topic),
         "to_result_ms_p50": percentile(to_result, 0.5), "to_result_ms_max": max(to_result, default=None),

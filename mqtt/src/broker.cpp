@@ -34,6 +34,9 @@ Broker::Broker(const BrokerConfig& config, std::string will_topic, Handlers hand
     mosquitto_username_pw_set(client_, config_.username.c_str(),
                               config_.password.empty() ? nullptr : config_.password.c_str());
   mosquitto_will_set(client_, will_topic.c_str(), 7, "offline", 1, true);
+  // A command's result is one small packet: without this, Nagle's algorithm holds it until
+  // the broker's delayed ACK (about 40 ms).
+  mosquitto_int_option(client_, MOSQ_OPT_TCP_NODELAY, 1);
   mosquitto_connect_callback_set(client_, [](mosquitto*, void* p, int rc) {
     auto& b = self(p);
     if (rc == 0) {
