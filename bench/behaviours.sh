@@ -91,7 +91,7 @@ fi
 
 if [[ " $sections " == *" robustness "* ]]; then
 echo
-echo "### Robustness, $trials trials per row"
+echo "### Robustness, $robust_trials trials per row"
 echo
 docking_header
 for world in seed-arena room; do
