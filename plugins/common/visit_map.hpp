@@ -13,6 +13,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "grid_cell.hpp"
+
 namespace behave::plugins {
 
 class VisitMap {
@@ -62,12 +64,8 @@ class VisitMap {
 
  private:
   std::size_t index(double x_mm, double y_mm) const {
-    const auto wrap = [this](double v) {
-      const auto cell = static_cast<std::int64_t>(std::floor(v / cell_mm_));
-      const auto n = static_cast<std::int64_t>(side_cells);
-      return static_cast<std::size_t>(((cell % n) + n) % n);
-    };
-    return wrap(y_mm) * side_cells + wrap(x_mm);
+    return wrapped_cell(y_mm, cell_mm_, side_cells) * side_cells +
+           wrapped_cell(x_mm, cell_mm_, side_cells);
   }
 
   double cell_mm_;

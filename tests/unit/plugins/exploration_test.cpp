@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "../../plugins/common/trail.hpp"
@@ -79,6 +80,16 @@ TEST(WallMarks, AWayOutEndsAtAWallFollowedBefore) {
 }
 
 // Odometry drifts over hours: old marks halve away.
+TEST(WallMarks, OdometryThatIsNotFiniteOrBeyondAnyRoomFallsInOneCellAndMarksNothingElse) {
+  WallMarks walls(100.0);
+  walls.mark(std::nan(""), 500.0);
+  walls.mark(1e300, -1e300);
+  walls.mark(500.0, std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(walls.wall_at(0, 0));  // cell 0 took them
+  EXPECT_FALSE(walls.wall_at(500, 500));
+  EXPECT_EQ(walls.free_mm(std::nan(""), 0, 0, 2400, 180), 180);  // a wall at once: stay put
+}
+
 TEST(WallMarks, OldWallsFade) {
   WallMarks walls(100.0, 4);
   walls.mark(0, 0);
