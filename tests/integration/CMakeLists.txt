@@ -63,3 +63,7 @@ add_test(NAME Fleet.ThreeRobotsOnOneBrokerTakeACommandAndAllStopCleanly
                  ${CMAKE_BINARY_DIR})
 set_tests_properties(Fleet.ThreeRobotsOnOneBrokerTakeACommandAndAllStopCleanly PROPERTIES
                      TIMEOUT 180)
+add_test(NAME Fleet.CtrlCStopsEveryPartAndEachRobot
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fleet_ctrl_c_test.py
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(Fleet.CtrlCStopsEveryPartAndEachRobot PROPERTIES TIMEOUT 180)
