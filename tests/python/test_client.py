@@ -104,7 +104,7 @@ class ReplayTest(unittest.TestCase):
             with behave.connect(live.socket) as robot:
                 wait_for(lambda: link_up(robot), 15, "the link to come up")
                 recording = os.path.join(live.dir, "live.bhr")
-                live.record(recording, 2)
+                live.record(recording, 4)  # a margin for a slow start of the replayed rig
                 live_counts = robot.status()["sensors"]["left_encoder_counts"]
             replayed = Rig(replay=recording)
             try:
@@ -112,8 +112,12 @@ class ReplayTest(unittest.TestCase):
                     wait_for(lambda: link_up(robot), 15, "the replayed link to come up")
                     seen = set()
                     for message in robot.watch(rate_hz=20, timeout=5):
-                        if message["class"] != "STATUS" or message["link"] != "up":
-                            break  # the recording ended: the cable is pulled
+                        if message["class"] == "EVENT":  # they come between the STATUSes
+                            if message.get("event") == "link_down":
+                                break  # the recording ended: the cable is pulled
+                            continue
+                        if message["link"] != "up":
+                            break
                         seen.add(message["sensors"]["left_encoder_counts"])
                 # The recorded robot was driving: its counts moved, and they are the live ones.
                 self.assertGreater(len(seen), 5)
