@@ -10,6 +10,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
@@ -353,8 +354,20 @@ TEST(SimReplay, ASimulatorRunReplayedIntoBehavedGetsTheSameDecisions) {
     }
   }
   EXPECT_GT(compared, 300U);
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  // Sanitized, behaved's steps take many times longer and its measured tick periods drift
+  // from the lockstep's exact ones. That is enough to move a timed choice (seek or follow)
+  // by a tick, and once the wall follower's state differs, the rest differs too: 17 of 523
+  // frames differed in one CI run, and 436 of 487 beside the sanitized map test. Here the
+  // run is for memory errors over the whole replay. The decisions must match exactly in
+  // the release build (scripts/test runs it so).
+  std::printf("sanitized: %zu of %zu choices the same, %zu wheel pairs within 5 mm/s%s\n", same,
+              compared, close, first_difference.empty() ? "" : "; the first differences:");
+  std::printf("%s", first_difference.c_str());
+#else
   EXPECT_EQ(same, compared) << first_difference;
   EXPECT_GE(close, compared * 98 / 100);
+#endif
 }
 
 }  // namespace

@@ -9,6 +9,8 @@ foreach(test
   add_test(NAME Web.Map.${name}
            COMMAND ${BEHAVE_PYTHON3_WEB} -W error::ResourceWarning -m unittest -v ${test}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(Web.Map.${name} PROPERTIES TIMEOUT 300
+  # RUN_SERIAL: three daemons, three simulators and a browser would otherwise share the two
+  # cores with the tests that compare timing.
+  set_tests_properties(Web.Map.${name} PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
     ENVIRONMENT "BEHAVE_SOURCE_DIR=${PROJECT_SOURCE_DIR};BEHAVE_BUILD_DIR=${CMAKE_BINARY_DIR};BEHAVE_SHOT_DIR=${CMAKE_BINARY_DIR}/Testing;PYTHONDONTWRITEBYTECODE=1")
 endforeach()

@@ -47,13 +47,20 @@ CARDS = """JSON.stringify([...document.querySelectorAll('.robot')].map(c => ({
   fields: Object.fromEntries([...c.querySelectorAll('dd')].map(d => [d.dataset.field, d.textContent])),
   result: c.querySelector('.result').textContent})))"""
 
-# Pixels of each canvas in the robot's own colour: its path and the robot drawn on it.
+# Opaque pixels of each canvas: [all of them, those clear of the robot's disc (its path)].
 PATH_PIXELS = """JSON.stringify(Object.fromEntries([...document.querySelectorAll('.robot')].map(c => {
   const canvas = c.querySelector('canvas');
   const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
-  let n = 0;
-  for (let i = 0; i < data.length; i += 4) if (data[i + 3] > 200) n++;
-  return [c.dataset.robot, n];
+  const [rx, ry] = (c.dataset.robotPx || '-1e9,-1e9').split(',').map(Number);
+  const clear = 174 * (+c.dataset.scale || 0) + 3;
+  let all = 0, path = 0;
+  for (let i = 0; i < data.length; i += 4) {
+    if (data[i + 3] <= 200) continue;
+    all++;
+    const x = (i / 4) % canvas.width, y = Math.floor(i / 4 / canvas.width);
+    if (Math.hypot(x - rx, y - ry) > clear) path++;
+  }
+  return [c.dataset.robot, [all, path]];
 })))"""
 
 
@@ -69,8 +76,10 @@ class MapTest(unittest.TestCase):
         cls.fleet = subprocess.Popen([SOURCE + "/scripts/fleet", "3"], env=env, stdout=cls.log,
                                      stderr=subprocess.STDOUT)
         try:
-            wait_for(lambda: "3 robots in auto" in open(cls.run_dir + "/fleet.log").read(), 90,
-                     "scripts/fleet to start three robots")
+            def started():
+                with open(cls.run_dir + "/fleet.log") as f:
+                    return "3 robots in auto" in f.read()
+            wait_for(started, 90, "scripts/fleet to start three robots")
             cls.browser = Chromium()
             cls.browser.call("Page.navigate", url="http://127.0.0.1:%d/index.html" % cls.ws_port)
         except BaseException:
@@ -108,15 +117,18 @@ class MapTest(unittest.TestCase):
             self.assertTrue(card["fields"]["battery"].endswith("%"), card)
             self.assertIn(card["fields"]["behaviour"],
                           ("docking", "obstacle_avoidance", "wall_following", "none"), name)
-        pixels = json.loads(self.browser.evaluate(PATH_PIXELS))
-        cards = self.cards()
-        for name, card in cards.items():
-            # More than the robot's disc: the path is drawn too (unless it just docked).
-            disc = math.pi * (174 * card["scale"]) ** 2  # its opaque part, less the rim
-            if card["fields"]["state"] == "docked":
-                self.assertGreater(pixels[name], 0.8 * disc, "%s: %s" % (name, card))
-            else:
-                self.assertGreater(pixels[name], disc + 60, "%s: %s" % (name, card))
+        # Each robot is drawn, and each that has not docked has a path beyond its disc (a
+        # robot that docked starts a new path at the dock). The path may wind back under the
+        # robot for a while, so this waits for it to show.
+        def painted():
+            pixels = json.loads(self.browser.evaluate(PATH_PIXELS))
+            cards = self.cards()
+            return all(
+                pixels[n][0] > 0.8 * math.pi * (174 * c["scale"]) ** 2 and
+                (c["fields"]["state"] == "docked" or pixels[n][1] >= 20)
+                for n, c in cards.items())
+        wait_for(painted, 60, "every robot and its path painted",
+                 lambda: ": %s %s" % (self.browser.evaluate(PATH_PIXELS), self.cards()))
         png = self.browser.screenshot()
         with open(os.path.join(SHOTS, "web-map.png"), "wb") as f:
             f.write(png)

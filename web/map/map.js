@@ -156,9 +156,11 @@ function draw(r) {
   const span = Math.max(Math.max(...xs) - Math.min(...xs), Math.max(...ys) - Math.min(...ys),
                         minSpanMm);
   const scale = (Math.min(w, h) - 2 * margin) / span;
-  r.card.dataset.scale = String(scale);  // px per mm, for the test's pixel count
   const cx = (Math.max(...xs) + Math.min(...xs)) / 2, cy = (Math.max(...ys) + Math.min(...ys)) / 2;
   const px = (x) => w / 2 + (x - cx) * scale, py = (y) => h / 2 - (y - cy) * scale;
+  // The scale (px per mm) and where the robot is drawn, for the test's pixel count.
+  r.card.dataset.scale = String(scale);
+  r.card.dataset.robotPx = `${px(r.pose.x_mm)},${py(r.pose.y_mm)}`;
   ctx.strokeStyle = r.colour;
   ctx.lineWidth = 2;
   ctx.beginPath();
