@@ -547,14 +547,15 @@ TEST(Daemon, SighupSwapsInTheNewBehavioursAndABadConfigLeavesThemRunning) {
   ASSERT_TRUE(rig.wait_for([](const Rx& rx) { return drives(rx, {0, 60, 0, 50}); }));
   rig.write_config(scripted_behaviour("drive", 70, 70, "nonsense = true\n"));
   rig.daemon().signal(SIGHUP);
-  // The refused reload is logged; the running set keeps driving 50/60.
+  // The refused reload is logged (by the reload worker, which a sanitized build makes slow:
+  // wait for it); after it the running set keeps driving 50/60.
+  ASSERT_TRUE(rig.daemon().wait_for_stderr("reload refused", 20s)) << rig.daemon().stderr_text();
+  EXPECT_THAT(rig.daemon().stderr_text(), HasSubstr("behaviour[0].nonsense: unknown key"));
   for (int i = 0; i < 40; ++i) {
     const auto drive = rig.wait_for_op(op_drive_direct);
     ASSERT_TRUE(drive);
     EXPECT_FALSE(drives(*drive, {0, 70, 0, 70}));
   }
-  EXPECT_THAT(rig.daemon().stderr_text(), HasSubstr("reload refused"));
-  EXPECT_THAT(rig.daemon().stderr_text(), HasSubstr("behaviour[0].nonsense: unknown key"));
 }
 
 TEST(Daemon, ABehaviourThatThrowsIsQuarantinedAndTheNextOneDrives) {
