@@ -339,9 +339,19 @@ TEST(SimReplay, ASimulatorRunReplayedIntoBehavedGetsTheSameDecisions) {
   // which the wall follower's PID derivative sees; the lockstep's period is exact.
   std::size_t compared = 0, same = 0, close = 0;
   std::string first_difference;
-  for (std::size_t i = 0; i < live.size() && at + static_cast<std::ptrdiff_t>(i) != lockstep.end();
-       ++i) {
-    const auto& expected = *(at + static_cast<std::ptrdiff_t>(i));
+  // A frame behaved passed over (its control thread was late for it on a loaded machine) is
+  // in the lockstep run only: step over it there, and count it.
+  std::size_t passed_over = 0;
+  for (std::size_t i = 0; i < live.size() && at != lockstep.end(); ++i, ++at) {
+    for (int skip = 1; skip <= 3 && at->first != live[i].first; ++skip) {
+      const auto ahead = at + skip;
+      if (ahead >= lockstep.end()) break;
+      if (ahead->first == live[i].first) {
+        passed_over += static_cast<std::size_t>(skip);
+        at = ahead;
+      }
+    }
+    const auto& expected = *at;
     ++compared;
     const auto want = choice_of(expected.second), got = choice_of(live[i].second);
     close += std::abs(want.left_mm_s - got.left_mm_s) <= 5.0 &&
@@ -354,6 +364,7 @@ TEST(SimReplay, ASimulatorRunReplayedIntoBehavedGetsTheSameDecisions) {
     }
   }
   EXPECT_GT(compared, 300U);
+  EXPECT_LE(passed_over, compared / 50) << "frames behaved passed over";
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
   // Sanitized, behaved's steps take many times longer and its measured tick periods drift
   // from the lockstep's exact ones. That is enough to move a timed choice (seek or follow)
