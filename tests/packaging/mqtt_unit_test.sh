@@ -9,13 +9,7 @@ set -euo pipefail
 . "$(dirname "$0")/lib.sh"
 unit=$1
 
-out=$(systemd-analyze verify --man=no "$unit" 2>&1) || fail "systemd-analyze verify: $out"
-[ -z "$out" ] || fail "systemd-analyze verify is not clean: $out"
-report=$(systemd-analyze security --offline=yes --no-pager "$unit" 2>&1) || true
-exposure=$(sed -n 's/.*Overall exposure level for [^:]*: \([0-9.]*\).*/\1/p' <<<"$report")
-[ -n "$exposure" ] || fail "no exposure level in: $report"
-awk -v e="$exposure" 'BEGIN { exit !(e <= 2.0) }' || fail "exposure $exposure > 2.0"
-echo "systemd-analyze security: exposure $exposure"
+expect_unit_verified_and_exposure_at_most_two "$unit"
 
 for key in 'ExecStartPre=.*behave-mqtt --check-config' Restart=on-failure \
     RestartPreventExitStatus=78 User=behaved 'After=behaved.service' PrivateDevices=yes \
