@@ -489,6 +489,9 @@ void Daemon::shutdown() {
         in >= 0 && static_cast<std::size_t>(in) < names_.size()
             ? names_[static_cast<std::size_t>(in)]
             : "none");
+    // The stop thread's zero drives would land inside the sequence: it ends first (it never
+    // waits on the control thread), and the sequence goes out whole.
+    supervisor_->stop();
     link_->write_now(stop_sequence());
     release_device(link_->native_handle());
     flush_logs_within(std::chrono::milliseconds(200));
