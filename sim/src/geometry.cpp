@@ -2,7 +2,10 @@
 // Copyright (c) 2026, The behave authors
 #include "behave/sim/geometry.hpp"
 
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace behave::sim {
@@ -19,11 +22,28 @@ Vec2 Pose::forward() const {
 }
 
 PlacedFrame Pose::placed() const {
-  return {position_mm, std::cos(heading_rad), std::sin(heading_rad)};
+  const Vec2 u = unit_vector(heading_rad);
+  return {position_mm, u.x(), u.y()};
 }
 
+// The last few angles' sines and cosines: each millisecond the physics asks again for the
+// same few headings (a robot that stands or drives straight keeps its own, the dock never
+// turns), and sincos was a tenth of the simulator's time. Per thread, so jobs share nothing.
 Vec2 unit_vector(double angle_rad) {
-  return {std::cos(angle_rad), std::sin(angle_rad)};
+  // Keyed by the bits: -0.0 equals 0.0 but its sine is -0.0, and atan2 tells them apart.
+  struct Entry {
+    std::uint64_t angle_bits = 0;
+    Vec2 unit = Vec2::UnitX();  // of angle 0
+  };
+  thread_local std::array<Entry, 4> recent;
+  thread_local std::size_t next = 0;
+  const auto bits = std::bit_cast<std::uint64_t>(angle_rad);
+  for (const auto& e : recent)
+    if (e.angle_bits == bits) return e.unit;
+  Entry& e = recent[next];
+  next = (next + 1) % recent.size();
+  e = {bits, Vec2(std::cos(angle_rad), std::sin(angle_rad))};
+  return e.unit;
 }
 
 double wrap_angle(double angle_rad) {
@@ -43,7 +63,17 @@ double radians_to_degrees(double radians) {
 std::optional<double> ray_distance(const Vec2& origin, const Vec2& unit,
                                    std::span<const Segment> segments, double max_range) {
   std::optional<double> nearest;
+  // Only a segment whose box meets the ray's box can be hit (the margin covers rounding): the
+  // boxes are cheaper to compare than the two divisions, and most segments are far.
+  constexpr double margin_mm = 1e-6;
+  const bool bounded = std::isfinite(max_range);
+  const Vec2 end = bounded ? Vec2(origin + unit * max_range) : origin;
+  const Vec2 low = origin.cwiseMin(end).array() - margin_mm,
+             high = origin.cwiseMax(end).array() + margin_mm;
   for (const auto& s : segments) {
+    if (bounded && (std::max(s.a.x(), s.b.x()) < low.x() || std::min(s.a.x(), s.b.x()) > high.x() ||
+                    std::max(s.a.y(), s.b.y()) < low.y() || std::min(s.a.y(), s.b.y()) > high.y()))
+      continue;
     const Vec2 edge = s.b - s.a;
     const double denominator = cross(unit, edge);
     if (std::abs(denominator) < 1e-12) continue;  // parallel

@@ -145,7 +145,7 @@ Result<TrialResult> run_trial(const RunSetup& setup, const TrialOptions& options
   // The daemon's memory budgets hold here too (allocation counts do not depend on the
   // machine, unlike step times).
   controller.meter_held_bytes(alloc::thread_held_bytes);
-  Simulation sim(setup.world, {options.seed, options.start_index, {}});
+  Simulation sim(setup.world, {options.seed, options.start_index, {}, setup.keep_svg});
   const auto request = oi::stream_request(setup.config.stream_packets, setup.config.stream_copies);
   oi::SensorStream stream(request);
   TrialRecorder recorder(options.recording, setup, options, names);

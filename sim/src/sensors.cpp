@@ -128,40 +128,40 @@ Vec2 short_of(const Vec2& at, const Vec2& from) {
   return d.norm() > 1.0 ? Vec2(at + d / d.norm()) : at;
 }
 
+Vec2 emitter_of(const DockModel& dock) {
+  return dock.pose.position_mm + dock.pose.forward() * (dock.body_depth_mm + 1.0);
+}
+
 // The buoys seen in a mirror: the beam off one wall or furniture edge into the receiver. The
 // mirror image of the emitter across the segment's line, with its heading mirrored too (a
 // mirror swaps left and right, so red and green change sides).
-DockBeams reflected_buoys(const DockModel& dock, const Vec2& emitter,
-                          const std::vector<Segment>& occluders, const Vec2& position,
+DockBeams reflected_buoys(const DockModel& dock, const DockOptics& optics, const Vec2& position,
                           double facing_rad, double fov_rad, double reach_mm) {
   DockBeams seen;
-  const Vec2 forward = dock.pose.forward();
-  for (const auto& s : occluders) {
-    const Vec2 along = s.b - s.a;
-    const double length = along.norm();
-    if (length < 1.0) continue;
-    const Vec2 d = along / length;
-    const auto side = [&](const Vec2& p) { return d.x() * (p - s.a).y() - d.y() * (p - s.a).x(); };
-    const double emitter_side = side(emitter), receiver_side = side(position);
+  const Vec2& emitter = optics.emitter_mm;
+  for (const auto& m : optics.mirrors) {
+    const Vec2& d = m.along;
+    const Vec2 from_a = position - m.segment.a;
+    const double emitter_side = m.emitter_side_mm,
+                 receiver_side = d.x() * from_a.y() - d.y() * from_a.x();
     if (emitter_side * receiver_side <= 0) continue;  // a mirror reflects only on its own side
-    const Vec2 image = s.a + 2.0 * (emitter - s.a).dot(d) * d - (emitter - s.a);
-    const Vec2 path = position - image;
+    const Vec2 path = position - m.image_mm;
     if (path.norm() > reach_mm) continue;
     // Where the bounced path meets the segment's line, and whether that is on the segment.
     const double t = emitter_side / (emitter_side + receiver_side);
-    const Vec2 bounce = image + path * t;
-    const double on = (bounce - s.a).dot(d);
-    if (on < 0 || on > length) continue;
+    const Vec2 bounce = m.image_mm + path * t;
+    const double on = (bounce - m.segment.a).dot(d);
+    if (on < 0 || on > m.length_mm) continue;
     const Vec2 to_bounce = bounce - position;
     const double look = wrap_angle(std::atan2(to_bounce.y(), to_bounce.x()) - facing_rad);
     if (std::abs(look) > fov_rad / 2.0 && fov_rad < 2.0 * pi) continue;
-    const Vec2 image_forward = 2.0 * forward.dot(d) * d - forward;
-    const double bearing_in_image = wrap_angle(std::atan2(path.y(), path.x()) -
-                                               std::atan2(image_forward.y(), image_forward.x()));
+    const double bearing_in_image =
+        wrap_angle(std::atan2(path.y(), path.x()) - m.image_heading_rad);
     const DockBeams lobes = buoys_at(dock, -bearing_in_image);
     if (!lobes.red_buoy && !lobes.green_buoy) continue;
-    if (blocked(emitter, short_of(bounce, emitter), occluders) ||
-        blocked(short_of(bounce, position), position, occluders))
+    if (seen.red_buoy >= lobes.red_buoy && seen.green_buoy >= lobes.green_buoy) continue;
+    if (blocked(emitter, short_of(bounce, emitter), optics.occluders) ||
+        blocked(short_of(bounce, position), position, optics.occluders))
       continue;
     seen.red_buoy = seen.red_buoy || lobes.red_buoy;
     seen.green_buoy = seen.green_buoy || lobes.green_buoy;
@@ -171,11 +171,34 @@ DockBeams reflected_buoys(const DockModel& dock, const Vec2& emitter,
 
 }  // namespace
 
-DockBeams beams_at(const World& world, const std::vector<Segment>& occluders, const Vec2& position,
+DockOptics dock_optics(const World& world) {
+  DockOptics optics;
+  optics.occluders = wall_and_obstacle_segments(world);
+  if (!world.has_dock) return optics;
+  const auto& dock = world.dock;
+  optics.emitter_mm = emitter_of(dock);
+  const Vec2& emitter = optics.emitter_mm;
+  const Vec2 forward = dock.pose.forward();
+  for (const auto& s : optics.occluders) {
+    const Vec2 along = s.b - s.a;
+    const double length = along.norm();
+    if (length < 1.0) continue;
+    const Vec2 d = along / length;
+    DockMirror m{s, d, length, d.x() * (emitter - s.a).y() - d.y() * (emitter - s.a).x()};
+    if (m.emitter_side_mm == 0) continue;  // the emitter on its line: nothing to reflect
+    m.image_mm = s.a + 2.0 * (emitter - s.a).dot(d) * d - (emitter - s.a);
+    const Vec2 image_forward = 2.0 * forward.dot(d) * d - forward;
+    m.image_heading_rad = std::atan2(image_forward.y(), image_forward.x());
+    optics.mirrors.push_back(m);
+  }
+  return optics;
+}
+
+DockBeams beams_at(const World& world, const DockOptics& optics, const Vec2& position,
                    double facing_rad, double fov_rad, double range_scale) {
   if (!world.has_dock) return {};
   const auto& dock = world.dock;
-  const Vec2 emitter = dock.pose.position_mm + dock.pose.forward() * (dock.body_depth_mm + 1.0);
+  const Vec2& emitter = optics.emitter_mm;
   const Vec2 from_dock = position - emitter;
   const double distance = from_dock.norm();
   const Vec2 to_dock = -from_dock;
@@ -186,11 +209,10 @@ DockBeams beams_at(const World& world, const std::vector<Segment>& occluders, co
   DockBeams beams;
   // A bounced path is longer than the direct one: within its reach, look in the mirrors.
   if (distance <= reflected_reach)
-    beams =
-        reflected_buoys(dock, emitter, occluders, position, facing_rad, fov_rad, reflected_reach);
+    beams = reflected_buoys(dock, optics, position, facing_rad, fov_rad, reflected_reach);
   const double look = wrap_angle(std::atan2(to_dock.y(), to_dock.x()) - facing_rad);
   if (std::abs(look) > fov_rad / 2.0 && fov_rad < 2.0 * pi) return beams;
-  if (blocked(position, emitter, occluders)) return beams;
+  if (blocked(position, emitter, optics.occluders)) return beams;
   const double bearing =
       wrap_angle(std::atan2(from_dock.y(), from_dock.x()) - dock.pose.heading_rad);
   if (distance <= dock.buoy_range_mm * range_scale) {
@@ -203,7 +225,7 @@ DockBeams beams_at(const World& world, const std::vector<Segment>& occluders, co
   return beams;
 }
 
-IrReading read_ir(const World& world, const RobotBody& body, const std::vector<Segment>& occluders,
+IrReading read_ir(const World& world, const RobotBody& body, const DockOptics& optics,
                   std::mt19937_64& rng) {
   if (!world.has_dock) return {};
   const auto& r = world.receivers;
@@ -222,14 +244,14 @@ IrReading read_ir(const World& world, const RobotBody& body, const std::vector<S
   };
   IrReading out;
   out.omni =
-      receive(beams_at(world, occluders, pose.to_world(Vec2(world.receivers.omni_forward_mm, 0)),
+      receive(beams_at(world, optics, pose.to_world(Vec2(world.receivers.omni_forward_mm, 0)),
                        pose.heading_rad, degrees_to_radians(r.omni_fov_deg), 1.0));
   const Vec2 left_at = pose.to_world(unit_vector(side_yaw) * robot_radius_mm);
   const Vec2 right_at = pose.to_world(unit_vector(-side_yaw) * robot_radius_mm);
-  out.left = receive(beams_at(world, occluders, left_at, pose.heading_rad + side_yaw, side_fov,
-                              r.side_range_scale));
-  out.right = receive(beams_at(world, occluders, right_at, pose.heading_rad - side_yaw, side_fov,
-                               r.side_range_scale));
+  out.left = receive(
+      beams_at(world, optics, left_at, pose.heading_rad + side_yaw, side_fov, r.side_range_scale));
+  out.right = receive(
+      beams_at(world, optics, right_at, pose.heading_rad - side_yaw, side_fov, r.side_range_scale));
   return out;
 }
 
@@ -240,7 +262,11 @@ Pose docked_pose(const DockModel& dock) {
           wrap_angle(dock.pose.heading_rad + pi)};
 }
 
-DockContact read_dock_contact(const World& world, const Pose& pose) {
+DockSeat dock_seat(const DockModel& dock) {
+  return {docked_pose(dock), dock.pose.forward()};
+}
+
+DockContact read_dock_contact(const World& world, const DockSeat& seat, const Pose& pose) {
   if (!world.has_dock) return {};
   const auto& dock = world.dock;
   // Read every millisecond: far from the dock (the contacts engage within a few cm of the
@@ -248,14 +274,18 @@ DockContact read_dock_contact(const World& world, const Pose& pose) {
   const double reach = dock.body_depth_mm + robot_radius_mm + 10.0 + 15.0 + dock.contact_lateral_mm;
   if ((pose.position_mm - dock.pose.position_mm).squaredNorm() > (reach + 1.0) * (reach + 1.0))
     return {};
-  const Pose docked = docked_pose(dock);
+  const Pose& docked = seat.docked;
   const Vec2 offset = pose.position_mm - docked.position_mm;
-  const Vec2 out = dock.pose.forward();
+  const Vec2& out = seat.out_of_dock;
   const double along = offset.dot(out);  // positive: further from the dock
   const double lateral = offset.dot(Vec2(-out.y(), out.x()));
   const double heading_error = std::abs(wrap_angle(pose.heading_rad - docked.heading_rad));
   return {along <= 15.0 && along >= -12.0 && std::abs(lateral) <= dock.contact_lateral_mm &&
           heading_error <= degrees_to_radians(dock.contact_heading_deg)};
+}
+
+DockContact read_dock_contact(const World& world, const Pose& pose) {
+  return read_dock_contact(world, dock_seat(world.dock), pose);
 }
 
 }  // namespace behave::sim

@@ -110,7 +110,8 @@ Simulation::Simulation(World world, SimOptions options)
       options_(options),
       rng_(options.seed),
       body_(world_, pick_start(world_, options.start_index, rng_)),
-      occluders_(wall_and_obstacle_segments(world_)),
+      optics_(dock_optics(world_)),
+      seat_(dock_seat(world_.dock)),
       charge_mah_(world_.battery.charge_mah),
       current_ma_(world_.battery.idle_current_ma) {
   sample_sensors();
@@ -255,7 +256,7 @@ void Simulation::send(std::span<const std::uint8_t> bytes) {
 
 void Simulation::sample_sensors() {
   light_bumps_ = read_light_bumps(world_, body_, rng_);
-  ir_ = read_ir(world_, body_, occluders_, rng_);
+  ir_ = read_ir(world_, body_, optics_, rng_);
 }
 
 void Simulation::emit_faults() {
@@ -356,7 +357,8 @@ void Simulation::physics_tick() {
   cliffs_ = read_cliffs(world_, body_.pose(), rng_);
   check_hazards();
   update_charging(dt_s);
-  if (now_ - trace_.back().at >= trace_period) trace_.push_back({now_, body_.pose(), label_});
+  if (options_.keep_trace && now_ - trace_.back().at >= trace_period)
+    trace_.push_back({now_, body_.pose(), label_});
 }
 
 void Simulation::check_hazards() {
@@ -376,7 +378,7 @@ void Simulation::check_hazards() {
   last_drop_ = drop;
   last_fell_ = body_.fell();
   if (drop && oi_.trip(SafetyTrip::wheel_drop)) record(EventKind::safety_trip);
-  const bool contact = read_dock_contact(world_, body_.pose()).touching;
+  const bool contact = read_dock_contact(world_, seat_, body_.pose()).touching;
   if (contact != contact_) {
     record(contact ? EventKind::dock_contact : EventKind::dock_left);
     contact_since_ = now_;

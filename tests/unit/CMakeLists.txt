@@ -26,6 +26,7 @@ behave_unit_test(unit_sim
   sim/safety_test.cpp
   sim/physics_test.cpp
   sim/sensors_test.cpp
+  sim/geometry_test.cpp
   sim/determinism_faults_test.cpp
   sim/svg_test.cpp)
 target_link_libraries(unit_sim PRIVATE behave::sim)

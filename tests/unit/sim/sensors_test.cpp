@@ -64,7 +64,7 @@ IrReading ir_at(double distance_mm, double bearing_deg, World w = box_world(true
   const Pose pose{at, wrap_angle(bearing + std::numbers::pi)};
   RobotBody body(w, pose);
   std::mt19937_64 rng(1);
-  return read_ir(w, body, wall_and_obstacle_segments(w), rng);
+  return read_ir(w, body, dock_optics(w), rng);
 }
 
 TEST(DockBeams, OnTheCentreLineTheOmniSeesRedAndGreen) {
@@ -104,7 +104,7 @@ TEST(DockBeams, SideReceiversSeeOnlyWithinTheirFieldOfView) {
   const Vec2 emitter = w.dock.pose.position_mm + w.dock.pose.forward() * w.dock.body_depth_mm;
   RobotBody away(w, {emitter + Vec2(0, 1200), degrees_to_radians(90)});
   std::mt19937_64 rng(1);
-  const auto ir = read_ir(w, away, wall_and_obstacle_segments(w), rng);
+  const auto ir = read_ir(w, away, dock_optics(w), rng);
   EXPECT_FALSE(ir.left.dock().any());
   EXPECT_FALSE(ir.right.dock().any());
   EXPECT_TRUE(ir.omni.dock().any());  // the omni sees all round by default
@@ -133,13 +133,13 @@ TEST(DockBeams, AWallBesideTheDockReflectsABeamWithItsColour) {
   const Vec2 on_direct = emitter + (seen_at - emitter) * 0.7;
   w.obstacles.push_back(Obstacle{{{on_direct + Vec2(-25, -20), on_direct + Vec2(25, -20),
                                    on_direct + Vec2(25, 20), on_direct + Vec2(-25, 20)}}});
-  const auto occluders = wall_and_obstacle_segments(w);
+  const auto optics = dock_optics(w);
   const double omni = 2 * std::numbers::pi + 1;
-  const auto beams = beams_at(w, occluders, seen_at, 0.0, omni, 1.0);
+  const auto beams = beams_at(w, optics, seen_at, 0.0, omni, 1.0);
   EXPECT_TRUE(beams.green_buoy);
   EXPECT_FALSE(beams.red_buoy);
   w.dock.reflection_range_scale = 0;
-  EXPECT_FALSE(beams_at(w, occluders, seen_at, 0.0, omni, 1.0).any());
+  EXPECT_FALSE(beams_at(w, optics, seen_at, 0.0, omni, 1.0).any());
 }
 
 // A flickering beam is missed by every receiver in the same frame, at its rate.
@@ -150,12 +150,12 @@ TEST(DockBeams, AFlickeringBeamIsMissedByEveryReceiverAtOnce) {
   w.dock.beam_flicker = 0.3;
   const Vec2 emitter = w.dock.pose.position_mm + w.dock.pose.forward() * w.dock.body_depth_mm;
   RobotBody body(w, {emitter + Vec2(0, 1200), degrees_to_radians(-90)});
-  const auto occluders = wall_and_obstacle_segments(w);
+  const auto optics = dock_optics(w);
   std::mt19937_64 rng(7);
   int red_seen = 0;
   constexpr int reads = 4000;
   for (int i = 0; i < reads; ++i) {
-    const auto ir = read_ir(w, body, occluders, rng);
+    const auto ir = read_ir(w, body, optics, rng);
     red_seen += ir.omni.dock().red_buoy;
     if (!ir.omni.dock().red_buoy) {  // on the centre line only a flicker hides it
       EXPECT_FALSE(ir.left.dock().red_buoy);

@@ -37,15 +37,42 @@ std::array<double, 6> light_bump_yaws_rad(const LightBumpModel& model);
 LightBumpReading read_light_bumps(const World& world, const RobotBody& body, std::mt19937_64& rng);
 CliffReading read_cliffs(const World& world, const Pose& pose, std::mt19937_64& rng);
 bool wheel_dropped(const World& world, const RobotBody& body, bool left_wheel);
-// The beams a receiver at `position` facing `facing_rad` with this field of view sees.
-DockBeams beams_at(const World& world, const std::vector<Segment>& occluders, const Vec2& position,
-                   double facing_rad, double fov_rad, double range_scale);
-// Occluders are the walls and obstacles (the dock's own body does not hide its beams).
-IrReading read_ir(const World& world, const RobotBody& body, const std::vector<Segment>& occluders,
-                  std::mt19937_64& rng);
-DockContact read_dock_contact(const World& world, const Pose& pose);
+// One wall or furniture edge as a mirror for the dock's beams, with what does not move with
+// the robot worked out once: the emitter's side of it, and the emitter's mirror image.
+struct DockMirror {
+  Segment segment;
+  Vec2 along = Vec2::UnitX();  // unit, a to b
+  double length_mm = 0.0;
+  double emitter_side_mm = 0.0;  // signed distance of the emitter from the segment's line
+  Vec2 image_mm = Vec2::Zero();
+  double image_heading_rad = 0.0;  // the dock's heading seen in the mirror
+};
 
+// What the dock's beams meet in a world: the occluders (walls and obstacles; the dock's own
+// body does not hide its beams), and each of them as a mirror. Built once per world: the
+// reflections were most of the simulator's cost when each read worked them out again.
+struct DockOptics {
+  std::vector<Segment> occluders;
+  std::vector<DockMirror> mirrors;  // the occluders that can reflect the emitter at all
+  Vec2 emitter_mm = Vec2::Zero();
+};
+DockOptics dock_optics(const World& world);
+
+// The beams a receiver at `position` facing `facing_rad` with this field of view sees.
+DockBeams beams_at(const World& world, const DockOptics& optics, const Vec2& position,
+                   double facing_rad, double fov_rad, double range_scale);
+IrReading read_ir(const World& world, const RobotBody& body, const DockOptics& optics,
+                  std::mt19937_64& rng);
 // Where the robot's centre sits when it is docked.
 Pose docked_pose(const DockModel& dock);
+
+// The docked pose and the dock's outward direction, for a contact test every millisecond.
+struct DockSeat {
+  Pose docked;
+  Vec2 out_of_dock = Vec2::UnitX();
+};
+DockSeat dock_seat(const DockModel& dock);
+DockContact read_dock_contact(const World& world, const DockSeat& seat, const Pose& pose);
+DockContact read_dock_contact(const World& world, const Pose& pose);
 
 }  // namespace behave::sim

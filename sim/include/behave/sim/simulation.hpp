@@ -28,6 +28,9 @@ struct SimOptions {
   std::uint64_t seed = 1;
   int start_index = -1;  // which [[start]]; -1 picks one with the seed
   Faults faults;
+  // The pose every 20 ms, for a drawing: a runner that draws nothing saves the memory (most
+  // of a trial's allocations, and its page faults).
+  bool keep_trace = true;
 };
 
 enum class EventKind {
@@ -134,7 +137,8 @@ class Simulation {
   SimDuration now_{};
   SimDuration next_frame_{};
   oi::Bytes output_;
-  std::vector<Segment> occluders_;
+  DockOptics optics_;  // the dock's beams against this world's walls, worked out once
+  DockSeat seat_;      // where its contacts meet the robot's, worked out once
   // After a Reset: the banner's lines still to come, each at its time, and the boot's end.
   std::vector<std::pair<SimDuration, std::string_view>> banner_due_;
   SimDuration booting_until_{};
