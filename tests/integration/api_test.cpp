@@ -456,6 +456,44 @@ TEST(Api, AcceptingResumesAfterTheDaemonRanOutOfDescriptors) {
   EXPECT_THAT(rig.daemon().stderr_text(), HasSubstr("accept failed"));
 }
 
+// More replies than the socket holds (STATUS lines, about 240 kB; here the kernel takes about
+// 90 of them): the daemon writes straight into the socket while it takes them and queues the
+// rest. Read only after every request was handled, each reply arrives whole and in order, and
+// nobody is dropped (the queue stays under its 256 kB).
+TEST(Api, RepliesBeyondWhatTheSocketHoldsArriveWholeAndInOrder) {
+  ApiRig api;
+  auto c = api.client();
+  api.streaming_status(*c);
+  auto asker = api.client();
+  // As many as make about 240 kB, whatever this config's STATUS weighs.
+  const auto one = asker->request({{"class", "status"}});
+  ASSERT_TRUE(one);
+  const int replies = static_cast<int>(240'000 / (one->dump().size() + 10));
+  const auto before = (*asker->request({{"class", "stats"}}))["api"]["requests"].get<int>();
+  std::string burst;
+  for (int i = 0; i < replies; ++i)
+    burst += json{{"class", "status"}, {"id", std::to_string(i)}}.dump() + "\n";
+  ASSERT_TRUE(c->send_raw(burst));
+  bool handled = false;
+  for (int i = 0; i < 400 && !handled; ++i) {
+    const auto s = asker->request({{"class", "stats"}});
+    ASSERT_TRUE(s);
+    // The asker's own polls count as requests too: i + 1 of them since `before`.
+    handled = (*s)["api"]["requests"].get<int>() >= before + (i + 1) + replies;
+    if (!handled) asker->receive(25ms);  // a bounded wait between polls
+  }
+  ASSERT_TRUE(handled);
+  for (int i = 0; i < replies; ++i) {
+    std::optional<json> reply;
+    while ((reply = c->receive()) && reply->is_object() && (*reply)["class"] == "EVENT") {
+    }
+    ASSERT_TRUE(reply && reply->is_object()) << "reply " << i << " missing or torn";
+    ASSERT_EQ((*reply)["class"], "STATUS") << reply->dump();
+    ASSERT_EQ((*reply)["id"], std::to_string(i));
+  }
+  EXPECT_EQ((*asker->request({{"class", "stats"}}))["api"]["dropped_slow"], 0);
+}
+
 TEST(Api, AWatcherThatNeverReadsIsDroppedAndTheLoopGoesOn) {
   ApiRig api;
   auto c = api.client();
