@@ -93,7 +93,7 @@ struct Settings {
   double island_min_mm = 2000.0;
   double island_closes_mm = 400.0;
   double island_within_mm = 20000.0;  // island_within_mm: the full turn counts within this
-  double leave_after_s = 120.0;
+  double leave_after_s = 600.0;
   double leave_min_deg = 60.0;
   double leave_max_deg = 150.0;
   // A loop of several walls (between a stair edge and the furniture, round a table and its
