@@ -67,11 +67,7 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
         idle_timer_(socket_.get_executor()),
         uid_(peer.uid),
         gid_(peer.gid),
-        privileged_(privileged) {
-    boost::system::error_code ec;
-    socket_.non_blocking(true, ec);
-    writes_directly_ = !ec;  // a blocking socket could hold the I/O thread on a slow reader
-  }
+        privileged_(privileged) {}
 
   void start() {
     send(json{{"class", "VERSION"},
@@ -90,22 +86,7 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
   // A line shared with other sessions (STATUS): queued without a copy.
   void send(std::shared_ptr<const std::string> text) {
     if (closed_) return;
-    // Nothing queued: straight into the socket (it is non-blocking), which nearly always
-    // takes the whole line. An asynchronous write's completion per line was a fifth of
-    // what each watcher cost the I/O thread; only what the socket would not take is queued.
-    std::size_t written = 0;
-    if (writes_.empty() && writes_directly_) {
-      boost::system::error_code ec;
-      written = socket_.write_some(asio::buffer(*text), ec);
-      if (ec == asio::error::would_block || ec == asio::error::try_again) {
-        written = 0;
-      } else if (ec) {
-        close();
-        return;
-      }
-      if (written == text->size()) return;
-    }
-    queued_bytes_ += text->size() - written;
+    queued_bytes_ += text->size();
     if (queued_bytes_ > server_.settings_.max_queued_bytes) {
       ++server_.counters_.dropped_slow;
       spdlog::warn("api: dropping client uid {}: it is not reading ({} bytes queued)", uid_,
@@ -114,10 +95,7 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
       return;
     }
     writes_.push_back(std::move(text));
-    if (writes_.size() == 1) {
-      front_written_ = written;
-      write_next();
-    }
+    if (writes_.size() == 1) write_next();
   }
 
   bool watching() const { return watching_; }
@@ -312,7 +290,7 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
  private:
   void write_next() {
     asio::async_write(
-        socket_, asio::buffer(*writes_.front()) + front_written_,
+        socket_, asio::buffer(*writes_.front()),
         [self = shared_from_this()](const boost::system::error_code& ec, std::size_t n) {
           if (self->closed_) return;
           if (ec) {
@@ -320,7 +298,6 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
             return;
           }
           self->queued_bytes_ -= n;
-          self->front_written_ = 0;
           self->writes_.pop_front();
           if (!self->writes_.empty()) {
             self->write_next();
@@ -336,7 +313,6 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
   asio::steady_timer idle_timer_;
   std::deque<std::shared_ptr<const std::string>> writes_;
   std::size_t queued_bytes_ = 0;
-  std::size_t front_written_ = 0;  // of the first queued line, what the socket took at once
   std::chrono::nanoseconds period_{0};
   WatchClock::time_point next_watch_at_{};
   unsigned uid_ = 65534, gid_ = 65534;
@@ -346,7 +322,6 @@ class ApiSession : public std::enable_shared_from_this<ApiSession> {
   bool pending_header_ = false;
   bool closed_ = false;
   bool shutdown_after_writes_ = false;
-  bool writes_directly_ = false;
   bool reading_ = false;  // waiting for the client's next line (not for a change's answer)
   asio::steady_timer::clock_type::time_point last_line_at_{};
 };
