@@ -77,7 +77,8 @@ TEST(Geometry, TheRememberedSinesAndCosinesAreTheLibrarysWhateverCameBefore) {
   for (int i = 0; i < 2000; ++i) {
     // Runs of one angle, a few alternating, and fresh ones: every path through the memory.
     const double a = any(rng);
-    for (int k = 0; k < i % 4 + 1; ++k) angles.push_back(a);
+    for (int k = 0; k < i % 4 + 1; ++k)
+      angles.push_back(a);
     if (i % 3 == 0 && angles.size() > 5) angles.push_back(angles[angles.size() - 5]);
   }
   angles.push_back(0.0);
