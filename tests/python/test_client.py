@@ -5,6 +5,7 @@
 import os
 import subprocess
 import sys
+import time
 import unittest
 
 import behave
@@ -77,13 +78,21 @@ class ClientTest(unittest.TestCase):
 
     def test_watch_yields_the_events_of_a_change(self):
         stream = self.robot.watch(rate_hz=10, timeout=5)
-        self.assertEqual(next(stream)["class"], "STATUS")
+        # A start-up EVENT (sensors_fresh, after the link came up) may come before the first STATUS.
+        first = next(stream)
+        while first["class"] == "EVENT":
+            first = next(stream)
+        self.assertEqual(first["class"], "STATUS")
         self.robot.mode("auto")
+        deadline = time.monotonic() + 10
+        seen_auto = False
         for message in stream:
             if message["class"] == "EVENT" and message["event"] == "mode_changed":
-                self.assertEqual(message["mode"], "auto")
+                seen_auto = message["mode"] == "auto"
+            if seen_auto or time.monotonic() > deadline:
                 break
         stream.close()
+        self.assertTrue(seen_auto, "no mode_changed event to auto within 10 s")
         self.assertEqual(self.robot.status()["mode"], "auto")
 
 
