@@ -190,6 +190,7 @@ std::optional<Proposal> Lineup::sweep(const Context& ctx) {
     arcs_.omni_x += std::cos(h);
     arcs_.omni_y += std::sin(h);
     ++arcs_.omni_ticks;
+    arcs_.omni_buoy = arcs_.omni_buoy || omni_.red_buoy || omni_.green_buoy;
   }
   if (h - arcs_.from_rad < 2.0 * std::numbers::pi)
     return Proposal{DriveCommand::spin(s_.sweep_mm_s), "sweep_for_dock"};
@@ -204,6 +205,13 @@ std::optional<Proposal> Lineup::sweep(const Context& ctx) {
       return rest(ctx);
     bearing_ = h + wrap_rad(std::atan2(arcs_.omni_y, arcs_.omni_x) - h);
     approach_heading_ = bearing_;
+    if (!arcs_.omni_buoy) {
+      // The force field alone: beside the dock (along its wall, say), not in front of it
+      // at the beams' range, and closing in would run into the wall or the dock's side.
+      // Face it and sample: the field alone starts an orbit round into the beams.
+      phase_ = Phase::face;
+      return turn_then(bearing_, Phase::sample, "face_dock");
+    }
     phase_ = Phase::turn_back;  // face it, then close in
     return turn_then(bearing_, Phase::close_in, "close_in");
   }

@@ -173,6 +173,7 @@ class Lineup {
     double left_x = 0.0, left_y = 0.0, right_x = 0.0, right_y = 0.0;
     double omni_x = 0.0, omni_y = 0.0;
     int omni_ticks = 0;
+    bool omni_buoy = false;  // a buoy's colour, not the force field alone
   } arcs_;
   double bearing_ = 0.0, approach_heading_ = 0.0;
   // cross, back_to_near, recentre: onto the centre strip and back to its middle

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "behave/core/behaviour_set.hpp"
 #include "support/plugin_rig.hpp"
@@ -36,6 +38,7 @@ struct FakeDock {
   bool sides_see = true;                 // false: the side receivers are out of range
   bool charging = false;
   double omni_lead_mm = omni_forward_mm;        // where the omni receiver really is
+  double omni_fov_rad = 2 * pi + 1;             // all round, or less (create2-oi.md §5)
   double strip_half_deg = 5.0;                  // half the centre strip (red and green overlap)
   std::uint16_t wall_left = 0, wall_right = 0;  // the side light bumps' signals
 
@@ -59,7 +62,7 @@ struct FakeDock {
     auto f = test::frame_at(TimePoint{});
     const double omni_x = x_mm + omni_lead_mm * std::cos(heading_rad);
     const double omni_y = y_mm + omni_lead_mm * std::sin(heading_rad);
-    f.ir_omni = home_base_character(beams_at(omni_x, omni_y, heading_rad, 2 * pi + 1));
+    f.ir_omni = home_base_character(beams_at(omni_x, omni_y, heading_rad, omni_fov_rad));
     if (sides_see) {
       for (const double side : {1.0, -1.0}) {
         const double yaw = heading_rad + side * 35.0 * pi / 180;
@@ -196,6 +199,23 @@ TEST(DockingLineup, BesideTheDockInTheForceFieldOnlyItOrbitsIntoABeamAndDocks) {
   ASSERT_TRUE(run_until(rig, robot, is("orbit_dock")));
   EXPECT_EQ(robot.frame().ir_omni.dock().red_buoy, false);
   EXPECT_TRUE(run_until(rig, robot, is("charging"), 180.0));
+}
+
+// With side receivers that do not reach, a sweep beside the dock shows the force field on
+// the omni receiver alone. Closing in along that bearing runs along the dock's wall into
+// it; going round the emitter finds the beams.
+TEST(DockingLineup, BesideTheDockWithOnlyTheOmniSeeingTheFieldItOrbitsInsteadOfClosingIn) {
+  PluginRig rig("docking");
+  FakeDock robot{250, 420, pi};  // along the dock's wall, towards it
+  robot.sides_see = false;
+  robot.omni_fov_rad = 220.0 * pi / 180;
+  std::vector<std::string> actions;
+  ASSERT_TRUE(run_until(rig, robot, [&](const std::optional<Proposal>& p) {
+    if (actions.empty() || actions.back() != action(p)) actions.push_back(action(p));
+    return action(p) == "orbit_dock" || action(p) == "close_in";
+  })) << testing::PrintToString(actions);
+  EXPECT_EQ(actions.back(), "orbit_dock") << testing::PrintToString(actions);
+  EXPECT_FALSE(robot.frame().ir_omni.dock().red_buoy);
 }
 
 // Inside the force field what the robot meets is most likely the dock: back off, sweep.
