@@ -40,8 +40,10 @@
 namespace behave::plugins {
 
 struct LineupSettings {
-  double sweep_mm_s = 120.0;         // sweep_mm_s: each wheel during the bearing sweep
-  double rotate_mm_s = 100.0;        // rotate_mm_s: each wheel turning to a heading
+  // 180 mm/s: 1.5 rad/s, a full sweep in 4.1 s with a reading every 1.3°. 120 (1 rad/s)
+  // docked as often in every world and about 8% later (bench/RESULTS.md, session 14).
+  double sweep_mm_s = 180.0;         // sweep_mm_s: each wheel during the bearing sweep
+  double rotate_mm_s = 150.0;        // rotate_mm_s: each wheel turning to a heading
   double cross_mm_s = 120.0;         // cross_mm_s: driving onto the centre line
   double forward_mm_s = 120.0;       // forward_mm_s: the approach
   double close_forward_mm_s = 60.0;  // close_forward_mm_s: inside the force field
