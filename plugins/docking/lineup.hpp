@@ -8,7 +8,9 @@
 //
 //   sweep     spin a full turn, noting at which headings (encoder odometry) each side
 //             receiver sees the dock; the emitter lies midway between the two arcs (or
-//             side_yaw from the one arc when parallax hides the other receiver)
+//             side_yaw from the one arc when parallax hides the other receiver); with
+//             no side arc, the omni arc's middle: a colour in it → close in along it, the
+//             force field alone → face it and sample (an orbit, not into the dock's wall)
 //   face      turn to that bearing, then sample the omni receiver's colour there:
 //             red+green → on the centre strip → approach;
 //             only red  → right of the line as the robot faces the dock → cross to the left;
@@ -40,10 +42,10 @@
 namespace behave::plugins {
 
 struct LineupSettings {
-  // 180 mm/s: 1.5 rad/s, a full sweep in 4.1 s with a reading every 1.3°. 120 (1 rad/s)
-  // docked as often in every world and about 8% later (bench/RESULTS.md, session 14).
-  double sweep_mm_s = 180.0;         // sweep_mm_s: each wheel during the bearing sweep
-  double rotate_mm_s = 150.0;        // rotate_mm_s: each wheel turning to a heading
+  // Not faster: sweeping at 180 (1.5 rad/s), 40% of the trials in dock-approach bumped
+  // the dock on the way in, against 6% at 120 (bench/RESULTS.md, session 14).
+  double sweep_mm_s = 120.0;         // sweep_mm_s: each wheel during the bearing sweep
+  double rotate_mm_s = 100.0;        // rotate_mm_s: each wheel turning to a heading
   double cross_mm_s = 120.0;         // cross_mm_s: driving onto the centre line
   double forward_mm_s = 120.0;       // forward_mm_s: the approach
   double close_forward_mm_s = 60.0;  // close_forward_mm_s: inside the force field
