@@ -15,7 +15,9 @@
 #     and receiver ends and noise at once, and the original decision table beside;
 # Prints markdown tables. Usage: bench/behaviours.sh [TRIALS] [BUILD_DIR] [SECTIONS]
 # SECTIONS: any of docking, homes, robustness, walls (default all); JOBS threads (default 2);
-# ROBUST_TRIALS for the robustness and worst-at-once rows (default TRIALS).
+# ROBUST_TRIALS for the robustness and worst-at-once rows (default TRIALS); ROBUST_WORLDS
+# the worlds of the robustness rows (default "seed-arena room"; bench/robustness_matrix.py
+# turns those rows into a table of variant by world).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 trials=${1:-500}
@@ -94,7 +96,7 @@ echo
 echo "### Robustness, $robust_trials trials per row"
 echo
 docking_header
-for world in seed-arena room; do
+for world in ${ROBUST_WORLDS:-seed-arena room}; do
   for set in dock.buoy_lobe_deg=25 dock.buoy_lobe_deg=30 dock.buoy_overlap_deg=6 \
       dock.buoy_overlap_deg=14 dock.buoy_range_mm=1500 dock.buoy_range_mm=2500 \
       dock.force_field_radius_mm=500 dock.force_field_radius_mm=600 \

@@ -52,9 +52,10 @@ struct Settings {
   double retrace_mm_s = 150.0;
   double retrace_s = 15.0;
   // A drop seen within drop_memory_mm of here in the last drop_memory_s decides which way
-  // a turn goes: away from it.
+  // a turn goes, away from it; and a bump with one just behind backs off not at all: the
+  // cliff sensors are all in front, so reversing would put a wheel over it unseen.
   double drop_memory_mm = 400.0;
-  double drop_memory_s = 10.0;
+  double drop_memory_s = 60.0;
 };
 
 // Steering back along the trail: a point is reached within this; farther off the heading
@@ -63,6 +64,8 @@ constexpr double trail_reached_mm = 80.0;
 constexpr double spot_turn_above_rad = 0.5;
 constexpr double retrace_gain = 2.5;
 constexpr double retrace_max_omega_rad_s = 1.2;
+// Odometry's drift since a drop was seen, allowed for when backing off towards it.
+constexpr double drop_margin_mm = 60.0;
 
 // Which side the hazard is on, if any.
 std::optional<Side> hazard_side(const behave::SensorFrame& f) {
@@ -183,6 +186,13 @@ class ObstacleAvoidance : public behave::Behaviour {
     rotate_time_ = turn_time(radians(turn_deg), omega);
     // Pinned by contacts, not drops: beside a stair edge the way back may run along it.
     if (!ctx.frame.any_cliff()) note_hit(ctx.now);
+    // A bump with a drop behind: turn on the spot. A drop ahead still backs off, to take
+    // the cliff sensors off the edge before turning.
+    if (back_sign_ < 0 && !ctx.frame.any_cliff() && a_drop_behind(ctx.now)) {
+      phase_ = Phase::rotate;
+      phase_end_ = ctx.now + rotate_time_;
+      return;
+    }
     phase_ = Phase::back_off;
     phase_end_ = ctx.now + seconds(s_.back_off_mm / s_.back_off_speed_mm_s);
   }
@@ -270,6 +280,22 @@ class ObstacleAvoidance : public behave::Behaviour {
       away = left_of_heading > 0 ? -1.0 : 1.0;
     }
     return away;
+  }
+
+  // A drop seen within drop_memory_s in the strip the body would sweep backing off: behind
+  // the centre, within the body's half-width of its line, and within reach of the back.
+  bool a_drop_behind(TimePoint now) const {
+    const double half_width_mm = behave::create2::body_diameter_with_bumper_mm / 2.0;
+    const double reach_mm = half_width_mm + s_.back_off_mm + drop_margin_mm;
+    const double h = odometry_.heading_rad(), c = std::cos(h), sn = std::sin(h);
+    for (std::size_t i = 0; i < std::min(drop_count_, drops_.size()); ++i) {
+      const Hit& d = drops_[i];
+      if (now - d.at > seconds(s_.drop_memory_s)) continue;
+      const double dx = d.x_mm - odometry_.x_mm(), dy = d.y_mm - odometry_.y_mm();
+      const double ahead = c * dx + sn * dy, left = c * dy - sn * dx;
+      if (ahead < 0 && -ahead < reach_mm && std::abs(left) < half_width_mm) return true;
+    }
+    return false;
   }
 
   struct Hit {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "behave/geometry.hpp"
 #include "support/plugin_rig.hpp"
@@ -196,6 +197,52 @@ TEST(ObstacleAvoidance, HitsInDifferentPlacesAreNoPocket) {
       rig.step(robot.frame());
     }
   }
+}
+
+// The cliff sensors are all in front. A drop met, then turned away from, lies behind: a
+// bump then turns on the spot instead of reversing a wheel over the edge unseen (split-level
+// and the Full-mode stairs: the robot was left hanging by a wheel for the rest of the trial).
+TEST(ObstacleAvoidance, ABumpWithADropJustBehindTurnsWithoutBackingOff) {
+  PluginRig rig("obstacle_avoidance");
+  Robot robot;
+  auto drop_ahead = robot.frame();
+  drop_ahead.cliff_front_left = drop_ahead.cliff_front_right = true;
+  ASSERT_EQ(rig.step(drop_ahead).value().action.view(), "back_off");
+  for (auto p = rig.step(robot.frame()); p; p = rig.step(robot.frame()))
+    robot.drive(p.value().drive);
+  const double drop_x_mm = robot.x_mm + 150.0 * std::cos(robot.heading_rad);
+  while (std::abs(std::remainder(robot.heading_rad, 2 * std::numbers::pi)) < 3.0) {
+    robot.drive(DriveCommand::spin(100));  // turned round by another behaviour
+    EXPECT_FALSE(rig.step(robot.frame()));
+  }
+  ASSERT_LT(std::abs(robot.x_mm - drop_x_mm), 250.0);  // the drop is just behind now
+  const auto bumped = rig.step(robot.frame(true));
+  ASSERT_TRUE(bumped);
+  EXPECT_THAT(std::string(bumped.value().action.view()), ::testing::StartsWith("rotate_"));
+  EXPECT_DOUBLE_EQ(bumped.value().drive.forward_mm_s(), 0.0);
+}
+
+// Away from any drop a bump backs off as ever, also long after a drop elsewhere.
+TEST(ObstacleAvoidance, ABumpWithTheDropAheadOrFarAwayStillBacksOff) {
+  PluginRig rig("obstacle_avoidance");
+  Robot robot;
+  auto drop_ahead = robot.frame();
+  drop_ahead.cliff_front_left = true;
+  rig.step(drop_ahead);
+  for (auto p = rig.step(robot.frame()); p; p = rig.step(robot.frame()))
+    robot.drive(p.value().drive);
+  EXPECT_EQ(rig.step(robot.frame(true)).value().action.view(), "back_off");  // drop ahead
+  for (auto p = rig.step(robot.frame()); p; p = rig.step(robot.frame()))
+    robot.drive(p.value().drive);
+  while (std::abs(std::remainder(robot.heading_rad, 2 * std::numbers::pi)) < 3.0) {
+    robot.drive(DriveCommand::spin(100));
+    rig.step(robot.frame());
+  }
+  for (int i = 0; i < 100; ++i) {  // 600 mm away from it
+    robot.drive(DriveCommand::straight(400));
+    rig.step(robot.frame());
+  }
+  EXPECT_EQ(rig.step(robot.frame(true)).value().action.view(), "back_off");
 }
 
 TEST(ObstacleAvoidance, RefusesImpossibleTurnBounds) {
