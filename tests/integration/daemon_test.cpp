@@ -816,5 +816,23 @@ TEST(Daemon, AFatalSignalStillStopsTheWheels) {
   }
 }
 
+// The robot is told Safe before its first frame: a daemon that dies then, with the stream
+// not yet up, must still stop it. The stream never comes here, and the retries keep the
+// port open the whole time.
+TEST(Daemon, AFatalSignalBeforeTheFirstFrameStillStopsTheRobot) {
+  test::DaemonRig rig(test::shipped_world("seed-arena"), {"--stall-at", "0", "--stall-for", "600"});
+  rig.start_daemon(rig.write_config(test::scripted_behaviour("drive", 100, 100), "behaved.toml", "",
+                                    "", "stream_timeout_ms = 1000\nstream_retries = 100\n"));
+  ASSERT_TRUE(rig.wait_for_op(op_safe));
+  const auto signalled_at = test::DaemonRig::mark();
+  rig.daemon().signal(SIGSEGV);
+  EXPECT_EQ(rig.daemon().wait_exit(10s), 128 + SIGSEGV);
+  const auto stopped = rig.wait_for_after(signalled_at, is_zero_drive, 5s);
+  ASSERT_TRUE(stopped);
+  const auto start = rig.wait_for_op(op_start, 5s);
+  ASSERT_TRUE(start);
+  EXPECT_EQ(start->mode, "passive");
+}
+
 }  // namespace
 }  // namespace behave

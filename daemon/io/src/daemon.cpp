@@ -139,6 +139,7 @@ void Daemon::start_link() {
   link.reconnect_max = ms_from(config_.reconnect_max_s * 1000);
   link.trace_frames_path = options_.trace_frames_path;
   link.wire = &channels_.wire;
+  link.on_descriptor = arm_fatal_stop;
   link.tap = [this](oi::RecordKind kind, std::span<const std::uint8_t> bytes, TimePoint at) {
     if (!recording()) return;
     if (kind == oi::RecordKind::from_robot) recorder_.from_robot(bytes, at);
@@ -328,8 +329,6 @@ void Daemon::on_frame(const SensorFrame& frame) {
 
 void Daemon::on_link(LinkState state, const std::string& why) {
   link_state_ = state;
-  if (state == LinkState::streaming) arm_fatal_stop(link_->native_handle());
-  if (state == LinkState::closed) arm_fatal_stop(-1);
   if (events_) events_->link(state, why);
 }
 

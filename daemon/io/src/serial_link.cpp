@@ -92,6 +92,7 @@ SerialLink::Opened SerialLink::open() {
     lost("cannot configure " + settings_.device + ": " + ec.message());
     return Opened::retrying;
   }
+  if (settings_.on_descriptor) settings_.on_descriptor(port_.native_handle());
   if (settings_.set_latency_timer) set_latency_timer();
   if (settings_.wire) {
     hold_wire();
@@ -190,6 +191,7 @@ void SerialLink::close() {
   hold_wire();  // the control thread never writes to a closed (or reused) descriptor
   if (settings_.wire) settings_.wire->set_fd(-1);
   if (port_.is_open()) {
+    if (settings_.on_descriptor) settings_.on_descriptor(-1);
     release_device(port_.native_handle());
     port_.close(ignored);
   }

@@ -42,6 +42,10 @@ struct LinkSettings {
   // Shared with the control thread, which writes its ticks' commands itself while the link
   // is not writing (robot_wire.hpp); none: every command goes through the link.
   RobotWire* wire = nullptr;
+  // The descriptor as soon as it is open and configured, before any byte is written, and
+  // -1 before it is closed: a fatal stop must reach a robot told Safe before its first
+  // frame, and must never go to a closed (or reused) descriptor. None: nobody is told.
+  std::function<void(int fd)> on_descriptor;
   // Sees every byte read (from_robot, as read) and every command the link writes (to_robot,
   // once written), for recordings; none: nothing is tapped.
   std::function<void(oi::RecordKind, std::span<const std::uint8_t>, TimePoint)> tap;
