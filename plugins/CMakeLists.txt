@@ -18,4 +18,4 @@ endfunction()
 
 behave_plugin(obstacle_avoidance obstacle_avoidance/obstacle_avoidance.cpp)
 behave_plugin(wall_following wall_following/wall_following.cpp)
-behave_plugin(docking docking/docking.cpp docking/lineup.cpp)
+behave_plugin(docking docking/docking.cpp docking/lineup.cpp docking/sweep_record.cpp)

@@ -103,8 +103,7 @@ Proposal Lineup::sweep_again(Label action) {
 void Lineup::start_sweep() {
   ++sweeps_;
   phase_ = Phase::sweep;
-  arcs_ = {};
-  arcs_.from_rad = heading();
+  sweep_.start(heading());
 }
 
 void Lineup::on_bump(const SensorFrame& f) {
@@ -176,36 +175,45 @@ std::optional<Proposal> Lineup::act(const Context& ctx) {
   return std::nullopt;
 }
 
-std::optional<Proposal> Lineup::sweep(const Context& ctx) {
-  const double h = heading();
-  if (left_.any()) {
-    arcs_.left_x += std::cos(h);
-    arcs_.left_y += std::sin(h);
-  }
-  if (right_.any()) {
-    arcs_.right_x += std::cos(h);
-    arcs_.right_y += std::sin(h);
-  }
-  if (omni_.any()) {
-    arcs_.omni_x += std::cos(h);
-    arcs_.omni_y += std::sin(h);
-    ++arcs_.omni_ticks;
-    arcs_.omni_buoy = arcs_.omni_buoy || omni_.red_buoy || omni_.green_buoy;
-  }
-  if (h - arcs_.from_rad < 2.0 * std::numbers::pi)
-    return Proposal{DriveCommand::spin(s_.sweep_mm_s), "sweep_for_dock"};
-  const bool left_arc = arcs_.left_x != 0.0 || arcs_.left_y != 0.0;
-  const bool right_arc = arcs_.right_x != 0.0 || arcs_.right_y != 0.0;
-  if (!left_arc && !right_arc) {
+std::optional<double> Lineup::dock_bearing(const SweepArcs& arcs) const {
+  if (!arcs.left() && !arcs.right()) {
     // Out of the side receivers' range (they may reach less far than the omni). The omni
     // leads the centre, so at the edge of its own range it sees the dock only while the
-    // robot faces it: a one-sided omni arc is a bearing to close in along. Else rest.
-    if (arcs_.omni_ticks == 0 ||
-        std::hypot(arcs_.omni_x, arcs_.omni_y) < lineup_tuning::one_sided_arc * arcs_.omni_ticks)
-      return rest(ctx);
-    bearing_ = h + wrap_rad(std::atan2(arcs_.omni_y, arcs_.omni_x) - h);
+    // robot faces it: a one-sided omni arc is a bearing to close in along.
+    if (arcs.omni_ticks == 0 ||
+        std::hypot(arcs.omni_x, arcs.omni_y) < lineup_tuning::one_sided_arc * arcs.omni_ticks)
+      return std::nullopt;
+    return std::atan2(arcs.omni_y, arcs.omni_x);
+  }
+  // Each arc's middle is side_yaw off the emitter; with both, their mean cancels the yaw.
+  const double left_mid = std::atan2(arcs.left_y, arcs.left_x) + radians(s_.side_yaw_deg);
+  const double right_mid = std::atan2(arcs.right_y, arcs.right_x) - radians(s_.side_yaw_deg);
+  if (!arcs.left()) return right_mid;
+  if (!arcs.right()) return left_mid;
+  return std::atan2(std::sin(left_mid) + std::sin(right_mid),
+                    std::cos(left_mid) + std::cos(right_mid));
+}
+
+std::optional<Proposal> Lineup::sweep(const Context& ctx) {
+  const double h = heading();
+  sweep_.add(h, {.left = left_.any(),
+                 .right = right_.any(),
+                 .omni = omni_.any(),
+                 .omni_buoy = omni_.red_buoy || omni_.green_buoy});
+  const Proposal spin{DriveCommand::spin(s_.sweep_mm_s), "sweep_for_dock"};
+  if (!sweep_.turned_once(h)) return spin;
+  if (!sweep_.decided()) {
+    const auto so_far = dock_bearing(sweep_.arcs());
+    sweep_.decide(so_far ? sweep_.encoder_turn_to(h, *so_far) : 0.0);
+  }
+  if (sweep_.waiting(h)) return spin;
+  const auto arcs = sweep_.arcs();
+  const auto bearing = dock_bearing(arcs);
+  if (!bearing) return rest(ctx);
+  bearing_ = h + sweep_.encoder_turn_to(h, *bearing);
+  if (!arcs.left() && !arcs.right()) {
     approach_heading_ = bearing_;
-    if (!arcs_.omni_buoy) {
+    if (!arcs.omni_buoy) {
       // The force field alone: beside the dock (along its wall, say), not in front of it
       // at the beams' range, and closing in would run into the wall or the dock's side.
       // Face it and sample: the field alone starts an orbit round into the beams.
@@ -215,14 +223,6 @@ std::optional<Proposal> Lineup::sweep(const Context& ctx) {
     phase_ = Phase::turn_back;  // face it, then close in
     return turn_then(bearing_, Phase::close_in, "close_in");
   }
-  // Each arc's middle is side_yaw off the emitter; with both, their mean cancels the yaw.
-  const double left_mid = std::atan2(arcs_.left_y, arcs_.left_x) + radians(s_.side_yaw_deg);
-  const double right_mid = std::atan2(arcs_.right_y, arcs_.right_x) - radians(s_.side_yaw_deg);
-  double b = left_arc ? left_mid : right_mid;
-  if (left_arc && right_arc)
-    b = std::atan2(std::sin(left_mid) + std::sin(right_mid),
-                   std::cos(left_mid) + std::cos(right_mid));
-  bearing_ = h + wrap_rad(b - h);
   phase_ = Phase::face;
   return turn_then(bearing_, Phase::sample, "face_dock");
 }

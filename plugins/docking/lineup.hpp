@@ -38,6 +38,7 @@
 #include "../common/units.hpp"
 #include "behave/behaviour.hpp"
 #include "behave/encoder_odometry.hpp"
+#include "sweep_record.hpp"
 
 namespace behave::plugins {
 
@@ -122,6 +123,8 @@ class Lineup {
   std::optional<Proposal> act(const Context& ctx);
 
   std::optional<Proposal> sweep(const Context& ctx);
+  // Where the sweep's arcs put the emitter (true frame), if anywhere.
+  std::optional<double> dock_bearing(const SweepArcs& arcs) const;
 
   // Turns on the spot to `target`, slowing near it; then enters `next`.
   std::optional<Proposal> turn_then(double target, Phase next, Label action);
@@ -170,15 +173,7 @@ class Lineup {
   // A wall beside the robot (its light bumps), on the left and on the right: an orbit
   // round the dock starts away from it, not into it.
   bool wall_left_ = false, wall_right_ = false;
-  // sweep: where it began, and the sums of the unit headings at which each receiver saw
-  // the dock (an arc's middle is their mean direction)
-  struct SweepArcs {
-    double from_rad = 0.0;
-    double left_x = 0.0, left_y = 0.0, right_x = 0.0, right_y = 0.0;
-    double omni_x = 0.0, omni_y = 0.0;
-    int omni_ticks = 0;
-    bool omni_buoy = false;  // a buoy's colour, not the force field alone
-  } arcs_;
+  SweepRecord sweep_;  // the sweep under way, or the last one
   double bearing_ = 0.0, approach_heading_ = 0.0;
   // cross, back_to_near, recentre: onto the centre strip and back to its middle
   struct Crossing {

@@ -41,6 +41,7 @@ struct FakeDock {
   double omni_fov_rad = 2 * pi + 1;             // all round, or less (create2-oi.md §5)
   double strip_half_deg = 5.0;                  // half the centre strip (red and green overlap)
   std::uint16_t wall_left = 0, wall_right = 0;  // the side light bumps' signals
+  double floor_grip = 1.0;  // on a rug (< 1) the body moves this share of the wheels' travel
 
   // What a receiver at (px, py) looking along `facing` (± fov/2) receives.
   DockBeams beams_at(double px, double py, double facing, double fov_rad) const {
@@ -80,10 +81,12 @@ struct FakeDock {
   }
 
   void drive(const DriveCommand& d, double dt_s) {
-    const double mid = heading_rad + d.turn_rate_rad_s() * dt_s / 2.0;
-    const double to_x = x_mm + d.forward_mm_s() * dt_s * std::cos(mid);
-    const double to_y = y_mm + d.forward_mm_s() * dt_s * std::sin(mid);
-    heading_rad = wrap(heading_rad + d.turn_rate_rad_s() * dt_s);
+    const double turned = d.turn_rate_rad_s() * dt_s * floor_grip;
+    const double moved = d.forward_mm_s() * dt_s * floor_grip;
+    const double mid = heading_rad + turned / 2.0;
+    const double to_x = x_mm + moved * std::cos(mid);
+    const double to_y = y_mm + moved * std::sin(mid);
+    heading_rad = wrap(heading_rad + turned);
     left_mm += d.left_mm_s * dt_s;
     right_mm += d.right_mm_s * dt_s;
     x_mm = to_x;
@@ -145,6 +148,26 @@ TEST(DockingLineup, SweepsAFullTurnThenFacesTheEmitter) {
   }));
   EXPECT_GE(deg(turned), 360.0);
   EXPECT_NEAR(deg(wrap(robot.heading_rad - robot.bearing_to_emitter())), 0.0, 6.0);
+}
+
+// On a rug the encoders count 18% more turn than the robot makes: the sweep measures that
+// from an arc's edge coming round again, so it still faces the emitter (unscaled, it would
+// be about 65° off after a turn and a quarter).
+TEST(DockingLineup, OnARugThatSlipsTheSweepStillFacesTheEmitter) {
+  for (const double heading : {pi / 2, 0.0, -pi / 2}) {
+    PluginRig rig("docking");
+    FakeDock robot{1200, 250, heading};
+    robot.floor_grip = 0.85;
+    ASSERT_TRUE(run_until(rig, robot, is("sample_dock"))) << heading;
+    EXPECT_NEAR(deg(wrap(robot.heading_rad - robot.bearing_to_emitter())), 0.0, 6.0) << heading;
+  }
+}
+
+TEST(DockingLineup, OnARugThatSlipsItStillReachesTheContacts) {
+  PluginRig rig("docking");
+  FakeDock robot{1300, 150, 0.0};
+  robot.floor_grip = 0.85;
+  EXPECT_TRUE(run_until(rig, robot, [&](const auto&) { return robot.charging; }));
 }
 
 TEST(DockingLineup, OnlyRedCrossesLeftOntoTheCentreLineAndStopsInTheMiddleOfTheStrip) {

@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
+#include "sweep_record.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace behave::plugins {
+namespace {
+
+constexpr double turn = 2.0 * std::numbers::pi;
+// A change holds this long to be one: a beam's one-tick dropout or glimpse is not.
+constexpr int change_ticks = 2;
+// An edge is clean when the receiver was off (or on) this many ticks before it and holds
+// the new state this many after: a real gap between arcs is at least 17° (20 ticks at the
+// sweep's ~0.86° a tick). An arc may end just after the start: two ticks on will do.
+constexpr int off_before_rising = 20, on_after_rising = 3;
+constexpr int on_before_falling = change_ticks, off_after_falling = 20;
+// A slipping wheel makes the encoders count more turn, never less: the edge's return is
+// looked for between a little under one turn (edge jitter) and half a turn more (a slip of
+// a third), past which the sweep gives up waiting.
+constexpr double min_return = 0.9 * turn, max_return = 1.5 * turn;
+constexpr double min_scale = 1.0 / 1.5;
+// An edge comes back a few ticks early or late where the beam is noisy: a scale this near
+// one is that, not a rug, and scaling by it would turn a good bearing a few degrees off.
+constexpr double max_slipping_scale = 0.95;
+// Going on for the first edge's return is worth it when the edge came no later than the
+// turn on to the dock would reach anyway (and a little), or at any point in the turn when
+// the receivers ended it seeing otherwise than they began: that encoder turn was not a
+// true one, and on a floor that grips it happens only where an arc's edge lies at the start.
+constexpr double lead_past_the_turn_rad = 40.0 * std::numbers::pi / 180.0;
+// An arc that began in the turn and runs on at its end may have been cut by the shortfall:
+// worth the wait if the first edge (most often that arc's end, past the start) came early.
+constexpr double lead_when_arc_at_the_end_rad = 60.0 * std::numbers::pi / 180.0;
+// The wait for the return also allows the ticks that confirm it (20 at about a degree each).
+constexpr double confirm_allowance_rad = 20.0 * std::numbers::pi / 180.0;
+
+}  // namespace
+
+void SweepRecord::start(double from_rad) {
+  log_.clear();
+  from_rad_ = from_rad;
+  for (auto& r : runs_)
+    r = Runs{};
+  first_.reset();
+  back_.reset();
+  scale_ = 1.0;
+  decided_ = waiting_ = false;
+}
+
+void SweepRecord::add(double heading_rad, Sighting seen) {
+  if (log_.size() < capacity) log_.push_back({heading_rad, seen});
+  track(Receiver::left, seen.left, heading_rad);
+  track(Receiver::right, seen.right, heading_rad);
+  track(Receiver::omni, seen.omni, heading_rad);
+}
+
+void SweepRecord::track(Receiver r, bool on, double heading_rad) {
+  auto& run = runs_[static_cast<int>(r)];
+  ++run.held;
+  if (on == run.on) {
+    run.against = 0;
+  } else if (run.against++ == 0) {
+    run.against_from = heading_rad;
+  }
+  if (run.against == change_ticks) {
+    run.held_before = run.held - change_ticks;
+    run.held = change_ticks;
+    run.on = on;
+    run.changed_at = run.against_from;
+    run.against = 0;
+    run.edge_told = false;
+    run.began_in_sweep = run.held_before > 0;
+  }
+  if (run.edge_told) return;
+  const bool clean = run.on ? run.held >= on_after_rising && run.held_before >= off_before_rising
+                            : run.held >= off_after_falling && run.held_before >= on_before_falling;
+  if (!clean) return;
+  run.edge_told = true;
+  on_edge({r, run.on, run.changed_at});
+}
+
+void SweepRecord::on_edge(const Edge& e) {
+  if (back_) return;
+  if (!first_) {
+    if (e.heading_rad - from_rad_ < turn) first_ = e;
+    return;
+  }
+  if (e.receiver != first_->receiver || e.rising != first_->rising) return;
+  const double encoder_turn = e.heading_rad - first_->heading_rad;
+  if (encoder_turn < min_return || encoder_turn > max_return) return;
+  back_ = e.heading_rad;
+  const double measured = std::clamp(turn / encoder_turn, min_scale, 1.0);
+  scale_ = measured < max_slipping_scale ? measured : 1.0;
+}
+
+bool SweepRecord::turned_once(double heading_rad) const {
+  return heading_rad - from_rad_ >= turn;
+}
+
+void SweepRecord::decide(double forward_turn_rad) {
+  decided_ = true;
+  if (!first_ || log_.empty()) return;
+  const auto& began = log_.front().seen;
+  const bool consistent = began.left == runs_[0].on && began.right == runs_[1].on &&
+                          began.omni == runs_[2].on;
+  const double lead = first_->heading_rad - from_rad_;
+  const bool arc_at_the_end = std::any_of(std::begin(runs_), std::end(runs_), [](const Runs& r) {
+    return r.on && r.began_in_sweep;
+  });
+  waiting_ = !consistent || (arc_at_the_end && lead <= lead_when_arc_at_the_end_rad) ||
+             (forward_turn_rad > 0.0 && lead <= forward_turn_rad + lead_past_the_turn_rad);
+}
+
+bool SweepRecord::waiting(double heading_rad) const {
+  if (!waiting_ || back_) return false;
+  return heading_rad - first_->heading_rad <= max_return + confirm_allowance_rad &&
+         log_.size() < capacity;
+}
+
+double SweepRecord::true_heading(double heading_rad) const {
+  return from_rad_ + (heading_rad - from_rad_) * scale_;
+}
+
+double SweepRecord::encoder_turn_to(double heading_rad, double target_rad) const {
+  return std::remainder(target_rad - true_heading(heading_rad), turn) / scale_;
+}
+
+SweepArcs SweepRecord::arcs() const {
+  SweepArcs a;
+  for (const auto& l : log_) {
+    const double h = true_heading(l.heading_rad);
+    if (h - from_rad_ >= turn) break;  // one true turn: the rest went round again
+    const double c = std::cos(h), s = std::sin(h);
+    if (l.seen.left) {
+      a.left_x += c;
+      a.left_y += s;
+    }
+    if (l.seen.right) {
+      a.right_x += c;
+      a.right_y += s;
+    }
+    if (l.seen.omni) {
+      a.omni_x += c;
+      a.omni_y += s;
+      ++a.omni_ticks;
+      a.omni_buoy = a.omni_buoy || l.seen.omni_buoy;
+    }
+  }
+  return a;
+}
+
+}  // namespace behave::plugins

@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
+#pragma once
+// What a bearing sweep saw, heading by heading, and the true turn behind its encoder turn.
+//
+// On a rug the wheels slip: spinning on the spot, the encoders count more turn than the
+// robot makes (15% on a thick pile). An encoder turn is then short of a true turn, an arc
+// that runs across the sweep's end is cut, and a bearing reached by turning on past where
+// the sweep began is off by the whole shortfall (54° at 15%). Turning back to a bearing is
+// not: it retraces the same floor. So when the dock lies ahead past the start, or a receiver
+// ends the turn seeing otherwise than it began (an encoder turn that was not a true one),
+// the sweep goes on until the first clean edge of an arc (a receiver starting or ceasing to
+// see the dock) comes round again. The encoder turn between the two is one true turn, and
+// it scales every heading the sweep logged. Otherwise the sweep ends after one encoder turn,
+// unscaled, as it did before, at no cost in time.
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+namespace behave::plugins {
+
+// Which receivers see the dock this tick.
+struct Sighting {
+  bool left = false, right = false, omni = false;
+  bool omni_buoy = false;  // a buoy's colour on the omni, not the force field alone
+};
+
+// Sums of the unit headings (true frame) at which each receiver saw the dock over one true
+// turn: an arc's middle is their mean direction.
+struct SweepArcs {
+  double left_x = 0.0, left_y = 0.0, right_x = 0.0, right_y = 0.0;
+  double omni_x = 0.0, omni_y = 0.0;
+  int omni_ticks = 0;
+  bool omni_buoy = false;
+  bool left() const { return left_x != 0.0 || left_y != 0.0; }
+  bool right() const { return right_x != 0.0 || right_y != 0.0; }
+};
+
+class SweepRecord {
+ public:
+  SweepRecord() { log_.reserve(capacity); }
+
+  void start(double from_rad);
+  // Each tick of the sweep: the encoder heading (unwrapped) and what was seen there.
+  void add(double heading_rad, Sighting seen);
+  bool turned_once(double heading_rad) const;
+  // Once turned once, told the turn that faces the dock by the record so far (positive:
+  // on, past where the sweep began): whether to go on for the first edge's return.
+  bool decided() const { return decided_; }
+  void decide(double forward_turn_rad);
+  // Going on for it (until it comes round, or cannot any more).
+  bool waiting(double heading_rad) const;
+
+  // True turn per encoder turn, measured from an edge's return; 1 when not measured.
+  double scale() const { return scale_; }
+  // An encoder heading in the true frame (which agrees with it where the sweep began).
+  double true_heading(double heading_rad) const;
+  // The encoder turn, from `heading_rad`, that faces true heading `target_rad`.
+  double encoder_turn_to(double heading_rad, double target_rad) const;
+  SweepArcs arcs() const;
+
+ private:
+  struct Logged {
+    double heading_rad;
+    Sighting seen;
+  };
+  enum class Receiver { left, right, omni };
+  struct Edge {
+    Receiver receiver;
+    bool rising;
+    double heading_rad;
+  };
+  // One receiver's run of equal ticks, for its clean edges: a change is an edge once the
+  // state before held `before` ticks and the new one has held `after`. A change must hold
+  // two ticks to count: a beam's one-tick dropout (or glimpse) is no edge and breaks no run.
+  struct Runs {
+    bool on = false;
+    int held = 0;         // ticks in the current state
+    int held_before = 0;  // ticks in the state before it
+    int against = 0;      // ticks in a row that disagree with it
+    double changed_at = 0.0, against_from = 0.0;
+    bool edge_told = true;         // the sweep's first state is no edge
+    bool began_in_sweep = false;  // the current run began after the first tick
+  };
+  static constexpr std::size_t capacity = 4096;  // ticks; a slow full turn is ~800
+
+  void track(Receiver r, bool on, double heading_rad);
+  void on_edge(const Edge& e);
+
+  std::vector<Logged> log_;
+  double from_rad_ = 0.0;
+  Runs runs_[3];
+  std::optional<Edge> first_;   // the first clean edge
+  std::optional<double> back_;  // where the same edge came round again
+  bool decided_ = false, waiting_ = false;
+  double scale_ = 1.0;
+};
+
+}  // namespace behave::plugins

@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) 2026, The behave authors
+// The docking sweep's record on its own: a spin on the spot logged tick by tick, with the
+// body turning `grip` of what the encoders count, and a receiver that sees the dock over a
+// fixed arc of true headings.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "docking/sweep_record.hpp"
+
+namespace behave::plugins {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+constexpr double encoder_step_rad = 0.015;  // a tick at the sweep's ~1 rad/s
+
+double deg(double rad) {
+  return rad * 180.0 / pi;
+}
+
+// Whether true heading `h` lies within `half` of `middle`.
+bool within(double h, double middle, double half) {
+  return std::abs(std::remainder(h - middle, 2.0 * pi)) <= half;
+}
+
+struct Spin {
+  double grip = 1.0;           // true turn per encoder turn
+  double arc_middle_rad = 0.0;  // where the left receiver sees the dock (true)
+  double arc_half_rad = 0.4;
+  int flicker_every = 0;  // drop the sighting one tick in this many (0: never)
+  // The turn to the dock the record gives after one turn (positive: on past the start).
+  double forward_turn_rad = pi / 2;
+
+  // Spins from true and encoder heading 0 until the record is done; the encoder heading then.
+  double run(SweepRecord& r) const {
+    r.start(0.0);
+    double encoder = 0.0;
+    for (int tick = 0; tick < 4000; ++tick) {
+      const bool seen = within(encoder * grip, arc_middle_rad, arc_half_rad) &&
+                        !(flicker_every > 0 && tick % flicker_every == 0);
+      r.add(encoder, {.left = seen});
+      if (r.turned_once(encoder)) {
+        if (!r.decided()) r.decide(forward_turn_rad);
+        if (!r.waiting(encoder)) return encoder;
+      }
+      encoder += encoder_step_rad;
+    }
+    return encoder;
+  }
+};
+
+TEST(SweepRecord, OnAFloorThatGripsTheScaleIsOneAndTheArcsMiddleIsTrue) {
+  SweepRecord r;
+  const double end = Spin{.grip = 1.0, .arc_middle_rad = 1.0}.run(r);
+  EXPECT_NEAR(r.scale(), 1.0, 0.01);
+  const auto arcs = r.arcs();
+  EXPECT_NEAR(deg(std::atan2(arcs.left_y, arcs.left_x)), deg(1.0), 1.0);
+  // It waited for the arc's first edge (at 1.0 - 0.4 rad) to come round: a turn and a bit.
+  EXPECT_GT(end, 2.0 * pi + 0.6);
+  EXPECT_LT(end, 2.0 * pi + 1.0);
+}
+
+TEST(SweepRecord, OnARugTheEdgesReturnMeasuresTheSlipAndTheTurnToTheDockAllowsForIt) {
+  for (const double grip : {0.9, 0.8, 0.7}) {
+    SweepRecord r;
+    const double end = Spin{.grip = grip, .arc_middle_rad = 1.0}.run(r);
+    EXPECT_NEAR(r.scale(), grip, 0.01) << grip;
+    const auto arcs = r.arcs();
+    const double middle = std::atan2(arcs.left_y, arcs.left_x);
+    EXPECT_NEAR(deg(middle), deg(1.0), 1.5) << grip;
+    // Turning by what the record says lands the body on the arc's middle.
+    const double landed = (end + r.encoder_turn_to(end, middle)) * grip;
+    EXPECT_NEAR(deg(std::remainder(landed - 1.0, 2.0 * pi)), 0.0, 1.5) << grip;
+  }
+}
+
+TEST(SweepRecord, WithTheDockBehindAndTheReceiversAsTheyBeganItEndsAfterOneTurn) {
+  SweepRecord r;
+  const double end = Spin{.grip = 1.0, .arc_middle_rad = 1.0, .forward_turn_rad = -1.0}.run(r);
+  EXPECT_NEAR(end, 2.0 * pi, 2 * encoder_step_rad);
+  EXPECT_EQ(r.scale(), 1.0);
+}
+
+// Seeing the dock at the start but not at the end of an encoder turn: it was not a true one.
+TEST(SweepRecord, ReceiversEndingOtherwiseThanTheyBeganWaitForTheEdgeEvenWithTheDockBehind) {
+  SweepRecord r;
+  Spin{.grip = 0.8, .arc_middle_rad = 0.1, .arc_half_rad = 0.5, .forward_turn_rad = -1.0}.run(r);
+  EXPECT_NEAR(r.scale(), 0.8, 0.01);
+}
+
+TEST(SweepRecord, AnArcAcrossTheStartIsWholeInTheTrueTurn) {
+  SweepRecord r;
+  Spin{.grip = 0.8, .arc_middle_rad = 0.1, .arc_half_rad = 0.5}.run(r);
+  const auto arcs = r.arcs();
+  EXPECT_NEAR(deg(std::atan2(arcs.left_y, arcs.left_x)), deg(0.1), 1.5);
+}
+
+TEST(SweepRecord, ABeamsFlickerIsNoEdge) {
+  SweepRecord r;
+  Spin{.grip = 0.8, .arc_middle_rad = 2.0, .arc_half_rad = 0.6, .flicker_every = 7}.run(r);
+  EXPECT_NEAR(r.scale(), 0.8, 0.01);
+}
+
+TEST(SweepRecord, ADockSeenAllRoundOrNeverEndsAfterOneEncoderTurnUnscaled) {
+  for (const double half : {0.0, 4.0}) {
+    SweepRecord r;
+    const double end = Spin{.grip = 0.8, .arc_half_rad = half}.run(r);
+    EXPECT_NEAR(end, 2.0 * pi, 2 * encoder_step_rad) << half;
+    EXPECT_EQ(r.scale(), 1.0) << half;
+  }
+}
+
+TEST(SweepRecord, AnEdgeThatNeverComesBackWithinHalfATurnMoreIsNotWaitedForLonger) {
+  SweepRecord r;
+  const double grip = 0.5;  // beyond any rug: the edge comes back after two encoder turns
+  const double end = Spin{.grip = grip, .arc_middle_rad = 1.0}.run(r);
+  EXPECT_EQ(r.scale(), 1.0);
+  const double first_edge = (1.0 - 0.4) / grip;
+  EXPECT_LT(end, first_edge + 1.5 * 2.0 * pi + 0.5);
+}
+
+}  // namespace
+}  // namespace behave::plugins
