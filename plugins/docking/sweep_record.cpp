@@ -103,12 +103,11 @@ void SweepRecord::decide(double forward_turn_rad) {
   decided_ = true;
   if (!first_ || log_.empty()) return;
   const auto& began = log_.front().seen;
-  const bool consistent = began.left == runs_[0].on && began.right == runs_[1].on &&
-                          began.omni == runs_[2].on;
+  const bool consistent =
+      began.left == runs_[0].on && began.right == runs_[1].on && began.omni == runs_[2].on;
   const double lead = first_->heading_rad - from_rad_;
-  const bool arc_at_the_end = std::any_of(std::begin(runs_), std::end(runs_), [](const Runs& r) {
-    return r.on && r.began_in_sweep;
-  });
+  const bool arc_at_the_end = std::any_of(std::begin(runs_), std::end(runs_),
+                                          [](const Runs& r) { return r.on && r.began_in_sweep; });
   waiting_ = !consistent || (arc_at_the_end && lead <= lead_when_arc_at_the_end_rad) ||
              (forward_turn_rad > 0.0 && lead <= forward_turn_rad + lead_past_the_turn_rad);
 }

@@ -79,7 +79,7 @@ class SweepRecord {
     int held_before = 0;  // ticks in the state before it
     int against = 0;      // ticks in a row that disagree with it
     double changed_at = 0.0, against_from = 0.0;
-    bool edge_told = true;         // the sweep's first state is no edge
+    bool edge_told = true;        // the sweep's first state is no edge
     bool began_in_sweep = false;  // the current run began after the first tick
   };
   static constexpr std::size_t capacity = 4096;  // ticks; a slow full turn is ~800

@@ -265,20 +265,28 @@ class ObstacleAvoidance : public behave::Behaviour {
   }
   // The turn (+1 CCW, -1 CW) that swings the nose away from a drop seen within
   // drop_memory_s and drop_memory_mm of here, if there is one.
-  std::optional<double> away_from_a_drop_near(TimePoint now) const {
-    double nearest = s_.drop_memory_mm;
-    std::optional<double> away;
-    const double h = odometry_.heading_rad();
+  // Each drop seen within drop_memory_s, where it lies from the robot now: millimetres
+  // ahead of the centre and to its left.
+  template <class Visit>
+  void for_each_recent_drop(TimePoint now, Visit visit) const {
+    const double h = odometry_.heading_rad(), c = std::cos(h), sn = std::sin(h);
     for (std::size_t i = 0; i < std::min(drop_count_, drops_.size()); ++i) {
       const Hit& d = drops_[i];
       if (now - d.at > seconds(s_.drop_memory_s)) continue;
       const double dx = d.x_mm - odometry_.x_mm(), dy = d.y_mm - odometry_.y_mm();
-      const double distance = std::hypot(dx, dy);
-      if (distance >= nearest) continue;
-      nearest = distance;
-      const double left_of_heading = std::cos(h) * dy - std::sin(h) * dx;
-      away = left_of_heading > 0 ? -1.0 : 1.0;
+      visit(c * dx + sn * dy, c * dy - sn * dx);
     }
+  }
+
+  std::optional<double> away_from_a_drop_near(TimePoint now) const {
+    double nearest = s_.drop_memory_mm;
+    std::optional<double> away;
+    for_each_recent_drop(now, [&](double ahead_mm, double left_mm) {
+      const double distance = std::hypot(ahead_mm, left_mm);
+      if (distance >= nearest) return;
+      nearest = distance;
+      away = left_mm > 0 ? -1.0 : 1.0;
+    });
     return away;
   }
 
@@ -287,15 +295,12 @@ class ObstacleAvoidance : public behave::Behaviour {
   bool a_drop_behind(TimePoint now) const {
     const double half_width_mm = behave::create2::body_diameter_with_bumper_mm / 2.0;
     const double reach_mm = half_width_mm + s_.back_off_mm + drop_margin_mm;
-    const double h = odometry_.heading_rad(), c = std::cos(h), sn = std::sin(h);
-    for (std::size_t i = 0; i < std::min(drop_count_, drops_.size()); ++i) {
-      const Hit& d = drops_[i];
-      if (now - d.at > seconds(s_.drop_memory_s)) continue;
-      const double dx = d.x_mm - odometry_.x_mm(), dy = d.y_mm - odometry_.y_mm();
-      const double ahead = c * dx + sn * dy, left = c * dy - sn * dx;
-      if (ahead < 0 && -ahead < reach_mm && std::abs(left) < half_width_mm) return true;
-    }
-    return false;
+    bool behind = false;
+    for_each_recent_drop(now, [&](double ahead_mm, double left_mm) {
+      behind =
+          behind || (ahead_mm < 0 && -ahead_mm < reach_mm && std::abs(left_mm) < half_width_mm);
+    });
+    return behind;
   }
 
   struct Hit {

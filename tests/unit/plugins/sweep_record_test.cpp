@@ -26,7 +26,7 @@ bool within(double h, double middle, double half) {
 }
 
 struct Spin {
-  double grip = 1.0;           // true turn per encoder turn
+  double grip = 1.0;            // true turn per encoder turn
   double arc_middle_rad = 0.0;  // where the left receiver sees the dock (true)
   double arc_half_rad = 0.4;
   int flicker_every = 0;  // drop the sighting one tick in this many (0: never)
