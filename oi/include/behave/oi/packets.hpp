@@ -395,16 +395,17 @@ inline constexpr std::array<GroupInfo, 11> group_table{{
     {107, 54, 58, 9},
 }};
 
-constexpr std::optional<PacketInfo> packet_info(std::uint8_t id) {
-  if (id < first_packet_id || id > last_packet_id) return std::nullopt;
-  return packet_table[id - first_packet_id];
+// Pointers into the tables, not copies: the stream's hot path looks a packet up per id.
+constexpr const PacketInfo* packet_info(std::uint8_t id) {
+  if (id < first_packet_id || id > last_packet_id) return nullptr;
+  return &packet_table[id - first_packet_id];
 }
 
-constexpr std::optional<GroupInfo> group_info(std::uint8_t id) {
+constexpr const GroupInfo* group_info(std::uint8_t id) {
   for (const auto& group : group_table) {
-    if (group.id == id) return group;
+    if (group.id == id) return &group;
   }
-  return std::nullopt;
+  return nullptr;
 }
 
 // Data bytes that a packet or group id answers with; nullopt for an id the OI does not have.
