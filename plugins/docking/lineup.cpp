@@ -26,6 +26,10 @@ constexpr double wall_beside_signal = 100.0;   // a side light bump over this: a
 }  // namespace lineup_tuning
 
 std::optional<Proposal> Lineup::step(const Context& ctx) {
+  return reversal_guard_.apply(decide(ctx), ctx.frame);
+}
+
+std::optional<Proposal> Lineup::decide(const Context& ctx) {
   const auto& f = ctx.frame;
   odometry_.update(f);
   if (f.is_charging()) {

@@ -38,6 +38,7 @@
 #include "../common/units.hpp"
 #include "behave/behaviour.hpp"
 #include "behave/encoder_odometry.hpp"
+#include "reversal_guard.hpp"
 #include "sweep_record.hpp"
 
 namespace behave::plugins {
@@ -108,6 +109,8 @@ class Lineup {
     retreat
   };
 
+  // What the strategy would do this tick, before the reversal guard.
+  std::optional<Proposal> decide(const Context& ctx);
   double heading() const { return odometry_.heading_rad(); }
   double travelled() const { return odometry_.travelled_mm(); }
 
@@ -174,6 +177,7 @@ class Lineup {
   // round the dock starts away from it, not into it.
   bool wall_left_ = false, wall_right_ = false;
   SweepRecord sweep_;  // the sweep under way, or the last one
+  ReversalGuard reversal_guard_;
   double bearing_ = 0.0, approach_heading_ = 0.0;
   // cross, back_to_near, recentre: onto the centre strip and back to its middle
   struct Crossing {

@@ -68,7 +68,8 @@ add_dependencies(unit_sim_runner test_scripted)
 behave_unit_test(unit_plugins plugins/docking_test.cpp plugins/docking_lineup_test.cpp
                  plugins/obstacle_avoidance_test.cpp
                  plugins/wall_following_test.cpp plugins/exploration_test.cpp
-                 plugins/sweep_record_test.cpp ${PROJECT_SOURCE_DIR}/plugins/docking/sweep_record.cpp)
+                 plugins/sweep_record_test.cpp plugins/reversal_guard_test.cpp
+                 ${PROJECT_SOURCE_DIR}/plugins/docking/sweep_record.cpp)
 target_link_libraries(unit_plugins PRIVATE behave::core)
 target_include_directories(unit_plugins PRIVATE ${PROJECT_SOURCE_DIR}/plugins)
 target_compile_definitions(unit_plugins PRIVATE BEHAVE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins"
