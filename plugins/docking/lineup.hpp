@@ -10,7 +10,10 @@
 //             receiver sees the dock; the emitter lies midway between the two arcs (or
 //             side_yaw from the one arc when parallax hides the other receiver); with
 //             no side arc, the omni arc's middle: a colour in it → close in along it, the
-//             force field alone → face it and sample (an orbit, not into the dock's wall)
+//             force field alone → face it and sample (an orbit, not into the dock's wall);
+//             on a rug it goes on until an arc's edge comes round again, to measure the
+//             wheels' slip (sweep_record.hpp), and no wheel is reversed while it still
+//             turns (reversal_guard.hpp): the encoders count the commanded direction
 //   face      turn to that bearing, then sample the omni receiver's colour there:
 //             red+green → on the centre strip → approach;
 //             only red  → right of the line as the robot faces the dock → cross to the left;

@@ -8,11 +8,12 @@
 // that runs across the sweep's end is cut, and a bearing reached by turning on past where
 // the sweep began is off by the whole shortfall (54° at 15%). Turning back to a bearing is
 // not: it retraces the same floor. So when the dock lies ahead past the start, or a receiver
-// ends the turn seeing otherwise than it began (an encoder turn that was not a true one),
-// the sweep goes on until the first clean edge of an arc (a receiver starting or ceasing to
-// see the dock) comes round again. The encoder turn between the two is one true turn, and
-// it scales every heading the sweep logged. Otherwise the sweep ends after one encoder turn,
-// unscaled, as it did before, at no cost in time.
+// ends the turn seeing otherwise than it began (an encoder turn that was not a true one), or
+// an arc that began in the turn still runs at its end (it may have been cut), the sweep goes
+// on until the first clean edge of an arc (a receiver starting or ceasing to see the dock)
+// comes round again. The encoder turn between the two is one true turn, and it scales every
+// heading the sweep logged. Otherwise the sweep ends after one encoder turn, unscaled, as it
+// did before, at no cost in time.
 #include <cstddef>
 #include <optional>
 #include <vector>
