@@ -395,17 +395,16 @@ inline constexpr std::array<GroupInfo, 11> group_table{{
     {107, 54, 58, 9},
 }};
 
-// Pointers into the tables, not copies: the stream's hot path looks a packet up per id.
-constexpr const PacketInfo* packet_info(std::uint8_t id) {
-  if (id < first_packet_id || id > last_packet_id) return nullptr;
-  return &packet_table[id - first_packet_id];
+constexpr std::optional<PacketInfo> packet_info(std::uint8_t id) {
+  if (id < first_packet_id || id > last_packet_id) return std::nullopt;
+  return packet_table[id - first_packet_id];
 }
 
-constexpr const GroupInfo* group_info(std::uint8_t id) {
+constexpr std::optional<GroupInfo> group_info(std::uint8_t id) {
   for (const auto& group : group_table) {
-    if (group.id == id) return &group;
+    if (group.id == id) return group;
   }
-  return nullptr;
+  return std::nullopt;
 }
 
 // Data bytes that a packet or group id answers with; nullopt for an id the OI does not have.
