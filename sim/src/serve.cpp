@@ -75,6 +75,7 @@ class Cable {
     while (plugged()) {
       const ssize_t n = ::read(pty_.master_fd(), buffer, sizeof buffer);
       if (n <= 0) break;  // EAGAIN
+      bytes_from_host_ += static_cast<std::uint64_t>(n);
       if (!options_.wire_both_ways) {
         sim.receive(std::span(buffer, static_cast<std::size_t>(n)));
         continue;
@@ -95,6 +96,7 @@ class Cable {
   // Whether a host holds the device exclusively (TIOCEXCL, as behaved claims it): for the
   // echo, which shows behaved's reopening of the port this way.
   unsigned baud() const { return plugged() ? host_baud(pty_.slave_fd()) : 0; }
+  std::uint64_t bytes_from_host() const { return bytes_from_host_; }
   bool host_claimed() const {
     int exclusive = 0;
     return plugged() && ::ioctl(pty_.slave_fd(), TIOCGEXCL, &exclusive) == 0 && exclusive != 0;
@@ -182,7 +184,8 @@ class Cable {
   std::deque<std::uint8_t> pending_;
   std::deque<std::pair<WallClock::time_point, std::uint8_t>> inbound_;  // host bytes on the wire
   WallClock::time_point inbound_free_at_{};
-  std::deque<std::uint8_t> adapter_;  // off the wire, waiting in the USB adapter
+  std::uint64_t bytes_from_host_ = 0;  // every byte read from the host, for the claim echo
+  std::deque<std::uint8_t> adapter_;   // off the wire, waiting in the USB adapter
   WallClock::time_point adapter_since_{};
   void echo_frame_out() {
     frame_queued_ = false;
@@ -263,6 +266,7 @@ int serve(Simulation& sim, const ServeOptions& options, const std::atomic<bool>&
   if (options.echo) echo_commands(sim);
   std::size_t events_echoed = 0;
   bool host_claimed = false;
+  std::uint64_t bytes_while_unclaimed = 0;
   const auto start = WallClock::now();
   const auto& faults = sim.faults();
   while (!stop.load()) {
@@ -275,9 +279,16 @@ int serve(Simulation& sim, const ServeOptions& options, const std::atomic<bool>&
     if (unplugged && cable.plugged()) cable.unplug();
     if (!unplugged && !cable.plugged() && !cable.plug()) return 1;
     cable.read_into(sim, now);
-    if (options.echo && cable.host_claimed() != host_claimed) {
-      host_claimed = !host_claimed;
-      echo_host(sim, host_claimed, cable.baud());
+    if (options.echo) {
+      // A claim is echoed once the host has written after it: a host sets the line's speed
+      // after it takes the device and before it writes, so the echoed baud is the one it set.
+      const bool claimed = cable.host_claimed();
+      if (!claimed) bytes_while_unclaimed = cable.bytes_from_host();
+      const bool wrote_since = cable.bytes_from_host() > bytes_while_unclaimed;
+      if (claimed != host_claimed && (!claimed || wrote_since)) {
+        host_claimed = claimed;
+        echo_host(sim, host_claimed, cable.baud());
+      }
     }
     if (sim_target > sim.now()) sim.step(sim_target - sim.now());
     cable.queue(sim.take_output());

@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Copyright (c) 2026, The behave authors
 // behave-sim serve on a real pty, driven through its link as a host would.
+#include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/ioctl.h>
+#include <termios.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -164,6 +167,36 @@ TEST(SimServe, NoPacingSendsAsFastAsThePtyTakes) {
   // 411 in 3 s. Unpaced at four times the speed there are 800; ask for clearly more than
   // the wire allows, not for the exact rate a loaded machine may miss.
   EXPECT_GT(times.size(), 500U);
+}
+
+// The echo names the speed a host set when it claimed the device. A host sets the speed
+// after it takes the device (TIOCEXCL) and before it writes, so the claim is echoed when it
+// first writes: echoed at the claim itself, it raced the host's tcsetattr.
+TEST(SimServe, AClaimIsEchoedWithTheSpeedTheHostSetBeforeItsFirstWrite) {
+  Served served({"--echo"});
+  ASSERT_TRUE(served.device_line);
+  const int fd = ::open(served.link.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::ioctl(fd, TIOCEXCL), 0);
+  EXPECT_FALSE(served.sim->read_line(300ms)) << "claimed before the host set its speed";
+  termios tio{};
+  ASSERT_EQ(::tcgetattr(fd, &tio), 0);
+  ::cfmakeraw(&tio);
+  ::cfsetispeed(&tio, B19200);
+  ::cfsetospeed(&tio, B19200);
+  ASSERT_EQ(::tcsetattr(fd, TCSANOW, &tio), 0);
+  const auto start = oi::encode_start();
+  ASSERT_EQ(::write(fd, start.data(), start.size()), static_cast<ssize_t>(start.size()));
+  std::optional<std::string> line;
+  while ((line = served.sim->read_line(10s)) && line->find("host_claimed") == std::string::npos) {
+  }
+  ASSERT_TRUE(line);
+  EXPECT_THAT(*line, HasSubstr("baud=19200"));
+  ASSERT_EQ(::ioctl(fd, TIOCNXCL), 0);  // as behaved lets the device go
+  while ((line = served.sim->read_line(10s)) && line->find("host_released") == std::string::npos) {
+  }
+  EXPECT_TRUE(line) << "the release was not echoed";
+  ::close(fd);
 }
 
 TEST(SimServe, ABadWorldIsRefusedWithItsPosition) {
