@@ -113,16 +113,23 @@ void Lineup::start_sweep() {
 void Lineup::on_bump(const SensorFrame& f) {
   if (phase_ == Phase::orbit) orbit_dir_ = -orbit_dir_;  // the wall: go round the other way
   // Met on the way in, outside the force field, an obstacle is not the dock: go round it.
-  // Inside the field it most likely is the dock, and near a cliff forward is no way out.
+  // A stair edge or a dark carpet met on the way is gone round the same way, away from the
+  // side that saw it: otherwise the next sweep finds the same bearing and the robot meets
+  // the same edge again (27 times in one stairs-landing trial). Inside the field a bump
+  // most likely is the dock, and a cliff there leaves no room to go round.
   const bool on_the_way = phase_ == Phase::approach || phase_ == Phase::close_in ||
                           phase_ == Phase::cross || phase_ == Phase::detour ||
                           phase_ == Phase::detour_pass;
   const bool near_dock = omni_.force_field || left_.force_field || right_.force_field;
-  detour_after_back_off_ = on_the_way && !near_dock && f.any_bump() && !f.any_cliff();
+  detour_after_back_off_ = on_the_way && !near_dock;
   if (detour_after_back_off_) {
-    ++bumps_on_the_way_;
-    if (f.bump_left != f.bump_right) {
-      detour_dir_ = f.bump_left ? -1.0 : 1.0;  // bumped on the left: turn right (clockwise)
+    // Only bumps back off further each time: the robot has no cliff sensor behind it, and
+    // backing the way it came is known floor only as far as it came.
+    if (f.any_bump()) ++bumps_on_the_way_;
+    const bool left = f.any_bump() ? f.bump_left : f.cliff_left || f.cliff_front_left;
+    const bool right = f.any_bump() ? f.bump_right : f.cliff_right || f.cliff_front_right;
+    if (left != right) {
+      detour_dir_ = left ? -1.0 : 1.0;  // met on the left: turn right (clockwise)
     } else {
       detour_dir_ = -detour_dir_;
     }

@@ -26,13 +26,14 @@
 //             the emitter's bearing and circle it along the field's edge until a colour
 //             appears; a bump (the wall) reverses the direction
 //   back off  after a bump or a cliff: reverse, then sweep again
-//   detour    after a bump on the way in, outside the dock's force field (a chair leg, a
-//             table): back off (further with each such bump in the attempt, out of a
-//             pocket or from under a chair the way it came), turn detour_deg away from the
-//             bumped side and drive detour_mm, turn back to the old heading and drive
-//             detour_pass_mm past the obstacle, then sweep again, so that the next approach
-//             starts beside the obstacle and nearer the dock instead of behind it on the
-//             same bearing
+//   detour    after a bump or a cliff on the way in, outside the dock's force field (a
+//             chair leg, a table, a stair edge beside the line): back off (further with
+//             each such bump in the attempt, out of a pocket or from under a chair the way
+//             it came; a cliff's back-off never grows: nothing senses a cliff behind),
+//             turn detour_deg away from the side that met it and drive detour_mm, turn
+//             back to the old heading and drive detour_pass_mm past it, then sweep again,
+//             so that the next approach starts beside the obstacle and nearer the dock
+//             instead of behind it on the same bearing
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -47,9 +48,11 @@
 namespace behave::plugins {
 
 struct LineupSettings {
-  // Not faster: sweeping at 180 (1.5 rad/s), 40% of the trials in dock-approach bumped
-  // the dock on the way in, against 6% at 120 (bench/RESULTS.md, session 14).
-  double sweep_mm_s = 120.0;         // sweep_mm_s: each wheel during the bearing sweep
+  // 1.5 rad/s. Session 14 found 180 bumped the dock in 40% of dock-approach trials, from
+  // the encoders' miscount of a wheel reversed while turning; with the reversal guard none
+  // do, and each sweep is 2 s shorter. At 240 the bearings at the beams' extremes are worse
+  // (bench/RESULTS.md, session 16).
+  double sweep_mm_s = 180.0;         // sweep_mm_s: each wheel during the bearing sweep
   double rotate_mm_s = 100.0;        // rotate_mm_s: each wheel turning to a heading
   double cross_mm_s = 120.0;         // cross_mm_s: driving onto the centre line
   double forward_mm_s = 120.0;       // forward_mm_s: the approach

@@ -13,8 +13,8 @@ constexpr double turn = 2.0 * std::numbers::pi;
 // A change holds this long to be one: a beam's one-tick dropout or glimpse is not.
 constexpr int change_ticks = 2;
 // An edge is clean when the receiver was off (or on) this many ticks before it and holds
-// the new state this many after: a real gap between arcs is at least 17° (20 ticks at the
-// sweep's ~0.86° a tick). An arc may end just after the start: two ticks on will do.
+// the new state this many after: a real gap between arcs is at least 26° (20 ticks at the
+// shipped sweep's ~1.3° a tick). An arc may end just after the start: two ticks on will do.
 constexpr int off_before_rising = 20, on_after_rising = 3;
 constexpr int on_before_falling = change_ticks, off_after_falling = 20;
 // A slipping wheel makes the encoders count more turn, never less: the edge's return is
@@ -33,8 +33,8 @@ constexpr double lead_past_the_turn_rad = 40.0 * std::numbers::pi / 180.0;
 // An arc that began in the turn and runs on at its end may have been cut by the shortfall:
 // worth the wait if the first edge (most often that arc's end, past the start) came early.
 constexpr double lead_when_arc_at_the_end_rad = 60.0 * std::numbers::pi / 180.0;
-// The wait for the return also allows the ticks that confirm it (20 at about a degree each).
-constexpr double confirm_allowance_rad = 20.0 * std::numbers::pi / 180.0;
+// The wait for the return also allows the ticks that confirm it, at the sweep's own pace.
+constexpr int confirm_allowance_ticks = off_after_falling + change_ticks;
 
 }  // namespace
 
@@ -72,6 +72,7 @@ void SweepRecord::track(Receiver r, bool on, double heading_rad) {
     run.against = 0;
     run.edge_told = false;
     run.began_in_sweep = run.held_before > 0;
+    run.began_on = run.began_on || (on && !run.began_in_sweep);
   }
   if (run.edge_told) return;
   const bool clean = run.on ? run.held >= on_after_rising && run.held_before >= off_before_rising
@@ -102,9 +103,9 @@ bool SweepRecord::turned_once(double heading_rad) const {
 void SweepRecord::decide(double forward_turn_rad) {
   decided_ = true;
   if (!first_ || log_.empty()) return;
-  const auto& began = log_.front().seen;
-  const bool consistent =
-      began.left == runs_[0].on && began.right == runs_[1].on && began.omni == runs_[2].on;
+  // Both ends debounced alike: a one-tick glimpse at the start is no state to end in.
+  const bool consistent = std::all_of(std::begin(runs_), std::end(runs_),
+                                      [](const Runs& r) { return r.began_on == r.on; });
   const double lead = first_->heading_rad - from_rad_;
   const bool arc_at_the_end = std::any_of(std::begin(runs_), std::end(runs_),
                                           [](const Runs& r) { return r.on && r.began_in_sweep; });
@@ -114,7 +115,8 @@ void SweepRecord::decide(double forward_turn_rad) {
 
 bool SweepRecord::waiting(double heading_rad) const {
   if (!waiting_ || back_) return false;
-  return heading_rad - first_->heading_rad <= max_return + confirm_allowance_rad &&
+  const double per_tick = (heading_rad - from_rad_) / static_cast<double>(log_.size());
+  return heading_rad - first_->heading_rad <= max_return + confirm_allowance_ticks * per_tick &&
          log_.size() < capacity;
 }
 

@@ -82,6 +82,7 @@ class SweepRecord {
     double changed_at = 0.0, against_from = 0.0;
     bool edge_told = true;        // the sweep's first state is no edge
     bool began_in_sweep = false;  // the current run began after the first tick
+    bool began_on = false;        // the sweep's first state (debounced) was on
   };
   static constexpr std::size_t capacity = 4096;  // ticks; a slow full turn is ~800
 

@@ -328,11 +328,36 @@ TEST(DockingLineup, OutOfSweepsBesideTheDockItRetreatsInsteadOfResting) {
   EXPECT_GT(from() - start, 500.0);  // away from the dock (along the bearing swept, ±)
 }
 
-// Docking, the highest priority, reads the cliffs itself: a cliff on the way backs off and
-// plans again from a sweep, and is not driven round (forward is no way out at an edge).
-TEST(DockingLineup, ACliffOnTheWayBacksOffAndSweepsAgainWithoutADetour) {
+// Docking, the highest priority, reads the cliffs itself. A stair edge on the way is gone
+// round like an obstacle, away from the side that saw it, so the next sweep does not find
+// the same bearing into the same edge; but each back-off from a cliff is the first one's
+// length, since the robot has no cliff sensor behind it.
+TEST(DockingLineup, ACliffOnTheWayBacksOffAndGoesRoundItAwayFromTheSideThatSawIt) {
+  for (const bool on_left : {true, false}) {
+    PluginRig rig("docking");
+    FakeDock robot{1500, 0, pi};
+    ASSERT_TRUE(run_until(rig, robot, is("approach_on_line")));
+    for (int edge = 0; edge < 2; ++edge) {
+      EXPECT_EQ(hit(rig, robot,
+                    [&](SensorFrame& f) { (on_left ? f.cliff_front_left : f.cliff_right) = true; }),
+                "drive_back");
+      const double from_x = robot.x_mm, from_y = robot.y_mm, from_heading = robot.heading_rad;
+      ASSERT_TRUE(run_until(rig, robot, is("detour")));
+      EXPECT_NEAR(std::hypot(robot.x_mm - from_x, robot.y_mm - from_y), 150.0, 10.0);
+      ASSERT_TRUE(run_until(rig, robot, [](const auto& p) {
+        return action(p) == "detour" && p.value().drive.forward_mm_s() > 0;
+      }));
+      // Seen on the left: turned right (clockwise), and the other way round.
+      EXPECT_NEAR(deg(wrap(robot.heading_rad - from_heading)), on_left ? -90.0 : 90.0, 3.0)
+          << (on_left ? "left" : "right") << " edge " << edge;
+    }
+  }
+}
+
+// Inside the force field a cliff leaves no room to go round: back off and sweep again.
+TEST(DockingLineup, ACliffNearTheDockBacksOffAndSweepsAgainWithoutADetour) {
   PluginRig rig("docking");
-  FakeDock robot{900, 0, pi};
+  FakeDock robot{480, 0, pi};
   ASSERT_EQ(approach_then(rig, robot, [](SensorFrame& f) { f.cliff_front_left = true; }),
             "drive_back");
   const double from_x = robot.x_mm;

@@ -29,7 +29,8 @@ struct Spin {
   double grip = 1.0;            // true turn per encoder turn
   double arc_middle_rad = 0.0;  // where the left receiver sees the dock (true)
   double arc_half_rad = 0.4;
-  int flicker_every = 0;  // drop the sighting one tick in this many (0: never)
+  int flicker_every = 0;          // drop the sighting one tick in this many (0: never)
+  bool glimpse_at_start = false;  // the left receiver sees the dock on the first tick only
   // The turn to the dock the record gives after one turn (positive: on past the start).
   double forward_turn_rad = pi / 2;
 
@@ -40,7 +41,8 @@ struct Spin {
     for (int tick = 0; tick < 4000; ++tick) {
       const bool seen = within(encoder * grip, arc_middle_rad, arc_half_rad) &&
                         !(flicker_every > 0 && tick % flicker_every == 0);
-      r.add(encoder, {.left = seen});
+      const bool glimpse = glimpse_at_start && tick == 0;
+      r.add(encoder, {.left = seen || glimpse});
       if (r.turned_once(encoder)) {
         if (!r.decided()) r.decide(forward_turn_rad);
         if (!r.waiting(encoder)) return encoder;
@@ -81,6 +83,16 @@ TEST(SweepRecord, WithTheDockBehindAndTheReceiversAsTheyBeganItEndsAfterOneTurn)
   const double end = Spin{.grip = 1.0, .arc_middle_rad = 1.0, .forward_turn_rad = -1.0}.run(r);
   EXPECT_NEAR(end, 2.0 * pi, 2 * encoder_step_rad);
   EXPECT_EQ(r.scale(), 1.0);
+}
+
+// A one-tick glimpse on the first tick is no sighting (the receivers' states are the
+// debounced ones at both ends of the turn): nothing changed, so no time is added.
+TEST(SweepRecord, AGlimpseOnTheFirstTickIsNotHowTheReceiversBegan) {
+  SweepRecord r;
+  const double end =
+      Spin{.grip = 1.0, .arc_middle_rad = 1.0, .glimpse_at_start = true, .forward_turn_rad = -1.0}
+          .run(r);
+  EXPECT_NEAR(end, 2.0 * pi, 2 * encoder_step_rad);
 }
 
 // Seeing the dock at the start but not at the end of an encoder turn: it was not a true one.
