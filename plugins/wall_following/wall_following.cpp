@@ -17,6 +17,7 @@
 #include "../common/visit_map.hpp"
 #include "../common/wall_marks.hpp"
 #include "behave/encoder_odometry.hpp"
+#include "behave/frame_interval.hpp"
 #include "behave/geometry.hpp"
 #include "behave/param_binder.hpp"
 #include "behave/plugin.hpp"
@@ -181,13 +182,17 @@ class WallFollowing : public behave::Behaviour {
     front_pid_ = Pid(s_.front);
     return {};
   }
-  void on_deactivate() override { reset(); }
+  void on_deactivate() override {
+    reset();
+    frame_interval_.reset();  // back in the set, the first frame is no rate's interval
+  }
 
   // One tick: the phase decides, the timed turn (an escape or the start of leaving) runs
   // on top of it, and following is the default.
   std::optional<Proposal> step(const Context& ctx) override {
     const auto& f = ctx.frame;
     ctx_now_ = ctx.now;
+    frame_dt_s_ = frame_interval_.seconds_since_last(ctx);
     // "No wall for seek_after_s" and "following for leave_after_s" count from the first
     // step, not from the clock's epoch: on the robot CLOCK_MONOTONIC is the board's uptime,
     // and the follower would seek at once and leave the first wall it found.
@@ -302,7 +307,7 @@ class WallFollowing : public behave::Behaviour {
   // wall ahead turns away harder (PD on the front signal); narrows and the corner
   // oscillation turn on the spot.
   std::optional<Proposal> follow(const Context& ctx, const Sides& v) {
-    const double dt = std::chrono::duration<double>(ctx.period).count();
+    const double dt = frame_dt_s_;
     if (v.near) {
       last_near_ = ctx.now;
       near_at_mm_ = odometry_.driven_mm();
@@ -536,6 +541,8 @@ class WallFollowing : public behave::Behaviour {
 
   Settings s_;
   Pid side_pid_, front_pid_;
+  behave::FrameInterval frame_interval_;  // the PIDs' rates take the robot's frame interval
+  double frame_dt_s_ = 0.0;
   TimePoint last_wall_{};
   TimePoint last_near_{};    // a wall last within about the followed distance
   double near_at_mm_ = 0.0;  // and the odometry's distance driven then

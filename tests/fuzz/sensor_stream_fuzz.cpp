@@ -3,6 +3,7 @@
 // Any bytes, in any split and at any pace, through the whole proof path: parser, copy check,
 // range checks, decoder and plausibility. No crash; every frame handed on has every value in its
 // range and its encoders within what the wheels can do since the last one.
+#include <chrono>
 #include <cstdint>
 #include <cstdlib>
 #include <span>
@@ -28,7 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto pace = std::chrono::milliseconds(1 + data[2] % 40);
   oi::SensorStream stream(ids);
   const std::span<const std::uint8_t> bytes(data + 3, size - 3);
-  TimePoint now{};
+  TimePoint now{}, last_stamp{};
   std::uint64_t frames = 0;
   for (std::size_t at = 0; at < bytes.size(); at += chunk) {
     now += pace;
@@ -38,7 +39,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           const auto again = oi::encode_stream_frame(ids, f);
           const std::span<const std::uint8_t> payload(again.data() + 2, again.size() - 3);
           if (oi::check_ranges(payload)) std::abort();
-          if (f.stamp != now) std::abort();
+          // Stamped when its bytes came; of the frames one read completed (handed on or
+          // rejected), each a nanosecond after the one before: stamps only rise.
+          if (f.stamp <= last_stamp || f.stamp < now ||
+              f.stamp - now >= std::chrono::microseconds(1))
+            std::abort();
+          last_stamp = f.stamp;
           ++frames;
         });
     if (fed.frames > 0 && frames == 0) std::abort();

@@ -7,6 +7,7 @@
 // tick), "told_preempted" (Context::preempted).
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -23,6 +24,7 @@ class Scripted : public behave::Behaviour {
     drive_ = {p.number("left_mm_s", 100), p.number("right_mm_s", 100)};
     action_ = behave::Label(p.text("action", "scripted"));
     overrun_ = std::chrono::microseconds(p.integer("overrun_us", 5000));
+    report_period_ = p.text("report", "none") == "period";
     if (fault_ == "throw_configure") throw std::runtime_error("configure exploded");
     if (fault_ == "refuse") return behave::Error{"refusing: fault = refuse"};
     return {};
@@ -46,6 +48,12 @@ class Scripted : public behave::Behaviour {
     // Report what the host told it, so tests can see won_last_tick through the action.
     if (propose_ == "on_bump" && !ctx.won_last_tick) p.action = "fresh_start";
     if (ctx.preempted) p.action = "told_preempted";
+    if (report_period_) {
+      char text[32];
+      std::snprintf(text, sizeof text, "period_%lld_ms",
+                    static_cast<long long>(ctx.period / std::chrono::milliseconds(1)));
+      p.action = behave::Label(text);
+    }
     return p;
   }
 
@@ -54,6 +62,7 @@ class Scripted : public behave::Behaviour {
   behave::DriveCommand drive_;
   behave::Label action_;
   std::chrono::microseconds overrun_{0};
+  bool report_period_ = false;  // report = "period": the action names the context's period
   int activations_ = 0, deactivations_ = 0;
 };
 

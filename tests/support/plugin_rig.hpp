@@ -27,12 +27,14 @@ class PluginRig {
   const Status& status() const { return status_; }
 
   // One tick at `now_`; the behaviour is told it won the last tick if it proposed then
-  // (unless `preempted`), as the arbiter would when nothing outranks it.
-  std::optional<Proposal> step(const SensorFrame& frame, bool preempted = false) {
+  // (unless `preempted`), as the arbiter would when nothing outranks it. A frame with no
+  // stamp is stamped as if it had just arrived.
+  std::optional<Proposal> step(SensorFrame frame, bool preempted = false) {
+    if (frame.stamp == TimePoint{}) frame.stamp = now_;
     const bool won = last_.has_value() && !preempted;
-    const Context ctx{frame, now_, 15ms, won, rng_, last_.has_value() && !won};
+    const Context ctx{frame, now_, period_, won, rng_, last_.has_value() && !won};
     last_ = behaviour_->step(ctx, fake_now);
-    now_ += 15ms;
+    now_ += period_;
     return last_;
   }
   // Steps with `frame` until the behaviour stops proposing `action`; returns how long that took.
@@ -45,14 +47,23 @@ class PluginRig {
     }
     return now_ - started;
   }
+  // The behaviour leaves the running set and joins it again (a mode change and back).
+  void deactivate() {
+    behaviour_->deactivate();
+    last_.reset();
+  }
+  void activate() { behaviour_->activate(); }
   TimePoint now() const { return now_; }
   void advance(std::chrono::nanoseconds d) { now_ += d; }
+  // Ticks `period` apart from now on (the stream's 15 ms unless told).
+  void tick_every(std::chrono::nanoseconds period) { period_ = period; }
 
  private:
   std::optional<core::GuardedBehaviour> behaviour_;
   Status status_;
   std::mt19937_64 rng_{3};
   TimePoint now_{std::chrono::seconds(100)};
+  std::chrono::nanoseconds period_ = std::chrono::milliseconds(15);
   std::optional<Proposal> last_;
 };
 

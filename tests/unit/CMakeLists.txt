@@ -5,7 +5,8 @@ behave_unit_test(unit_sdk
   sdk/ir_character_test.cpp
   sdk/geometry_test.cpp
   sdk/param_binder_test.cpp
-  sdk/testing_test.cpp)
+  sdk/testing_test.cpp
+  sdk/frame_interval_test.cpp)
 target_link_libraries(unit_sdk PRIVATE behave::sdk)
 
 behave_unit_test(unit_oi

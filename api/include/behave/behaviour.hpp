@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Copyright (c) 2026, The behave authors
 #pragma once
-// The plugin contract: a behaviour proposes an action every tick, or has no opinion.
+// The plugin contract: a behaviour proposes an action for every new frame, or has no opinion.
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -40,13 +40,15 @@ struct Proposal {
   Label action;
 };
 
-// What a behaviour sees each tick.
+// What a behaviour sees each step (once per new frame).
 struct Context {
   const SensorFrame& frame;
   TimePoint now;
-  std::chrono::nanoseconds period;  // measured since the last tick
-  bool won_last_tick;               // false after it was preempted (or never won)
-  std::mt19937_64& rng;             // seeded: runs are reproducible
+  // Measured since the last step, host wake jitter included: for the robot's own time
+  // between frames, which a rate wants, see behave::FrameInterval (frame_interval.hpp).
+  std::chrono::nanoseconds period;
+  bool won_last_tick;    // false after it was preempted (or never won)
+  std::mt19937_64& rng;  // seeded: runs are reproducible
   // It proposed last tick and lost it (a higher behaviour took over, or it may not win in
   // manual mode): a timed manoeuvre or an integrator should start afresh.
   bool preempted = false;
@@ -61,7 +63,8 @@ class Behaviour {
   // The behaviour joins the running set (start, enable, reload) or leaves it.
   virtual void on_activate() {}
   virtual void on_deactivate() {}
-  // The hot call: no allocation, no blocking. nullopt = no opinion.
+  // The hot call: no allocation, no blocking. nullopt = no opinion. Called once for each new
+  // frame: a tick without one (a late frame) takes the last proposal again.
   virtual std::optional<Proposal> step(const Context& context) = 0;
 };
 

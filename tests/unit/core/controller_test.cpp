@@ -106,6 +106,39 @@ TEST(Controller, AStaleFrameStopsTheRobotAndSaysSo) {
   EXPECT_TRUE(c.step(frame_at(at(90ms)), at(90ms)).events.contains(EventKind::sensors_fresh));
 }
 
+// A tick without a new frame (the loop's deadline fallback when a frame is late) does not
+// step the behaviours again: each frame is stepped on once, as in the lockstep runner, so a
+// filter or a debounce does not count it twice; the drive is their last proposal. The next
+// frame's step is told the period since the step before it.
+TEST(Controller, ATickWithoutANewFrameDrivesTheLastProposalsWithoutASecondStep) {
+  std::vector<GuardedBehaviour> v;
+  v.push_back(scripted(
+      "timed", {{"report", std::string("period")}, {"left_mm_s", 120.0}, {"right_mm_s", 80.0}}));
+  auto c = make(std::move(v));
+  c.step(frame_at(at(0ms)), at(0ms));
+  auto out = c.step(frame_at(at(15ms)), at(15ms));
+  EXPECT_EQ(out.action.view(), "period_15_ms");
+  out = c.step(frame_at(at(15ms)), at(34ms));  // the next frame is late
+  EXPECT_EQ(c.behaviours()[0].stats().steps, 2U);
+  EXPECT_TRUE(out.send_drive);
+  EXPECT_EQ(out.drive, (DriveCommand{120, 80}));
+  EXPECT_EQ(out.action.view(), "period_15_ms");
+  out = c.step(frame_at(at(36ms)), at(36ms));
+  EXPECT_EQ(c.behaviours()[0].stats().steps, 3U);
+  EXPECT_EQ(out.action.view(), "period_21_ms");
+}
+
+// Repeated, a proposal still goes through the safety filter and the staleness check.
+TEST(Controller, ARepeatedProposalIsStillStoppedWhenTheFrameGoesStale) {
+  auto c = make(two_behaviours());
+  c.step(frame_at(at(0ms)), at(0ms));
+  EXPECT_EQ(c.step(frame_at(at(0ms)), at(30ms)).drive, DriveCommand::straight(200));
+  const auto out = c.step(frame_at(at(0ms)), at(75ms));
+  EXPECT_FALSE(out.send_drive);
+  EXPECT_TRUE(out.drive.is_stop());
+  EXPECT_EQ(c.behaviours()[1].stats().steps, 1U);
+}
+
 TEST(Controller, ANeverReceivedFrameIsStale) {
   auto c = make(two_behaviours());
   EXPECT_FALSE(c.step(SensorFrame{}, at(10ms)).send_drive);

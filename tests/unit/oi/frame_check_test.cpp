@@ -206,5 +206,27 @@ TEST(SensorStream, ARejectedFrameThatClaimsAHazardSaysSoSoTheRobotCanStop) {
             0U);
 }
 
+// A frame's stamp is how the control core tells a new frame from the one it stepped on: two
+// frames that one read completed are a nanosecond apart, and a stamp never goes back.
+TEST(SensorStream, FramesThatOneReadCompletedGetTheirOwnRisingStamps) {
+  SensorStream stream(default_stream_packets);
+  SensorFrame f;
+  f.oi_mode = OiMode::safe;
+  f.voltage_mv = 16000;
+  auto bytes = frame_bytes(f);
+  const auto one = frame_bytes(f);
+  bytes.insert(bytes.end(), one.begin(), one.end());
+  std::vector<TimePoint> stamps;
+  auto note = [&](const SensorFrame& got) { stamps.push_back(got.stamp); };
+  EXPECT_EQ(stream.feed(bytes, TimePoint(30ms), note).frames, 2U);
+  EXPECT_EQ(stream.feed(one, TimePoint(30ms), note).frames, 1U);  // a clock that did not move
+  EXPECT_EQ(stream.feed(one, TimePoint(45ms), note).frames, 1U);
+  ASSERT_EQ(stamps.size(), 4U);
+  EXPECT_EQ(stamps[0], TimePoint(30ms));
+  EXPECT_EQ(stamps[1], TimePoint(30ms) + 1ns);
+  EXPECT_EQ(stamps[2], TimePoint(30ms) + 2ns);
+  EXPECT_EQ(stamps[3], TimePoint(45ms));
+}
+
 }  // namespace
 }  // namespace behave::oi

@@ -51,6 +51,53 @@ TEST(Pid, ClosedLoopOnAToyPlantSettlesAtTheSetpoint) {
   EXPECT_NEAR(y, 1.0, 0.01);
 }
 
+// A wall that comes and goes ahead and beside, in frames the robot sent 15 ms apart: decided
+// at ticks woken 15 ms apart, and at ticks woken early, late, and once 9 ms late and then
+// 6 ms after that (a loaded host), they give the same wheel speeds, as the replay into
+// behaved found they must (its measured periods jitter; the lockstep's do not).
+TEST(WallFollowing, TheHostsWakeJitterDoesNotReachTheWheels) {
+  std::vector<SensorFrame> frames;
+  for (int i = 0; i < 60; ++i) {
+    auto f = side_signal(static_cast<std::uint16_t>(700 + 300 * std::sin(i * 0.3)));
+    f.light_bump_centre_left_signal = static_cast<std::uint16_t>(i % 20 < 10 ? 400 + 40 * i : 0);
+    f.stamp = TimePoint(100s + i * 15ms);
+    frames.push_back(f);
+  }
+  PluginRig steady("wall_following");
+  std::vector<DriveCommand> expected;
+  for (const auto& f : frames)
+    expected.push_back(steady.step(f).value().drive);
+  const std::vector<std::vector<std::chrono::nanoseconds>> wakes = {
+      {14'400us}, {15'600us}, {15ms, 24ms, 6ms, 15ms, 14ms, 16ms}};
+  for (const auto& periods : wakes) {
+    PluginRig woken("wall_following");
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      woken.tick_every(periods[i % periods.size()]);
+      const auto got = woken.step(frames[i]).value().drive;
+      EXPECT_EQ(got.left_mm_s, expected[i].left_mm_s) << "tick " << i;
+      EXPECT_EQ(got.right_mm_s, expected[i].right_mm_s) << "tick " << i;
+    }
+  }
+}
+
+// Out of the running set for two seconds (idle, then auto again), the follower's first rate
+// is not taken over the pause: it steers as it does after a pause of no time at all.
+TEST(WallFollowing, APauseOutOfTheRunningSetIsNoRatesInterval) {
+  std::vector<DriveCommand> first_after;
+  for (const auto pause : {0s, 2s}) {
+    PluginRig rig("wall_following");
+    for (int i = 0; i < 20; ++i)
+      rig.step(side_signal(700));
+    rig.deactivate();
+    rig.advance(pause);
+    rig.activate();
+    rig.step(side_signal(400));
+    first_after.push_back(rig.step(side_signal(300)).value().drive);
+  }
+  EXPECT_EQ(first_after[0].left_mm_s, first_after[1].left_mm_s);
+  EXPECT_EQ(first_after[0].right_mm_s, first_after[1].right_mm_s);
+}
+
 TEST(WallFollowing, TurnsTowardsAFarWallAndAwayFromANearOneOnTheRight) {
   PluginRig far_rig("wall_following");
   const auto toward = far_rig.step(side_signal(200));

@@ -94,7 +94,7 @@ void Controller::take(std::span<const ControlRequest> requests, bool on_contacts
 
 DriveCommand Controller::choose_drive(const ModeDecision& decision, const SensorFrame& frame,
                                       TimePoint now, std::chrono::nanoseconds period,
-                                      ControlOutput& out) {
+                                      bool same_frame, ControlOutput& out) {
   DriveCommand drive = DriveCommand::stop();
   out.action = "stop";
   if (decision.behaviours_run && out.fresh) {
@@ -102,7 +102,7 @@ DriveCommand Controller::choose_drive(const ModeDecision& decision, const Sensor
     const auto arbitration = arbitrate(
         behaviours_, frame, now, period, rng_, clock_,
         [&](std::size_t i) { return !manual || behaviours_[i].preempts_manual(); }, stepping_,
-        wall_clock_, held_bytes_);
+        wall_clock_, held_bytes_, same_frame);
     if (arbitration.winner >= 0) {
       out.winner = arbitration.winner;
       out.action = arbitration.proposal.action;
@@ -167,8 +167,12 @@ void Controller::add_commands(const ModeDecision& decision, ControlOutput& out) 
 ControlOutput Controller::step(const SensorFrame& frame, TimePoint now,
                                std::span<const ControlRequest> requests) {
   ControlOutput out;
+  // A tick on the frame the last one had (the loop's deadline fallback: the frame is late)
+  // does not step the behaviours again, and their period runs from the tick that did.
+  const bool same_frame = ticked_ && frame.stamp == last_frame_stamp_;
   const auto period = ticked_ ? now - last_tick_ : std::chrono::nanoseconds(0);
-  last_tick_ = now;
+  if (!same_frame) last_tick_ = now;
+  last_frame_stamp_ = frame.stamp;
   ticked_ = true;
   // A frame that carried no packets is no frame at all (nothing received yet).
   out.fresh = frame.present.bits != 0 && now - frame.stamp <= config_.stale_after;
@@ -183,7 +187,7 @@ ControlOutput Controller::step(const SensorFrame& frame, TimePoint now,
   ModeDecision decision = modes_.update(frame, out.fresh, now, out.events);
   out.mode = decision.mode;
   set_running(decision.behaviours_run);
-  const DriveCommand drive = choose_drive(decision, frame, now, period, out);
+  const DriveCommand drive = choose_drive(decision, frame, now, period, same_frame, out);
   report_quarantines(out.events);
   // A step that took long (it slept, or the thread was starved) decided on a frame that may
   // now be stale: such a decision is not fresh, and not driven.

@@ -6,6 +6,7 @@
 // of every value, the decoder, and plausibility against the last accepted frame. This is the one
 // path behaved's serial link and the simulator's lockstep runner both take, so what the runner
 // measures is what the daemon runs.
+#include <chrono>
 #include <cstdint>
 #include <span>
 
@@ -39,12 +40,15 @@ class SensorStream {
   // Calls `on_frame(const SensorFrame&)` for each proven frame these bytes complete,
   // stamped `stamp` (when the bytes arrived). A rejected frame is counted; if it claims a
   // hazard, the caller may stop the robot at once (stopping never waits for proof).
+  // Stamps only rise: frames completed by one read are a nanosecond apart, since a frame's
+  // stamp is how the control core tells a new frame from the one it has already stepped on.
   template <class OnFrame>
   FeedResult feed(std::span<const std::uint8_t> bytes, TimePoint stamp, OnFrame&& on_frame) {
     FeedResult result;
     for (const auto& frame : parser_.feed(bytes)) {
       SensorFrame decoded;
-      decoded.stamp = stamp;
+      decoded.stamp = stamp > last_stamp_ ? stamp : last_stamp_ + std::chrono::nanoseconds(1);
+      last_stamp_ = decoded.stamp;
       Rejection rejection = copies_.check(frame.payload());
       if (copies_.copies_anything() && agreement_.add(static_cast<bool>(rejection)))
         result.copies_resampled = true;
@@ -81,6 +85,7 @@ class SensorStream {
   Plausibility plausibility_;
   RejectionCounts rejected_;
   std::span<const std::uint8_t> handed_on_;
+  TimePoint last_stamp_{};
 };
 
 }  // namespace behave::oi

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Copyright (c) 2026, The behave authors
 #pragma once
-// Priority arbitration: every enabled behaviour is stepped every tick, in priority order;
-// the first (highest) proposal wins at once. Losers are told through won_last_tick.
+// Priority arbitration: every enabled behaviour is stepped on every new frame, in priority
+// order; the first (highest) proposal wins at once. Losers are told through won_last_tick.
+// A tick without a new frame (the control loop's deadline fallback for a late frame)
+// arbitrates the behaviours' last proposals again without stepping them: each step sees a
+// frame once, as in the lockstep runner, so filters and debounces count each frame once.
 #include <atomic>
 #include <optional>
 #include <span>
@@ -17,14 +20,16 @@ struct Arbitration {
 };
 
 // `eligible(i)` says whether behaviour i may win this tick (all of them in auto; only the
-// ones that preempt manual driving in manual). Every enabled one is stepped regardless.
+// ones that preempt manual driving in manual). Every enabled one is stepped regardless,
+// unless `same_frame` (the frame is the one they were last stepped on).
 // `stepping` is set to the index of the behaviour in step, -1 between them: a supervisor on
 // another thread reads it to name a behaviour that never returns.
 template <class Eligible>
 Arbitration arbitrate(std::span<GuardedBehaviour> behaviours, const SensorFrame& frame,
                       TimePoint now, std::chrono::nanoseconds period, std::mt19937_64& rng,
                       NowFn clock, Eligible eligible, std::atomic<int>& stepping,
-                      NowFn wall_clock = nullptr, HeldBytesFn held = nullptr) {
+                      NowFn wall_clock = nullptr, HeldBytesFn held = nullptr,
+                      bool same_frame = false) {
   Arbitration result;
   auto clocks = GuardedBehaviour::TickClocks::start(clock, wall_clock);
   for (std::size_t i = 0; i < behaviours.size(); ++i) {
@@ -32,7 +37,7 @@ Arbitration arbitrate(std::span<GuardedBehaviour> behaviours, const SensorFrame&
     stepping.store(static_cast<int>(i), std::memory_order_relaxed);
     const bool preempted = b.last_proposal().has_value() && !b.won_last_tick();
     const Context context{frame, now, period, b.won_last_tick(), rng, preempted};
-    auto proposal = b.step(context, clocks, held);
+    auto proposal = same_frame ? b.repeat_last() : b.step(context, clocks, held);
     if (proposal && result.winner < 0 && eligible(i)) {
       result.winner = static_cast<int>(i);
       result.proposal = *proposal;

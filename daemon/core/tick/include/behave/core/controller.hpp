@@ -77,7 +77,7 @@ class Controller {
   RequestReply apply(const ControlRequest& request, bool on_contacts, TimePoint now,
                      EventList& events);
   DriveCommand choose_drive(const ModeDecision& decision, const SensorFrame& frame, TimePoint now,
-                            std::chrono::nanoseconds period, ControlOutput& out);
+                            std::chrono::nanoseconds period, bool same_frame, ControlOutput& out);
   void add_commands(const ModeDecision& decision, ControlOutput& out);
   void report_quarantines(EventList& events);
   void set_running(bool running);
@@ -90,7 +90,8 @@ class Controller {
   ModeManager modes_;
   SafetyFilter safety_;
   std::mt19937_64 rng_;
-  TimePoint last_tick_{};
+  TimePoint last_tick_{};  // the last tick on a new frame
+  TimePoint last_frame_stamp_{};
   bool ticked_ = false;
   bool was_fresh_ = false;
   bool running_ = false;

@@ -92,6 +92,11 @@ class GuardedBehaviour {
   int strikes() const { return strikes_; }
   const StepStats& stats() const { return stats_; }
   const std::optional<Proposal>& last_proposal() const { return last_proposal_; }
+  // A tick with no new frame: the last step's proposal again, without a step (the frame has
+  // nothing new to say, and a step would count it twice in its filters and debounces).
+  std::optional<Proposal> repeat_last() const {
+    return enabled_ && !quarantined_ ? last_proposal_ : std::nullopt;
+  }
   LoadedPlugin& plugin() { return plugin_; }
   const LoadedPlugin& plugin() const { return plugin_; }
 
