@@ -65,6 +65,16 @@ void log_asynchronously() {
   asynchronous = true;
 }
 
+void stop_logging_asynchronously() {
+  if (!asynchronous) return;
+  auto logger = spdlog::default_logger();  // released below, after the join
+  const bool debug = logger->should_log(spdlog::level::debug);
+  spdlog::shutdown();  // drops every logger and joins the pool's thread
+  asynchronous = false;
+  init_logging(debug);
+  logger.reset();
+}
+
 std::uint64_t log_lines_dropped() {
   return asynchronous ? spdlog::thread_pool()->overrun_counter() : 0;
 }

@@ -38,6 +38,8 @@ TEST(Log, AReaderThatDoesNotReadNeverBlocksTheCallerAndDropsAreCounted) {
   }
   ::dup2(saved_stderr, STDERR_FILENO);
   EXPECT_GT(dropped, 10000U) << "the queue holds 1024 lines and the pipe a few dozen";
+  stop_logging_asynchronously();
+  EXPECT_EQ(log_lines_dropped(), 0U);  // synchronous again: nothing queued, nothing dropped
   spdlog::drop_all();
   ::close(pipe_fds[0]);
   ::close(pipe_fds[1]);

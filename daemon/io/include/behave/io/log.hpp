@@ -23,6 +23,10 @@ void init_logging(bool debug);
 // full the oldest line is dropped and counted.
 void log_asynchronously();
 std::uint64_t log_lines_dropped();
+// Drains the queue, joins the logging thread and logs synchronously again. The last
+// release of the asynchronous logger then comes after the join, in the caller's thread:
+// ThreadSanitizer cannot see libspdlog's own hand-off of it, which is not instrumented.
+void stop_logging_asynchronously();
 // Before an exit that runs no destructor: waits, at most `limit`, for the queue to drain.
 void flush_logs_within(std::chrono::milliseconds limit);
 
