@@ -6,13 +6,19 @@ add_subdirectory(plugins)
 
 include(GoogleTest)
 
-# One executable per part; every TEST is its own ctest entry.
+# One executable per part; every TEST is its own ctest entry. RUN_SERIAL: nothing else runs
+# beside its tests (a test whose subject is timing on the real pty, not a timed assertion).
 function(behave_unit_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 arg "RUN_SERIAL" "" "")
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE GTest::gtest_main GTest::gmock)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   behave_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+  if(arg_RUN_SERIAL)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES RUN_SERIAL TRUE)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+  endif()
 endfunction()
 
 add_subdirectory(unit)

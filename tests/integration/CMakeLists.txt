@@ -16,16 +16,22 @@ target_compile_definitions(integration_daemon PRIVATE
 add_dependencies(integration_daemon behaved docking obstacle_avoidance wall_following test_scripted test_wrong_abi test_hostile test_null_create
                  test_throwing_create test_throwing_static test_versioned_1 test_versioned_2)
 
-behave_integration_test(integration_api api_test.cpp behavectl_test.cpp replay_test.cpp)
+behave_integration_test(integration_api api_test.cpp behavectl_test.cpp)
+# The replays compare behaved's decisions on a pty with the lockstep run's frame by frame: a
+# frame behaved's control thread passes over on a loaded machine ends the comparison, so
+# nothing else runs beside them.
+behave_integration_test(integration_replay replay_test.cpp RUN_SERIAL)
 find_package(nlohmann_json 3.11 REQUIRED)
-target_link_libraries(integration_api PRIVATE nlohmann_json::nlohmann_json behave::oi)
-target_compile_definitions(integration_api PRIVATE
-  BEHAVE_DAEMON_BIN="$<TARGET_FILE:behaved>"
-  BEHAVE_CTL_BIN="$<TARGET_FILE:behavectl>"
-  BEHAVE_SHIPPED_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins"
-  BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")
-add_dependencies(integration_api behaved behavectl test_scripted docking obstacle_avoidance
-                 wall_following)
+foreach(target integration_api integration_replay)
+  target_link_libraries(${target} PRIVATE nlohmann_json::nlohmann_json behave::oi)
+  target_compile_definitions(${target} PRIVATE
+    BEHAVE_DAEMON_BIN="$<TARGET_FILE:behaved>"
+    BEHAVE_CTL_BIN="$<TARGET_FILE:behavectl>"
+    BEHAVE_SHIPPED_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins"
+    BEHAVE_TEST_PLUGIN_DIR="${BEHAVE_TEST_PLUGIN_DIR}")
+  add_dependencies(${target} behaved behavectl test_scripted docking obstacle_avoidance
+                   wall_following)
+endforeach()
 
 # The installed behaved loads the out-of-tree example plugin by name (needs the fixtures of
 # tests/CMakeLists.txt: the scratch install and the example built against it).

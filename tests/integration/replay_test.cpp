@@ -14,6 +14,7 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <regex>
 #include <sstream>
 
@@ -270,8 +271,8 @@ std::vector<std::pair<std::uint64_t, std::string>> decisions_by_frame(
   std::int64_t last_frame = -1;
   for (const auto& r : records) {
     if (r.kind == oi::RecordKind::from_robot)
-      stream.feed(r.payload, TimePoint(r.at), [&](const SensorFrame&) {
-        digest_at[r.at.count()] = oi::frame_digest(stream.handed_on());
+      stream.feed(r.payload, TimePoint(r.at), [&](const SensorFrame& f) {
+        digest_at[f.stamp.time_since_epoch().count()] = oi::frame_digest(stream.handed_on());
       });
     if (r.kind != oi::RecordKind::decision) continue;
     const std::string text(r.text());
@@ -334,37 +335,62 @@ TEST(SimReplay, ASimulatorRunReplayedIntoBehavedGetsTheSameDecisions) {
                          [&](const auto& d) { return d.first == first->first; });
   ASSERT_GE(at - lockstep.begin(), first - live.begin());
   at -= first - live.begin();
-  // Every choice is the same. The wheel speeds are too, within 5 mm/s on all but a few
-  // frames: behaved measures each tick's period (a few hundred microseconds of jitter),
-  // which the wall follower's PID derivative sees; the lockstep's period is exact.
-  std::size_t compared = 0, same = 0, close = 0;
+  // Every choice is the same, and so are the wheel speeds, within 5 mm/s: the wall
+  // follower's rates take the robot's frame interval, not the tick's measured period with
+  // the host's wake jitter in it. That holds up to the first frame behaved passed over (its
+  // control thread was late for it; it is in the lockstep run only). After it the two
+  // histories differ by a frame: a filter missed a sample, and at a sensitive moment (the
+  // turn onto a wall) that changed the wheels 80 frames later, or a choice. Those frames
+  // are counted and shown, not required to match; the frames before must be 2.25 s at least.
+  std::size_t compared = 0, same = 0, apart = 0, differ_after = 0;
   std::string first_difference;
-  // A frame behaved passed over (its control thread was late for it on a loaded machine) is
-  // in the lockstep run only: step over it there, and count it.
   std::size_t passed_over = 0;
-  for (std::size_t i = 0; i < live.size() && at != lockstep.end(); ++i, ++at) {
-    for (int skip = 1; skip <= 3 && at->first != live[i].first; ++skip) {
-      const auto ahead = at + skip;
-      if (ahead >= lockstep.end()) break;
-      if (ahead->first == live[i].first) {
-        passed_over += static_cast<std::size_t>(skip);
-        at = ahead;
-      }
+  std::optional<std::size_t> first_passed_over;
+  // Frames behaved passed over are looked for up to 0.6 s ahead: a control thread starved for
+  // longer than 3 frames (45 ms) on a loaded CI machine once put every later frame out of line.
+  constexpr std::ptrdiff_t look_ahead = 40;
+  const auto note = [&](std::size_t i, const std::string& expected) {
+    if (std::count(first_difference.begin(), first_difference.end(), '\n') < 12)
+      first_difference += "frame " + std::to_string(i) + ": lockstep " + expected + ", behaved '" +
+                          live[i].second + "'\n";
+  };
+  for (std::size_t i = 0; i < live.size() && at != lockstep.end(); ++i) {
+    const auto window_end = lockstep.end() - at > look_ahead ? at + look_ahead : lockstep.end();
+    const auto found =
+        std::find_if(at, window_end, [&](const auto& d) { return d.first == live[i].first; });
+    if (found == window_end) {
+      ++compared;
+      note(i, "has no such frame");
+      continue;
     }
-    const auto& expected = *at;
-    ++compared;
+    if (found != at) {
+      passed_over += static_cast<std::size_t>(found - at);
+      if (!first_passed_over) first_passed_over = i;
+      at = found;
+    }
+    const auto& expected = *at++;
     const auto want = choice_of(expected.second), got = choice_of(live[i].second);
-    close += std::abs(want.left_mm_s - got.left_mm_s) <= 5.0 &&
-             std::abs(want.right_mm_s - got.right_mm_s) <= 5.0;
-    if (expected.first == live[i].first && want.what == got.what) {
-      ++same;
-    } else if (std::count(first_difference.begin(), first_difference.end(), '\n') < 12) {
-      first_difference += "frame " + std::to_string(i) + ": lockstep '" + expected.second +
-                          "', behaved '" + live[i].second + "'\n";
+    const bool close = std::abs(want.left_mm_s - got.left_mm_s) <= 5.0 &&
+                       std::abs(want.right_mm_s - got.right_mm_s) <= 5.0;
+    const bool matches = want.what == got.what && close;
+    if (first_passed_over) {
+      differ_after += !matches;
+      continue;
     }
+    ++compared;
+    if (matches) {
+      ++same;
+    } else {
+      note(i, "'" + expected.second + "'");
+    }
+    apart += !close;
   }
-  EXPECT_GT(compared, 300U);
-  EXPECT_LE(passed_over, compared / 50) << "frames behaved passed over";
+  EXPECT_LE(passed_over, live.size() / 50) << "frames behaved passed over";
+  std::printf(
+      "%zu frames compared before behaved first passed over one (%s); %zu passed over, "
+      "%zu frames after that differed\n",
+      compared, first_passed_over ? std::to_string(*first_passed_over).c_str() : "none",
+      passed_over, differ_after);
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
   // Sanitized, behaved's steps take many times longer and its measured tick periods drift
   // from the lockstep's exact ones. That is enough to move a timed choice (seek or follow)
@@ -372,12 +398,13 @@ TEST(SimReplay, ASimulatorRunReplayedIntoBehavedGetsTheSameDecisions) {
   // frames differed in one CI run, and 436 of 487 beside the sanitized map test. Here the
   // run is for memory errors over the whole replay. The decisions must match exactly in
   // the release build (scripts/test runs it so).
-  std::printf("sanitized: %zu of %zu choices the same, %zu wheel pairs within 5 mm/s%s\n", same,
-              compared, close, first_difference.empty() ? "" : "; the first differences:");
+  std::printf("sanitized: %zu of %zu decisions the same, %zu wheel pairs over 5 mm/s apart%s\n",
+              same, compared, apart, first_difference.empty() ? "" : "; the first differences:");
   std::printf("%s", first_difference.c_str());
 #else
-  EXPECT_EQ(same, compared) << first_difference;
-  EXPECT_GE(close, compared * 98 / 100);
+  EXPECT_GE(compared, 150U) << "frames before behaved first passed over one";
+  EXPECT_EQ(same, compared) << apart << " wheel pairs over 5 mm/s apart; the first differences:\n"
+                            << first_difference;
 #endif
 }
 
