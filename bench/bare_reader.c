@@ -64,8 +64,7 @@ int main(int argc, char** argv) {
       if (want == 0 || have < want) continue;
       if ((sum & 0xFF) == 0) {
         if (write(fd, drive, sizeof drive) != sizeof drive) return 1;
-        if (frames < sizeof latency_s / sizeof latency_s[0])
-          latency_s[frames] = now_s() - arrived;
+        if (frames < sizeof latency_s / sizeof latency_s[0]) latency_s[frames] = now_s() - arrived;
         ++frames;
       }
       have = want = 0;
