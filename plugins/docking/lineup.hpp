@@ -53,9 +53,12 @@ struct LineupSettings {
   // do, and each sweep is 2 s shorter. At 240 the bearings at the beams' extremes are worse
   // (bench/RESULTS.md, session 16).
   double sweep_mm_s = 180.0;         // sweep_mm_s: each wheel during the bearing sweep
-  double rotate_mm_s = 100.0;        // rotate_mm_s: each wheel turning to a heading
-  double cross_mm_s = 120.0;         // cross_mm_s: driving onto the centre line
-  double forward_mm_s = 120.0;       // forward_mm_s: the approach
+  // Turning to a heading, crossing and approaching at 180 as well: medians 3-8 s shorter
+  // and none fewer docked (bench/RESULTS.md, session 18); inside the force field the
+  // approach still slows to close_forward_mm_s.
+  double rotate_mm_s = 180.0;        // rotate_mm_s: each wheel turning to a heading
+  double cross_mm_s = 180.0;         // cross_mm_s: driving onto the centre line
+  double forward_mm_s = 180.0;       // forward_mm_s: the approach
   double close_forward_mm_s = 60.0;  // close_forward_mm_s: inside the force field
   double back_mm_s = 100.0;          // back_mm_s
   double back_off_mm = 150.0;        // back_off_mm: after a bump
