@@ -213,7 +213,7 @@ class WallFollowing : public behave::Behaviour {
     mark_walls(sides);
     if (corner_escape_pending_ && ctx.won_last_tick && !f.any_bump()) {
       corner_escape_pending_ = false;
-      return turn_away_and_seek(ctx, s_.corner_escape_deg);
+      return leave_wall(ctx, s_.corner_escape_deg);
     }
     if (phase_ == Phase::cliff_turn) return turn_along_cliff();
     if (ctx.now < escape_until_) return turn(escape_sign_ * spot_turn_rad_s(), 0.0, escape_label_);
@@ -452,9 +452,10 @@ class WallFollowing : public behave::Behaviour {
   // beside the robot (leaving as it rounds a wall's end) they may be towards that side too,
   // on round the end: in a pocket between a wall and a sofa, away is back to the wall it
   // came down, into the pocket again.
-  std::optional<Proposal> leave_wall(const Context& ctx) {
+  std::optional<Proposal> leave_wall(const Context& ctx, double max_deg = 0.0) {
     const bool side_clear = sides_seen().side <= s_.wall_seen;
-    std::uniform_real_distribution<double> draw(s_.leave_min_deg, s_.leave_max_deg);
+    std::uniform_real_distribution<double> draw(s_.leave_min_deg,
+                                                max_deg > 0.0 ? max_deg : s_.leave_max_deg);
     double best_deg = 0.0;
     int best_known = std::numeric_limits<int>::max();
     for (int i = 0; i < s_.leave_choices; ++i) {

@@ -256,6 +256,38 @@ TEST(WallFollowing, AWallThatEndsInADropIsFollowedBackOnTheOtherSide) {
   EXPECT_GT(p.value().drive.turn_rate_rad_s(), 0);
 }
 
+// Three bumps in a corner: the escape turns away from the wall towards ground the path has
+// not covered, as leaving a wall does. A fixed 150° turned the robot back over the wall it
+// came along: in a pocket between a wall and a cot's leg it went round the corner beside it
+// and into the pocket again, until the trial ran out (nursery, bench/RESULTS.md session 18).
+TEST(WallFollowing, ACornerEscapeTurnsTowardsGroundNotCoveredNotBackAlongTheWall) {
+  PluginRig rig("wall_following");
+  Wheels wheels;
+  std::optional<Proposal> p;
+  for (int i = 0; i < 600; ++i) {  // 9 s along the wall, about 2.7 m
+    p = rig.step(wheels.frame(side_signal(700)));
+    wheels.drive(p);
+  }
+  const double along_deg = wheels.heading_deg();
+  auto bumped = side_signal(700);
+  bumped.bump_right = true;
+  for (int bump = 0; bump < 3; ++bump) {  // obstacle avoidance takes each bump
+    rig.step(wheels.frame(bumped), true);
+    rig.step(wheels.frame(side_signal(700)), true);
+  }
+  rig.step(wheels.frame(side_signal(700)));  // back in control, and it won that tick
+  p = rig.step(wheels.frame(side_signal(700)));
+  ASSERT_EQ(p.value().action.view(), "leave_wall");
+  for (int i = 0; i < 400 && p.value().action.view() == "leave_wall"; ++i) {
+    wheels.drive(p);
+    p = rig.step(wheels.frame(side_signal(0)));
+  }
+  EXPECT_EQ(p.value().action.view(), "seek_wall");
+  const double turned_deg = wheels.heading_deg() - along_deg;
+  EXPECT_GE(turned_deg, 55.0);   // away from the wall (counter-clockwise), at least leave_min_deg
+  EXPECT_LE(turned_deg, 120.0);  // and not back over the path it came along
+}
+
 // The wall ends beside the robot (a door jamb): it drives on past the end, then arcs round
 // it at round_radius_mm and round_mm_s, not spinning on the spot, until the wall is back.
 TEST(WallFollowing, TheEndOfAWallIsRoundedOnAnArc) {
