@@ -48,14 +48,13 @@
 namespace behave::plugins {
 
 struct LineupSettings {
-  // 1.5 rad/s. Session 14 found 180 bumped the dock in 40% of dock-approach trials, from
-  // the encoders' miscount of a wheel reversed while turning; with the reversal guard none
-  // do, and each sweep is 2 s shorter. At 240 the bearings at the beams' extremes are worse
-  // (bench/RESULTS.md, session 16).
+  // The sweep at 1.5 rad/s. Session 14 found 180 bumped the dock in 40% of dock-approach
+  // trials, from the encoders' miscount of a wheel reversed while turning; with the
+  // reversal guard none do, and each sweep is 2 s shorter. At 240 the bearings at the
+  // beams' extremes are worse (bench/RESULTS.md, session 16). Turning to a heading, crossing
+  // and approaching at 180 as well: medians 3-8 s shorter and none fewer docked (session
+  // 18); inside the force field the approach still slows to close_forward_mm_s.
   double sweep_mm_s = 180.0;         // sweep_mm_s: each wheel during the bearing sweep
-  // Turning to a heading, crossing and approaching at 180 as well: medians 3-8 s shorter
-  // and none fewer docked (bench/RESULTS.md, session 18); inside the force field the
-  // approach still slows to close_forward_mm_s.
   double rotate_mm_s = 180.0;        // rotate_mm_s: each wheel turning to a heading
   double cross_mm_s = 180.0;         // cross_mm_s: driving onto the centre line
   double forward_mm_s = 180.0;       // forward_mm_s: the approach
