@@ -109,7 +109,8 @@ struct Settings {
   double cliff_clear_deg = 20.0;  // cliff_clear_deg: leave a cliff's edge this far off parallel
   bool reverse_at_cliff = true;   // reverse_at_cliff: a wall that ends in a drop is followed back
   // corner_bumps, corner_window_s: this many bumps this soon is a corner to escape;
-  // corner_escape_deg: how far to turn away from the wall then.
+  // corner_escape_deg: at most this far away from the wall then, towards the least covered
+  // ground (drawn as a leave's turn is, from leave_min_deg or this, whichever is less).
   int corner_bumps = 3;
   double corner_window_s = 12.0;
   double corner_escape_deg = 150.0;
@@ -452,10 +453,11 @@ class WallFollowing : public behave::Behaviour {
   // beside the robot (leaving as it rounds a wall's end) they may be towards that side too,
   // on round the end: in a pocket between a wall and a sofa, away is back to the wall it
   // came down, into the pocket again.
+  // `max_deg` (a corner escape's) bounds the turn instead of leave_max_deg.
   std::optional<Proposal> leave_wall(const Context& ctx, double max_deg = 0.0) {
     const bool side_clear = sides_seen().side <= s_.wall_seen;
-    std::uniform_real_distribution<double> draw(s_.leave_min_deg,
-                                                max_deg > 0.0 ? max_deg : s_.leave_max_deg);
+    const double most_deg = max_deg > 0.0 ? max_deg : s_.leave_max_deg;
+    std::uniform_real_distribution<double> draw(std::min(s_.leave_min_deg, most_deg), most_deg);
     double best_deg = 0.0;
     int best_known = std::numeric_limits<int>::max();
     for (int i = 0; i < s_.leave_choices; ++i) {

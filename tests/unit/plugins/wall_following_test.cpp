@@ -256,13 +256,8 @@ TEST(WallFollowing, AWallThatEndsInADropIsFollowedBackOnTheOtherSide) {
   EXPECT_GT(p.value().drive.turn_rate_rad_s(), 0);
 }
 
-// Three bumps in a corner: the escape turns away from the wall towards ground the path has
-// not covered, as leaving a wall does. A fixed 150° turned the robot back over the wall it
-// came along: in a pocket between a wall and a cot's leg it went round the corner beside it
-// and into the pocket again, until the trial ran out (nursery, bench/RESULTS.md session 18).
-TEST(WallFollowing, ACornerEscapeTurnsTowardsGroundNotCoveredNotBackAlongTheWall) {
-  PluginRig rig("wall_following");
-  Wheels wheels;
+// Along a wall on the right for 9 s, then three bumps: how far the escape after them turns.
+void escape_a_corner(PluginRig& rig, Wheels& wheels, double& turned_deg) {
   std::optional<Proposal> p;
   for (int i = 0; i < 600; ++i) {  // 9 s along the wall, about 2.7 m
     p = rig.step(wheels.frame(side_signal(700)));
@@ -283,9 +278,29 @@ TEST(WallFollowing, ACornerEscapeTurnsTowardsGroundNotCoveredNotBackAlongTheWall
     p = rig.step(wheels.frame(side_signal(0)));
   }
   EXPECT_EQ(p.value().action.view(), "seek_wall");
-  const double turned_deg = wheels.heading_deg() - along_deg;
+  turned_deg = wheels.heading_deg() - along_deg;
+}
+
+// Three bumps in a corner: the escape turns away from the wall towards ground the path has
+// not covered, as leaving a wall does. A fixed 150° turned the robot back over the wall it
+// came along: in a pocket between a wall and a cot's leg it went round the corner beside it
+// and into the pocket again, until the trial ran out (nursery, bench/RESULTS.md session 18).
+TEST(WallFollowing, ACornerEscapeTurnsTowardsGroundNotCoveredNotBackAlongTheWall) {
+  PluginRig rig("wall_following");
+  Wheels wheels;
+  double turned_deg = 0.0;
+  escape_a_corner(rig, wheels, turned_deg);
   EXPECT_GE(turned_deg, 55.0);   // away from the wall (counter-clockwise), at least leave_min_deg
   EXPECT_LE(turned_deg, 120.0);  // and not back over the path it came along
+}
+
+// A corner_escape_deg under leave_min_deg is the turn itself (the draw's range is never empty).
+TEST(WallFollowing, ACornerEscapeBelowTheLeavesLeastTurnsThatFar) {
+  PluginRig rig("wall_following", {{"corner_escape_deg", 30.0}});
+  Wheels wheels;
+  double turned_deg = 0.0;
+  escape_a_corner(rig, wheels, turned_deg);
+  EXPECT_NEAR(turned_deg, 30.0, 4.0);
 }
 
 // The wall ends beside the robot (a door jamb): it drives on past the end, then arcs round
