@@ -26,18 +26,37 @@ inline std::int64_t whole_frames(std::chrono::nanoseconds interval) {
   return std::max<std::int64_t>(1, (interval + half) / stream_frame_period);
 }
 
-// The seconds of robot time since the last frame it was given, from the frames' stamps:
-// whole frames (a frame passed over counts), 0 for the first frame and for the same frame
-// again. Frames with no stamp (a hand-made test frame) fall back on the tick's period.
+// The frames after the last one on the robot's schedule, `since` after that frame's place on
+// it. A frame's latency is never less than the link's least, so measured from the schedule a
+// frame is only ever late: late by up to 90% of a frame is still the next one (a loaded host
+// reads a frame late far more often than a frame goes missing), and a frame that never came
+// leaves at least two frames. 0 for a `since` that is not positive.
+inline std::int64_t frames_after_schedule(std::chrono::nanoseconds since) {
+  if (since <= std::chrono::nanoseconds::zero()) return 0;
+  const auto allowed_lateness = std::chrono::nanoseconds(stream_frame_period) * 9 / 10;
+  if (since < allowed_lateness) return 1;
+  return 1 + (since - allowed_lateness) / stream_frame_period;
+}
+
+// The seconds of robot time since the last frame it was given, in whole frames (a frame
+// passed over counts), from the frames' stamps measured against the robot's 15 ms schedule:
+// a frame read late and the next one on time are a frame apart each, not two and then one.
+// 0 for the first frame and for the same frame again. Frames with no stamp (a hand-made
+// test frame) fall back on the tick's period.
 class FrameInterval {
  public:
   double seconds_since_last(const SensorFrame& frame, std::chrono::nanoseconds tick_period) {
     std::int64_t frames = 0;
     if (frame.stamp == TimePoint{}) {
       frames = whole_frames(tick_period);
-    } else {
-      if (last_stamp_ != TimePoint{}) frames = whole_frames(frame.stamp - last_stamp_);
-      last_stamp_ = std::max(last_stamp_, frame.stamp);
+    } else if (frame.stamp > last_stamp_) {
+      if (last_stamp_ == TimePoint{}) {
+        schedule_ = frame.stamp;
+      } else {
+        frames = frames_after_schedule(frame.stamp - schedule_);
+        follow_schedule(frame.stamp, frames);
+      }
+      last_stamp_ = frame.stamp;
     }
     return std::chrono::duration<double>(frames * stream_frame_period).count();
   }
@@ -45,10 +64,20 @@ class FrameInterval {
     return seconds_since_last(ctx.frame, ctx.period);
   }
   // The next frame starts afresh (0 s), as after a pause in which frames were not seen.
-  void reset() { last_stamp_ = TimePoint{}; }
+  void reset() { last_stamp_ = schedule_ = TimePoint{}; }
 
  private:
+  // The frame's place on the schedule. A frame earlier than that moves the schedule to it
+  // (the first frames' latency was more than the least, or the robot's clock runs fast); a
+  // late one moves it by 1/32 of its lateness, so that the schedule follows a robot clock
+  // that runs slow and one late frame does not move it far.
+  void follow_schedule(TimePoint stamp, std::int64_t frames) {
+    const TimePoint on_schedule = schedule_ + frames * stream_frame_period;
+    schedule_ = stamp <= on_schedule ? stamp : on_schedule + (stamp - on_schedule) / 32;
+  }
+
   TimePoint last_stamp_{};
+  TimePoint schedule_{};  // the last frame's place on the robot's 15 ms schedule
 };
 
 }  // namespace behave

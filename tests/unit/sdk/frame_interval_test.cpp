@@ -39,6 +39,36 @@ TEST(FrameInterval, TheRobotsFramesSetTheIntervalWhateverTheTicksPeriod) {
   EXPECT_DOUBLE_EQ(interval.seconds_since_last(stamped(100s + 75ms), 15ms), 0.0);
 }
 
+// On a loaded host the I/O thread reads a frame late and the next on time. Against the
+// schedule each is one frame on: the old stamp-to-stamp count made them two and then one,
+// and the wall follower's derivative took half its value for a frame (a replay into behaved
+// differed from the lockstep run by 43 mm/s in one frame with no frame passed over).
+TEST(FrameInterval, AFrameReadLateByMostOfAFrameIsStillTheNextOne) {
+  FrameInterval interval;
+  interval.seconds_since_last(stamped(100s), 15ms);
+  EXPECT_DOUBLE_EQ(interval.seconds_since_last(stamped(100s + 15ms), 15ms), 0.015);
+  EXPECT_DOUBLE_EQ(interval.seconds_since_last(stamped(100s + 30ms + 13ms), 28ms), 0.015);
+  EXPECT_DOUBLE_EQ(interval.seconds_since_last(stamped(100s + 45ms), 2ms), 0.015);
+  EXPECT_DOUBLE_EQ(interval.seconds_since_last(stamped(100s + 60ms + 200us), 15ms), 0.015);
+  // A frame that never came counts, even when the next one is read late or early.
+  EXPECT_DOUBLE_EQ(interval.seconds_since_last(stamped(100s + 90ms + 5ms), 35ms), 0.030);
+  EXPECT_DOUBLE_EQ(interval.seconds_since_last(stamped(100s + 135ms - 1ms), 39ms), 0.045);
+  EXPECT_DOUBLE_EQ(interval.seconds_since_last(stamped(100s + 150ms), 16ms), 0.015);
+}
+
+// The robot's clock and the host's differ by up to a few hundred ppm: over an hour of frames,
+// each is still one frame after the one before, whichever clock runs fast.
+TEST(FrameInterval, TheScheduleFollowsARobotClockFastOrSlow) {
+  for (const auto period : {15ms - 6us, 15ms + 6us}) {
+    FrameInterval interval;
+    interval.seconds_since_last(stamped(100s), period);
+    int not_one = 0;
+    for (int i = 1; i <= 240'000; ++i)
+      not_one += interval.seconds_since_last(stamped(100s + i * period), period) != 0.015;
+    EXPECT_EQ(not_one, 0) << "frames " << period.count() << " ns apart";
+  }
+}
+
 TEST(FrameInterval, FramesWithoutStampsFallBackOnTheTicksPeriod) {
   FrameInterval interval;
   EXPECT_DOUBLE_EQ(interval.seconds_since_last(SensorFrame{}, 16ms), 0.015);
