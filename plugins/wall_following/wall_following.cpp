@@ -231,7 +231,7 @@ class WallFollowing : public behave::Behaviour {
     if (auto seek = find_wall(ctx, sides)) return seek;
     if (went_round_an_island() || in_a_loop() ||
         (s_.leave_after_s > 0 && ctx.now - following_since_ > seconds(s_.leave_after_s)))
-      return leave_wall(ctx);
+      return leave_wall(ctx, s_.leave_max_deg);
     return follow(ctx, sides);
   }
 
@@ -453,11 +453,10 @@ class WallFollowing : public behave::Behaviour {
   // beside the robot (leaving as it rounds a wall's end) they may be towards that side too,
   // on round the end: in a pocket between a wall and a sofa, away is back to the wall it
   // came down, into the pocket again.
-  // `max_deg` (a corner escape's) bounds the turn instead of leave_max_deg.
-  std::optional<Proposal> leave_wall(const Context& ctx, double max_deg = 0.0) {
+  // The turn is at most `max_deg`: leave_max_deg, or corner_escape_deg for a corner escape.
+  std::optional<Proposal> leave_wall(const Context& ctx, double max_deg) {
     const bool side_clear = sides_seen().side <= s_.wall_seen;
-    const double most_deg = max_deg > 0.0 ? max_deg : s_.leave_max_deg;
-    std::uniform_real_distribution<double> draw(std::min(s_.leave_min_deg, most_deg), most_deg);
+    std::uniform_real_distribution<double> draw(std::min(s_.leave_min_deg, max_deg), max_deg);
     double best_deg = 0.0;
     int best_known = std::numeric_limits<int>::max();
     for (int i = 0; i < s_.leave_choices; ++i) {

@@ -93,13 +93,18 @@ class Cable {
     if (inbound_.empty()) return std::nullopt;
     return inbound_.front().first;
   }
-  // Whether a host holds the device exclusively (TIOCEXCL, as behaved claims it): for the
-  // echo, which shows behaved's reopening of the port this way.
   unsigned baud() const { return plugged() ? host_baud(pty_.slave_fd()) : 0; }
-  std::uint64_t bytes_from_host() const { return bytes_from_host_; }
-  bool host_claimed() const {
-    int exclusive = 0;
-    return plugged() && ::ioctl(pty_.slave_fd(), TIOCGEXCL, &exclusive) == 0 && exclusive != 0;
+  // Whether a host's exclusive hold on the device (TIOCEXCL, as behaved claims it) began or
+  // ended since the last call, for the echo that shows behaved reopening the port. A claim
+  // counts once the host has written after it: a host sets the line's speed after it takes
+  // the device and before it writes, so the speed echoed with it is the one the host set.
+  std::optional<bool> claim_changed() {
+    const bool claimed = host_claimed();
+    if (!claimed) bytes_while_unclaimed_ = bytes_from_host_;
+    const bool wrote_since = bytes_from_host_ > bytes_while_unclaimed_;
+    if (claimed == claim_echoed_ || (claimed && !wrote_since)) return std::nullopt;
+    claim_echoed_ = claimed;
+    return claimed;
   }
 
   // A frame is among the bytes queued next; its last byte is the last of them (frames are
@@ -179,13 +184,20 @@ class Cable {
     if (!arrived.empty()) sim.receive(arrived);
   }
 
+  bool host_claimed() const {
+    int exclusive = 0;
+    return plugged() && ::ioctl(pty_.slave_fd(), TIOCGEXCL, &exclusive) == 0 && exclusive != 0;
+  }
+
   const ServeOptions& options_;
   Pty pty_;
   std::deque<std::uint8_t> pending_;
   std::deque<std::pair<WallClock::time_point, std::uint8_t>> inbound_;  // host bytes on the wire
   WallClock::time_point inbound_free_at_{};
   std::uint64_t bytes_from_host_ = 0;  // every byte read from the host, for the claim echo
-  std::deque<std::uint8_t> adapter_;   // off the wire, waiting in the USB adapter
+  std::uint64_t bytes_while_unclaimed_ = 0;
+  bool claim_echoed_ = false;
+  std::deque<std::uint8_t> adapter_;  // off the wire, waiting in the USB adapter
   WallClock::time_point adapter_since_{};
   void echo_frame_out() {
     frame_queued_ = false;
@@ -265,8 +277,6 @@ int serve(Simulation& sim, const ServeOptions& options, const std::atomic<bool>&
   std::cout << "device: " << options.link_path << std::endl;
   if (options.echo) echo_commands(sim);
   std::size_t events_echoed = 0;
-  bool host_claimed = false;
-  std::uint64_t bytes_while_unclaimed = 0;
   const auto start = WallClock::now();
   const auto& faults = sim.faults();
   while (!stop.load()) {
@@ -280,15 +290,7 @@ int serve(Simulation& sim, const ServeOptions& options, const std::atomic<bool>&
     if (!unplugged && !cable.plugged() && !cable.plug()) return 1;
     cable.read_into(sim, now);
     if (options.echo) {
-      // A claim is echoed once the host has written after it: a host sets the line's speed
-      // after it takes the device and before it writes, so the echoed baud is the one it set.
-      const bool claimed = cable.host_claimed();
-      if (!claimed) bytes_while_unclaimed = cable.bytes_from_host();
-      const bool wrote_since = cable.bytes_from_host() > bytes_while_unclaimed;
-      if (claimed != host_claimed && (!claimed || wrote_since)) {
-        host_claimed = claimed;
-        echo_host(sim, host_claimed, cable.baud());
-      }
+      if (const auto claimed = cable.claim_changed()) echo_host(sim, *claimed, cable.baud());
     }
     if (sim_target > sim.now()) sim.step(sim_target - sim.now());
     cable.queue(sim.take_output());

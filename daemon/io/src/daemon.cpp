@@ -124,6 +124,7 @@ int Daemon::run() {
   // the I/O thread.
   install_exit_guard();
   io_.run();
+  stop_logging_asynchronously();  // the last lines out now, not in static destructors
   return 0;
 }
 

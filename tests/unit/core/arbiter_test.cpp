@@ -134,5 +134,24 @@ TEST(Arbiter, ATickOfThreeBehavioursReadsEachClockFourTimes) {
     EXPECT_EQ(b.stats().last, std::chrono::microseconds(1)) << b.name();
 }
 
+// A tick with no new frame repeats the last proposals: it reads no clock (each CPU clock
+// read is a syscall) and steps nobody, and the winner is the one the frame's tick chose.
+TEST(Arbiter, ARepeatTickReadsNoClockAndStepsNobody) {
+  Rig rig;
+  rig.behaviours.push_back(scripted("avoid", {{"propose", std::string("on_bump")}}));
+  rig.behaviours.push_back(scripted("follow", {{"action", std::string("follow")}}));
+  rig.tick();
+  cpu_reads = wall_reads = 0;
+  const auto a = arbitrate(
+      std::span(rig.behaviours), rig.frame, TimePoint{}, 15ms, rig.rng, counting_cpu,
+      [](std::size_t) { return true; }, rig.stepping, counting_wall, nullptr, true);
+  EXPECT_EQ(cpu_reads, 0);
+  EXPECT_EQ(wall_reads, 0);
+  EXPECT_EQ(rig.stepping.load(), -1);
+  EXPECT_EQ(a.winner, 1);
+  EXPECT_EQ(a.proposal.action.view(), "follow");
+  EXPECT_EQ(rig.behaviours[1].stats().steps, 1U);
+}
+
 }  // namespace
 }  // namespace behave::core

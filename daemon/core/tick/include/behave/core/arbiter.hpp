@@ -31,16 +31,23 @@ Arbitration arbitrate(std::span<GuardedBehaviour> behaviours, const SensorFrame&
                       NowFn wall_clock = nullptr, HeldBytesFn held = nullptr,
                       bool same_frame = false) {
   Arbitration result;
-  auto clocks = GuardedBehaviour::TickClocks::start(clock, wall_clock);
-  for (std::size_t i = 0; i < behaviours.size(); ++i) {
-    auto& b = behaviours[i];
-    stepping.store(static_cast<int>(i), std::memory_order_relaxed);
-    const bool preempted = b.last_proposal().has_value() && !b.won_last_tick();
-    const Context context{frame, now, period, b.won_last_tick(), rng, preempted};
-    auto proposal = same_frame ? b.repeat_last() : b.step(context, clocks, held);
+  const auto offer = [&](std::size_t i, std::optional<Proposal> proposal) {
     if (proposal && result.winner < 0 && eligible(i)) {
       result.winner = static_cast<int>(i);
       result.proposal = *proposal;
+    }
+  };
+  if (same_frame) {
+    // Nothing is stepped, so no clock is read and no behaviour is named in step.
+    for (std::size_t i = 0; i < behaviours.size(); ++i)
+      offer(i, behaviours[i].repeat_last());
+  } else {
+    auto clocks = GuardedBehaviour::TickClocks::start(clock, wall_clock);
+    for (std::size_t i = 0; i < behaviours.size(); ++i) {
+      auto& b = behaviours[i];
+      stepping.store(static_cast<int>(i), std::memory_order_relaxed);
+      const bool preempted = b.last_proposal().has_value() && !b.won_last_tick();
+      offer(i, b.step({frame, now, period, b.won_last_tick(), rng, preempted}, clocks, held));
     }
   }
   stepping.store(-1, std::memory_order_relaxed);
