@@ -33,35 +33,43 @@ std::array<double, 6> light_bump_yaws_rad(const LightBumpModel& m) {
           -r(m.yaw_centre_left_deg), -r(m.yaw_front_left_deg), -r(m.yaw_left_deg)};
 }
 
-LightBumpReading read_light_bumps(const World& world, const RobotBody& body, std::mt19937_64& rng) {
+LightBumpHits light_bump_hits(const World& world, const RobotBody& body) {
   const auto& m = world.light_bumps;
+  LightBumpHits hits;
+  // Every edge further than a ray reaches: nothing to see, and nothing to cast.
+  if (body.clearance_at_least_mm() > robot_radius_mm + m.range_mm + 1.0) return hits;
   const auto yaws = light_bump_yaws_rad(m);
-  LightBumpReading out;
-  // Every edge further than a ray reaches: nothing to see, and nothing to cast (a miss
-  // draws no noise, so the reading is the same as if each ray had been cast).
-  if (body.clearance_at_least_mm() > robot_radius_mm + m.range_mm + 1.0) {
-    out.distance_mm.fill(std::numeric_limits<double>::infinity());
-    out.signal.fill(clamp_signal(0.0));
-    out.detected.fill(clamp_signal(0.0) >= m.detect_signal);
-    return out;
-  }
-  std::normal_distribution<double> noise(0.0, std::max(world.noise.light_bump_sd, 1e-9));
   const PlacedFrame frame = body.pose().placed();
   for (std::size_t i = 0; i < yaws.size(); ++i) {
     const Vec2 origin = frame.to_world(unit_vector(yaws[i]) * (robot_radius_mm - 5.0));
     const Vec2 direction = unit_vector(body.pose().heading_rad + yaws[i]);
-    const auto hit = ray_distance(origin, direction, body.solid_segments(), m.range_mm);
+    hits.distance_mm[i] = ray_distance(origin, direction, body.solid_segments(), m.range_mm);
+  }
+  return hits;
+}
+
+LightBumpReading light_bumps_from(const World& world, const LightBumpHits& hits,
+                                  std::mt19937_64& rng) {
+  const auto& m = world.light_bumps;
+  LightBumpReading out;
+  std::normal_distribution<double> noise(0.0, std::max(world.noise.light_bump_sd, 1e-9));
+  for (std::size_t i = 0; i < hits.distance_mm.size(); ++i) {
+    const auto& hit = hits.distance_mm[i];
     out.distance_mm[i] = hit ? std::max(0.0, *hit - 5.0) : std::numeric_limits<double>::infinity();
     double signal = 0.0;
     if (hit) {
       const double ratio = out.distance_mm[i] / m.half_signal_mm;
       signal = m.peak_signal / (1.0 + ratio * ratio);
     }
-    if (world.noise.light_bump_sd > 0 && signal > 0) signal += noise(rng);
+    if (world.noise.light_bump_sd > 0 && signal > 0) signal += noise(rng);  // a miss draws none
     out.signal[i] = clamp_signal(signal);
     out.detected[i] = out.signal[i] >= m.detect_signal;
   }
   return out;
+}
+
+LightBumpReading read_light_bumps(const World& world, const RobotBody& body, std::mt19937_64& rng) {
+  return light_bumps_from(world, light_bump_hits(world, body), rng);
 }
 
 CliffReading read_cliffs(const World& world, const Pose& pose, std::mt19937_64& rng) {
@@ -225,34 +233,45 @@ DockBeams beams_at(const World& world, const DockOptics& optics, const Vec2& pos
   return beams;
 }
 
-IrReading read_ir(const World& world, const RobotBody& body, const DockOptics& optics,
-                  std::mt19937_64& rng) {
+IrBeams ir_beams_at(const World& world, const Pose& pose, const DockOptics& optics) {
   if (!world.has_dock) return {};
   const auto& r = world.receivers;
-  const Pose& pose = body.pose();
   const double side_yaw = degrees_to_radians(r.side_yaw_deg);
   const double side_fov = degrees_to_radians(r.side_fov_deg);
+  IrBeams beams;
+  beams.omni = beams_at(world, optics, pose.to_world(Vec2(r.omni_forward_mm, 0)), pose.heading_rad,
+                        degrees_to_radians(r.omni_fov_deg), 1.0);
+  const Vec2 left_at = pose.to_world(unit_vector(side_yaw) * robot_radius_mm);
+  const Vec2 right_at = pose.to_world(unit_vector(-side_yaw) * robot_radius_mm);
+  beams.left =
+      beams_at(world, optics, left_at, pose.heading_rad + side_yaw, side_fov, r.side_range_scale);
+  beams.right =
+      beams_at(world, optics, right_at, pose.heading_rad - side_yaw, side_fov, r.side_range_scale);
+  return beams;
+}
+
+IrReading receive_ir(const World& world, const IrBeams& beams, std::mt19937_64& rng) {
+  if (!world.has_dock) return {};
   // A flickering beam is missed by every receiver in the same frame.
   const double flicker = world.dock.beam_flicker;
   const bool red_off = chance(rng, flicker), green_off = chance(rng, flicker),
              field_off = chance(rng, flicker);
-  const auto receive = [&](DockBeams beams) {
-    beams.red_buoy = beams.red_buoy && !red_off;
-    beams.green_buoy = beams.green_buoy && !green_off;
-    beams.force_field = beams.force_field && !field_off;
-    return chance(rng, world.noise.ir_dropout) ? IrCharacter{} : home_base_character(beams);
+  const auto receive = [&](DockBeams seen) {
+    seen.red_buoy = seen.red_buoy && !red_off;
+    seen.green_buoy = seen.green_buoy && !green_off;
+    seen.force_field = seen.force_field && !field_off;
+    return chance(rng, world.noise.ir_dropout) ? IrCharacter{} : home_base_character(seen);
   };
   IrReading out;
-  out.omni =
-      receive(beams_at(world, optics, pose.to_world(Vec2(world.receivers.omni_forward_mm, 0)),
-                       pose.heading_rad, degrees_to_radians(r.omni_fov_deg), 1.0));
-  const Vec2 left_at = pose.to_world(unit_vector(side_yaw) * robot_radius_mm);
-  const Vec2 right_at = pose.to_world(unit_vector(-side_yaw) * robot_radius_mm);
-  out.left = receive(
-      beams_at(world, optics, left_at, pose.heading_rad + side_yaw, side_fov, r.side_range_scale));
-  out.right = receive(
-      beams_at(world, optics, right_at, pose.heading_rad - side_yaw, side_fov, r.side_range_scale));
+  out.omni = receive(beams.omni);
+  out.left = receive(beams.left);
+  out.right = receive(beams.right);
   return out;
+}
+
+IrReading read_ir(const World& world, const RobotBody& body, const DockOptics& optics,
+                  std::mt19937_64& rng) {
+  return receive_ir(world, ir_beams_at(world, body.pose(), optics), rng);
 }
 
 Pose docked_pose(const DockModel& dock) {

@@ -3,6 +3,7 @@
 #include "behave/sim/simulation.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <utility>
 
@@ -254,9 +255,24 @@ void Simulation::send(std::span<const std::uint8_t> bytes) {
   }
 }
 
+namespace {
+
+// The same pose to the bit: then every ray and beam meets what it met before.
+bool same_pose(const Pose& a, const Pose& b) {
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  return bits(a.position_mm.x()) == bits(b.position_mm.x()) &&
+         bits(a.position_mm.y()) == bits(b.position_mm.y()) &&
+         bits(a.heading_rad) == bits(b.heading_rad);
+}
+
+}  // namespace
+
 void Simulation::sample_sensors() {
-  light_bumps_ = read_light_bumps(world_, body_, rng_);
-  ir_ = read_ir(world_, body_, optics_, rng_);
+  const Pose& pose = body_.pose();
+  if (!sampled_ || !same_pose(sampled_->pose, pose))
+    sampled_ = {pose, light_bump_hits(world_, body_), ir_beams_at(world_, pose, optics_)};
+  light_bumps_ = light_bumps_from(world_, sampled_->light_bumps, rng_);
+  ir_ = receive_ir(world_, sampled_->ir, rng_);
 }
 
 void Simulation::emit_faults() {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "behave/sim/sensors.hpp"
 #include "support/sim_host.hpp"
@@ -31,6 +32,31 @@ TEST(LightBumps, RightSignalFallsMonotonicallyWithDistanceToTheWall) {
     previous = signal;
   }
   EXPECT_EQ(right_signal_at(1000), 0);
+}
+
+// The simulation keeps a standing robot's geometry from frame to frame (the hold on the dock
+// is 40% of a trial): the noise on it must still be drawn every frame, and the rays cast
+// again once the robot has turned.
+TEST(LightBumps, AStandingRobotGetsFreshNoiseEachFrameAndNewEdgesOnceItTurns) {
+  World w = box_world(false, {Vec2(6000 - robot_radius_mm - 20.0, 3000), degrees_to_radians(90)});
+  w.noise.light_bump_sd = 8.0;
+  SimHost host(w);
+  host.start();
+  const auto standing = host.run(1s);
+  ASSERT_GE(standing.size(), 60U);
+  std::set<std::uint16_t> signals;
+  double sum = 0.0;
+  for (const auto& f : standing) {
+    signals.insert(f.light_bump_right_signal);
+    sum += f.light_bump_right_signal;
+  }
+  EXPECT_GT(signals.size(), 10U) << "the same noise every frame";
+  EXPECT_NEAR(sum / static_cast<double>(standing.size()), right_signal_at(20.0), 4.0);
+  host.send(oi::encode_drive_direct({-100, 100}));  // on the spot, anticlockwise
+  host.run(2s);
+  host.send(oi::encode_drive_direct({0, 0}));
+  for (const auto& f : host.run(500ms))
+    EXPECT_EQ(f.light_bump_right_signal, 0) << "the wall the right side no longer faces";
 }
 
 TEST(LightBumps, BitIsSetNearAWallOnlyOnThatSide) {

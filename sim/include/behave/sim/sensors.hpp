@@ -4,6 +4,7 @@
 // What the robot's sensors see in the world: light bumps by ray casting, cliff sensors by
 // region, wheel drops, and the dock's beams at the omni, left and right IR receivers.
 #include <array>
+#include <optional>
 #include <random>
 
 #include "behave/ir.hpp"
@@ -34,6 +35,15 @@ struct DockContact {
 // Yaws of the six light-bump sensors, L..R, in radians.
 std::array<double, 6> light_bump_yaws_rad(const LightBumpModel& model);
 
+// A reading is what the robot's pose puts in each ray's or receiver's way (the geometry, the
+// costly part) and then the noise drawn on it: the simulation keeps the geometry of a pose it
+// sampled last, for a robot that stands (on the dock, resting), and draws the noise afresh.
+struct LightBumpHits {
+  std::array<std::optional<double>, 6> distance_mm{};  // to the edge each ray meets, L..R
+};
+LightBumpHits light_bump_hits(const World& world, const RobotBody& body);
+LightBumpReading light_bumps_from(const World& world, const LightBumpHits& hits,
+                                  std::mt19937_64& rng);
 LightBumpReading read_light_bumps(const World& world, const RobotBody& body, std::mt19937_64& rng);
 CliffReading read_cliffs(const World& world, const Pose& pose, std::mt19937_64& rng);
 bool wheel_dropped(const World& world, const RobotBody& body, bool left_wheel);
@@ -61,6 +71,11 @@ DockOptics dock_optics(const World& world);
 // The beams a receiver at `position` facing `facing_rad` with this field of view sees.
 DockBeams beams_at(const World& world, const DockOptics& optics, const Vec2& position,
                    double facing_rad, double fov_rad, double range_scale);
+struct IrBeams {
+  DockBeams omni, left, right;  // what reaches each receiver, before flicker and dropouts
+};
+IrBeams ir_beams_at(const World& world, const Pose& pose, const DockOptics& optics);
+IrReading receive_ir(const World& world, const IrBeams& beams, std::mt19937_64& rng);
 IrReading read_ir(const World& world, const RobotBody& body, const DockOptics& optics,
                   std::mt19937_64& rng);
 // Where the robot's centre sits when it is docked.

@@ -144,6 +144,14 @@ class Simulation {
   SimDuration booting_until_{};
 
   // Cached sensor readings, refreshed every stream period as the robot's own 15 ms cycle.
+  // The geometry of the pose sampled last is kept: a robot that stands (the hold on the
+  // dock, a rest) meets the same edges and beams every frame, so only its noise is drawn.
+  struct SampledGeometry {
+    Pose pose;
+    LightBumpHits light_bumps;
+    IrBeams ir;
+  };
+  std::optional<SampledGeometry> sampled_;
   LightBumpReading light_bumps_;
   CliffReading cliffs_;
   IrReading ir_;
