@@ -16,16 +16,19 @@ constexpr double pi = std::numbers::pi;
 const std::array<Vec2, 4> cliff_sensor_mm{Vec2(70, 140), Vec2(150, 40), Vec2(150, -40),
                                           Vec2(70, -140)};
 
-std::uint16_t clamp_signal(double value) {
-  return static_cast<std::uint16_t>(std::clamp(std::lround(value), 0L, 4095L));
-}
-
 bool chance(std::mt19937_64& rng, double probability) {
   if (probability <= 0) return false;
   return std::uniform_real_distribution<double>(0, 1)(rng) < probability;
 }
 
 }  // namespace
+
+std::uint16_t clamp_signal(double value) {
+  if (!(value > 0.0)) return 0;  // NaN too, as lround's then clamped LONG_MIN was
+  if (value >= 4095.0) return 4095;
+  const auto whole = static_cast<std::uint16_t>(value);  // truncated; value - whole is exact
+  return value - whole >= 0.5 ? static_cast<std::uint16_t>(whole + 1) : whole;
+}
 
 std::array<double, 6> light_bump_yaws_rad(const LightBumpModel& m) {
   const auto r = degrees_to_radians;

@@ -3,6 +3,7 @@
 // The simulated sensors: light bumps, cliffs, and the dock's beams at the receivers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -67,6 +68,24 @@ TEST(LightBumps, BitIsSetNearAWallOnlyOnThatSide) {
   EXPECT_FALSE(f.light_bumper.left);
   EXPECT_TRUE(f.wall);
   EXPECT_GT(f.light_bump_right_signal, f.light_bump_front_right_signal);
+}
+
+TEST(Signals, CountsAreRoundedAndClampedAsLroundAndClampWould) {
+  const auto reference = [](double v) {
+    return static_cast<std::uint16_t>(std::clamp(std::lround(v), 0L, 4095L));
+  };
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> any(-100.0, 4200.0);
+  std::vector<double> values{0.0, -0.0, 0.5, 1.5, 2.5, 0.49999999999999994, -0.5, -0.6,
+                             4094.5, 4095.0, 4095.4, 4095.6, 1e9, -1e9, std::nan("")};
+  for (int i = 0; i < 100000; ++i)
+    values.push_back(any(rng));
+  for (int n = 0; n < 4096; ++n) {
+    values.push_back(n + 0.5);
+    values.push_back(std::nextafter(n + 0.5, 0.0));
+  }
+  for (const double v : values)
+    EXPECT_EQ(clamp_signal(v), reference(v)) << v;
 }
 
 TEST(Cliffs, SignalDropsOverTheEdge) {

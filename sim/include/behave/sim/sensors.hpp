@@ -32,6 +32,11 @@ struct DockContact {
   bool touching = false;  // on the charging contacts
 };
 
+// A light-bump or cliff signal in the OI's counts, 0..4095, rounded half away from zero as
+// std::lround rounds; inline arithmetic, not lround's library call, since the four cliff
+// signals are read every millisecond.
+std::uint16_t clamp_signal(double value);
+
 // Yaws of the six light-bump sensors, L..R, in radians.
 std::array<double, 6> light_bump_yaws_rad(const LightBumpModel& model);
 
