@@ -24,8 +24,8 @@ void decode_single(std::uint8_t id, std::span<const std::uint8_t> d, SensorFrame
 }  // namespace
 
 bool decode_packet(std::uint8_t id, std::span<const std::uint8_t> data, SensorFrame& frame) {
-  if (auto packet = packet_info(id)) {
-    if (data.size() != packet->size_bytes) return false;
+  if (is_packet_id(id)) {
+    if (data.size() != packet_table[id - first_packet_id].size_bytes) return false;
     decode_single(id, data, frame);
     return true;
   }
@@ -34,7 +34,7 @@ bool decode_packet(std::uint8_t id, std::span<const std::uint8_t> data, SensorFr
   std::size_t offset = 0;
   for (int member = group->first; member <= group->last; ++member) {
     const auto member_id = static_cast<std::uint8_t>(member);
-    const auto size = packet_info(member_id)->size_bytes;
+    const auto size = packet_table[member_id - first_packet_id].size_bytes;
     decode_single(member_id, data.subspan(offset, size), frame);
     offset += size;
   }

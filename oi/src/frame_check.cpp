@@ -18,8 +18,10 @@ int raw_value(const PacketInfo& p, std::span<const std::uint8_t> d) {
 
 // One packet's or group's data; the id of the first impossible member, or 0.
 std::uint8_t first_impossible(std::uint8_t id, std::span<const std::uint8_t> data) {
-  if (const auto packet = packet_info(id))
-    return packet->valid.holds(raw_value(*packet, data)) ? 0 : id;
+  if (is_packet_id(id)) {
+    const auto& packet = packet_table[id - first_packet_id];
+    return packet.valid.holds(raw_value(packet, data)) ? 0 : id;
+  }
   const auto group = group_info(id);
   if (!group) return id;
   std::size_t offset = 0;
@@ -139,7 +141,8 @@ bool SensorStream::claims_hazard(std::span<const std::uint8_t> payload) {
     const auto size = data_size(id);
     if (!size || offset + *size > payload.size()) return false;
     const bool hazard_packet = id == 7 || (id >= 9 && id <= 12);
-    if (hazard_packet && payload[offset] != 0 && packet_info(id)->valid.holds(payload[offset]))
+    if (hazard_packet && payload[offset] != 0 &&
+        packet_table[id - first_packet_id].valid.holds(payload[offset]))
       return true;
     if (id == 100 || id == 0 || id == 1 || id == 6) {  // groups that start with 7..12
       for (std::size_t i = 0; i < 6 && i < *size; ++i) {

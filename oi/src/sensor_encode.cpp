@@ -25,7 +25,7 @@ void append_single(std::uint8_t id, const SensorFrame& frame, Bytes& out) {
 }  // namespace
 
 bool encode_packet(std::uint8_t id, const SensorFrame& frame, Bytes& out) {
-  if (packet_info(id)) {
+  if (is_packet_id(id)) {
     append_single(id, frame, out);
     return true;
   }

@@ -25,6 +25,20 @@ TEST(PacketTable, UndefinedIdsHaveNoSize) {
   }
 }
 
+// The hot paths read the table in place after is_packet_id: every id it admits is the
+// entry of that id, and it admits no group or undefined id.
+TEST(PacketTable, APacketIdIsOneWithATableEntryOfItsOwn) {
+  for (int n = 0; n < 256; ++n) {
+    const auto id = static_cast<std::uint8_t>(n);
+    EXPECT_EQ(is_packet_id(id), packet_info(id).has_value()) << n;
+    if (is_packet_id(id)) {
+      EXPECT_EQ(packet_table[id - first_packet_id].id, id);
+      EXPECT_EQ(data_size(id), packet_info(id)->size_bytes);
+      EXPECT_FALSE(group_info(id)) << n;
+    }
+  }
+}
+
 TEST(PacketTable, SignednessFollowsTheSpec) {
   EXPECT_TRUE(packet_info(19)->is_signed);   // distance
   EXPECT_TRUE(packet_info(23)->is_signed);   // current

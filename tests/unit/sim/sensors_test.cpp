@@ -76,8 +76,9 @@ TEST(Signals, CountsAreRoundedAndClampedAsLroundAndClampWould) {
   };
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> any(-100.0, 4200.0);
-  std::vector<double> values{0.0, -0.0, 0.5, 1.5, 2.5, 0.49999999999999994, -0.5, -0.6,
-                             4094.5, 4095.0, 4095.4, 4095.6, 1e9, -1e9, std::nan("")};
+  std::vector<double> values{0.0,  -0.0, 0.5,         1.5,    2.5,    0.49999999999999994,
+                             -0.5, -0.6, 4094.5,      4095.0, 4095.4, 4095.6,
+                             1e9,  -1e9, std::nan("")};
   for (int i = 0; i < 100000; ++i)
     values.push_back(any(rng));
   for (int n = 0; n < 4096; ++n) {

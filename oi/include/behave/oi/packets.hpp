@@ -395,8 +395,14 @@ inline constexpr std::array<GroupInfo, 11> group_table{{
     {107, 54, 58, 9},
 }};
 
+constexpr bool is_packet_id(std::uint8_t id) {
+  return id >= first_packet_id && id <= last_packet_id;
+}
+
+// The hot paths (every packet of every frame) test is_packet_id and read packet_table's
+// entry in place: this copy of the entry, names and all, was most of their cost.
 constexpr std::optional<PacketInfo> packet_info(std::uint8_t id) {
-  if (id < first_packet_id || id > last_packet_id) return std::nullopt;
+  if (!is_packet_id(id)) return std::nullopt;
   return packet_table[id - first_packet_id];
 }
 
@@ -409,7 +415,7 @@ constexpr std::optional<GroupInfo> group_info(std::uint8_t id) {
 
 // Data bytes that a packet or group id answers with; nullopt for an id the OI does not have.
 constexpr std::optional<std::uint8_t> data_size(std::uint8_t id) {
-  if (auto packet = packet_info(id)) return packet->size_bytes;
+  if (is_packet_id(id)) return packet_table[id - first_packet_id].size_bytes;
   if (auto group = group_info(id)) return group->size_bytes;
   return std::nullopt;
 }
