@@ -53,30 +53,32 @@ struct LineupSettings {
   // reversal guard none do, and each sweep is 2 s shorter. At 240 the bearings at the
   // beams' extremes are worse (bench/RESULTS.md, session 16). Turning to a heading, crossing
   // and approaching at 180 as well: medians 3-8 s shorter and none fewer docked (session
-  // 18); inside the force field the approach still slows to close_forward_mm_s.
-  double sweep_mm_s = 180.0;         // sweep_mm_s: each wheel during the bearing sweep
-  double rotate_mm_s = 180.0;        // rotate_mm_s: each wheel turning to a heading
-  double cross_mm_s = 180.0;         // cross_mm_s: driving onto the centre line
-  double forward_mm_s = 180.0;       // forward_mm_s: the approach
-  double close_forward_mm_s = 60.0;  // close_forward_mm_s: inside the force field
-  double back_mm_s = 100.0;          // back_mm_s
-  double back_off_mm = 150.0;        // back_off_mm: after a bump
-  double detour_mm = 450.0;          // detour_mm: aside, round an obstacle met on the way
-  double detour_deg = 90.0;          // detour_deg: turned away from the bumped side first
-  double detour_pass_mm = 500.0;     // detour_pass_mm: then on past it on the old heading
-  double orbit_mm = 1200.0;          // orbit_mm: at most this far round the dock per sweep
-  double orbit_radius_mm = 550.0;    // orbit_radius_mm: about the force field's radius
-  double max_cross_mm = 1500.0;      // max_cross_mm: no centre strip by then: start again
-  double close_in_mm = 500.0;        // close_in_mm: along the beam when lost crossing at range
-  double cross_angle_deg = 70.0;     // cross_angle_deg: crossing heading off the emitter's
-  double omni_forward_mm = 145.0;    // omni_forward_mm: the omni receiver ahead of the centre
-  double side_yaw_deg = 35.0;        // side_yaw_deg: the side receivers' yaw (one-arc bearing)
-  double lean_deg = 10.0;            // lean_deg: approach heading offset towards the strip
-  double heading_gain = 2.5;         // heading_gain: rad/s per rad of heading error
-  double lost_after_s = 1.5;         // lost_after_s: no IR this long ends the attempt
-  double rest_s = 5.0;               // rest_s: after a sweep that found no bearing
-  int samples = 3;                   // samples: omni characters fused for the colour
-  int max_sweeps = 4;                // max_sweeps: sweeps without reaching the line, then rest
+  // 18); inside the force field the approach slows to close_forward_mm_s, 100 (the original
+  // table's 60: medians 1-4 s longer and none more docked, in every world and at the beams'
+  // worst ends, session 19).
+  double sweep_mm_s = 180.0;          // sweep_mm_s: each wheel during the bearing sweep
+  double rotate_mm_s = 180.0;         // rotate_mm_s: each wheel turning to a heading
+  double cross_mm_s = 180.0;          // cross_mm_s: driving onto the centre line
+  double forward_mm_s = 180.0;        // forward_mm_s: the approach
+  double close_forward_mm_s = 100.0;  // close_forward_mm_s: inside the force field
+  double back_mm_s = 100.0;           // back_mm_s
+  double back_off_mm = 150.0;         // back_off_mm: after a bump
+  double detour_mm = 450.0;           // detour_mm: aside, round an obstacle met on the way
+  double detour_deg = 90.0;           // detour_deg: turned away from the bumped side first
+  double detour_pass_mm = 500.0;      // detour_pass_mm: then on past it on the old heading
+  double orbit_mm = 1200.0;           // orbit_mm: at most this far round the dock per sweep
+  double orbit_radius_mm = 550.0;     // orbit_radius_mm: about the force field's radius
+  double max_cross_mm = 1500.0;       // max_cross_mm: no centre strip by then: start again
+  double close_in_mm = 500.0;         // close_in_mm: along the beam when lost crossing at range
+  double cross_angle_deg = 70.0;      // cross_angle_deg: crossing heading off the emitter's
+  double omni_forward_mm = 145.0;     // omni_forward_mm: the omni receiver ahead of the centre
+  double side_yaw_deg = 35.0;         // side_yaw_deg: the side receivers' yaw (one-arc bearing)
+  double lean_deg = 10.0;             // lean_deg: approach heading offset towards the strip
+  double heading_gain = 2.5;          // heading_gain: rad/s per rad of heading error
+  double lost_after_s = 1.5;          // lost_after_s: no IR this long ends the attempt
+  double rest_s = 5.0;                // rest_s: after a sweep that found no bearing
+  int samples = 3;                    // samples: omni characters fused for the colour
+  int max_sweeps = 4;                 // max_sweeps: sweeps without reaching the line, then rest
   // retreat_mm: after max_sweeps close to the dock (its force field seen), back out this far
   // from it along the bearing and start afresh, where the beams are wider apart, rather
   // than rest there (wall following would drive it on past the dock); max_retreats per

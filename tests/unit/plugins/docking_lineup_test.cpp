@@ -193,6 +193,33 @@ TEST(DockingLineup, ReachesTheContactsOnTheLineFromOffCentre) {
   }
 }
 
+// The last stretch, inside the force field, is driven slower than the approach to it, but at
+// 100 mm/s, not the 60 of the original table: 3.6 s instead of 6 from the field's edge, and
+// the contacts' 10 mm before the bumper meets the dock are 100 ms at that speed, more than the
+// 45 ms the daemon takes to believe them.
+TEST(DockingLineup, InsideTheForceFieldTheApproachSlowsTo100MillimetresASecond) {
+  PluginRig rig("docking");
+  FakeDock robot{1300, 0.0, 0.0};
+  std::vector<double> outside_mm_s, inside_mm_s;
+  ASSERT_TRUE(run_until(rig, robot, [&](const std::optional<Proposal>& p) {
+    if (action(p).starts_with("approach")) {
+      // The omni receiver, ahead of the centre, is the first to see the field.
+      const double r =
+          std::hypot(robot.x_mm + omni_forward_mm * std::cos(robot.heading_rad) - emitter_x_mm,
+                     robot.y_mm + omni_forward_mm * std::sin(robot.heading_rad));
+      if (std::abs(r - 550.0) > 10.0)
+        (r < 550.0 ? inside_mm_s : outside_mm_s).push_back(p->drive.forward_mm_s());
+    }
+    return action(p) == "charging";
+  }));
+  ASSERT_FALSE(outside_mm_s.empty());
+  ASSERT_FALSE(inside_mm_s.empty());
+  for (const double v : outside_mm_s)
+    EXPECT_DOUBLE_EQ(v, 180.0);
+  for (const double v : inside_mm_s)
+    EXPECT_DOUBLE_EQ(v, 100.0);
+}
+
 // The omni receiver 35 mm nearer the centre than omni_forward_mm says, and a narrow strip:
 // recentring after a crossing leaves the robot that far past the line, just outside the
 // strip. Crossing again would overshoot as far the other way, for ever; it leans in instead.
