@@ -336,11 +336,17 @@ void SerialLink::write_now(const std::vector<oi::Bytes>& commands) {
   if (!port_.is_open()) return;
   const bool held = holding_wire_;
   hold_wire();
+  // One write() for the lot: the stop thread writes zero drives to the same descriptor,
+  // and a tty never splits one write for another writer's, so none lands inside the
+  // sequence (it did between Start and Stop, and a reader of the wire saw no sequence).
+  oi::Bytes all;
+  for (const auto& c : commands)
+    all.insert(all.end(), c.begin(), c.end());
   boost::system::error_code ec;
-  for (const auto& c : commands) {
-    asio::write(port_, asio::buffer(c), ec);
-    if (ec) break;
-    if (settings_.tap) settings_.tap(oi::RecordKind::to_robot, c, Clock::now());
+  asio::write(port_, asio::buffer(all), ec);
+  if (!ec && settings_.tap) {
+    for (const auto& c : commands)
+      settings_.tap(oi::RecordKind::to_robot, c, Clock::now());
   }
   if (!held) release_wire();
 }

@@ -77,7 +77,8 @@ class SerialLink {
   Status start();
   // Queues one whole command; dropped while the port is closed.
   void send(oi::Bytes command);
-  // Writes these at once, blocking, bypassing the queue (shutdown and fatal paths).
+  // Writes these at once, in one write(), blocking, bypassing the queue (shutdown and
+  // fatal paths).
   void write_now(const std::vector<oi::Bytes>& commands);
   // The control thread's commands handed over up to `handed` are all queued by now: once
   // they are written it may write its own again.
