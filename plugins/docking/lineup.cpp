@@ -56,6 +56,7 @@ std::optional<Proposal> Lineup::decide(const Context& ctx) {
     closed_in_ = false;
     recentred_ = false;
     bumps_on_the_way_ = 0;
+    crossing_blocked_ = false;
     retreats_ = 0;
     field_seen_ = false;
     start_sweep();
@@ -121,7 +122,12 @@ void Lineup::on_bump(const SensorFrame& f) {
                           phase_ == Phase::cross || phase_ == Phase::detour ||
                           phase_ == Phase::detour_pass;
   const bool near_dock = omni_.force_field || left_.force_field || right_.force_field;
-  detour_after_back_off_ = on_the_way && !near_dock;
+  // The first crossing blocked in an attempt (a rug or furniture between the robot and the
+  // line) is tried again nearer the dock, where the way across is shorter: going round on
+  // the crossing heading leads on across what blocked it (a dining table's legs, session 20).
+  close_in_after_back_off_ = phase_ == Phase::cross && !near_dock && !crossing_blocked_;
+  if (close_in_after_back_off_) crossing_blocked_ = true;
+  detour_after_back_off_ = on_the_way && !near_dock && !close_in_after_back_off_;
   if (detour_after_back_off_) {
     // Only bumps back off further each time: the robot has no cliff sensor behind it, and
     // backing the way it came is known floor only as far as it came.
@@ -402,6 +408,10 @@ std::optional<Proposal> Lineup::back_off() {
   const double back_mm =
       s_.back_off_mm * (detour_after_back_off_ ? std::clamp(bumps_on_the_way_, 1, 4) : 1);
   if (phase_from_mm_ - travelled() >= back_mm) {
+    if (close_in_after_back_off_) {
+      phase_ = Phase::turn_back;
+      return turn_then(approach_heading_, Phase::close_in, "close_in");
+    }
     if (!detour_after_back_off_) return sweep_again("drive_back");
     phase_ = Phase::detour_turn;
     return turn_then(detour_heading_, Phase::detour, "detour");

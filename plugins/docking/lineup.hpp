@@ -33,7 +33,9 @@
 //             turn detour_deg away from the side that met it and drive detour_mm, turn
 //             back to the old heading and drive detour_pass_mm past it, then sweep again,
 //             so that the next approach starts beside the obstacle and nearer the dock
-//             instead of behind it on the same bearing
+//             instead of behind it on the same bearing; but the first crossing blocked
+//             in an attempt backs off, closes in along the bearing close_in_mm and sweeps
+//             again: nearer the dock the way across is shorter, and may pass what blocked it
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -176,13 +178,14 @@ class Lineup {
   Phase phase_ = Phase::idle;
   DockBeams omni_, left_, right_, colour_;  // this tick's characters; colour_: fused samples
   TimePoint last_seen_{}, rest_until_{};
-  double phase_from_mm_ = 0.0;  // odometry distance when the phase began (or the bump came)
-  int samples_ = 0;             // omni characters fused so far
-  int sweeps_ = 0;              // since the attempt began or the robot was last on the line
-  bool closed_in_ = false;      // closing in along the beam is tried once per attempt
-  bool recentred_ = false;      // crossed onto the line once in this attempt
-  int retreats_ = 0;            // in this attempt
-  bool field_seen_ = false;     // the force field, since the attempt (or retreat) began
+  double phase_from_mm_ = 0.0;     // odometry distance when the phase began (or the bump came)
+  int samples_ = 0;                // omni characters fused so far
+  int sweeps_ = 0;                 // since the attempt began or the robot was last on the line
+  bool closed_in_ = false;         // closing in along the beam is tried once per attempt
+  bool crossing_blocked_ = false;  // a bump or cliff met crossing to the line, this attempt
+  bool recentred_ = false;         // crossed onto the line once in this attempt
+  int retreats_ = 0;               // in this attempt
+  bool field_seen_ = false;        // the force field, since the attempt (or retreat) began
   // A wall beside the robot (its light bumps), on the left and on the right: an orbit
   // round the dock starts away from it, not into it.
   bool wall_left_ = false, wall_right_ = false;
@@ -205,7 +208,8 @@ class Lineup {
   // detour: whether the back-off is followed by one, its heading, and which way the last
   // went (a bump on both sides alternates)
   bool detour_after_back_off_ = false;
-  int bumps_on_the_way_ = 0;  // in this attempt: each backs off further, out of a trap
+  bool close_in_after_back_off_ = false;  // or closing in along the dock's bearing
+  int bumps_on_the_way_ = 0;              // in this attempt: each backs off further, out of a trap
   double detour_heading_ = 0.0;
   double detour_from_heading_ = 0.0;  // the heading the obstacle was met on
   double detour_dir_ = 1.0;

@@ -24,7 +24,7 @@ bool chance(std::mt19937_64& rng, double probability) {
 }  // namespace
 
 std::uint16_t clamp_signal(double value) {
-  if (!(value > 0.0)) return 0;  // NaN too, as lround's then clamped LONG_MIN was
+  if (!(value > 0.0)) return 0;  // not "value <= 0": NaN reads 0 too
   if (value >= 4095.0) return 4095;
   const auto whole = static_cast<std::uint16_t>(value);  // truncated; value - whole is exact
   return value - whole >= 0.5 ? static_cast<std::uint16_t>(whole + 1) : whole;

@@ -306,6 +306,39 @@ TEST(DockingLineup, ABumpOnTheWayBacksOffThenGoesRoundTheObstacle) {
   EXPECT_LT(robot.x_mm, from_x - 300.0);
 }
 
+// A crossing blocked (a rug or a table's legs between the robot and the line) backs off and
+// closes in towards the dock, where the way across is shorter, instead of going round on
+// the crossing heading; a second one in the same attempt goes round, as on the approach.
+TEST(DockingLineup, ACrossingBlockedClosesInTowardsTheDockFirstAndGoesRoundTheSecond) {
+  PluginRig rig("docking");
+  FakeDock robot{1200, 250, pi / 2};
+  const auto crossing = [](const auto& p) {
+    return action(p) == "cross_to_line" && p.value().drive.forward_mm_s() > 0;
+  };
+  ASSERT_TRUE(run_until(rig, robot, crossing));
+  const double dock_bearing = robot.bearing_to_emitter();  // from where it faced the dock
+  EXPECT_EQ(hit(rig, robot, bump_left), "drive_back");
+  const double blocked_x = robot.x_mm, blocked_y = robot.y_mm;
+  bool detoured = false;
+  const auto closing_in = [&](const auto& p) {
+    detoured = detoured || action(p) == "detour";
+    return action(p) == "close_in" && p.value().drive.forward_mm_s() > 0;
+  };
+  ASSERT_TRUE(run_until(rig, robot, closing_in));
+  EXPECT_NEAR(std::hypot(robot.x_mm - blocked_x, robot.y_mm - blocked_y), 150.0, 10.0);
+  EXPECT_NEAR(deg(wrap(robot.heading_rad - dock_bearing)), 0.0, 3.0);
+  const double from_x = robot.x_mm;
+  ASSERT_TRUE(run_until(rig, robot, [&](const auto& p) {
+    detoured = detoured || action(p) == "detour";
+    return action(p) == "sweep_for_dock";
+  }));
+  EXPECT_FALSE(detoured);
+  EXPECT_NEAR(from_x - robot.x_mm, 500.0, 25.0);  // nearer the dock by close_in_mm
+  ASSERT_TRUE(run_until(rig, robot, crossing));
+  EXPECT_EQ(hit(rig, robot, bump_left), "drive_back");
+  EXPECT_TRUE(run_until(rig, robot, is("detour")));
+}
+
 // Met again on the way (a pocket, the far legs of a chair it drove under): each bump of
 // the attempt backs it further out the way it came, up to four back-offs' worth.
 TEST(DockingLineup, EachFurtherBumpOnTheWayBacksOffFurther) {
