@@ -41,7 +41,7 @@ std::optional<Proposal> Lineup::decide(const Context& ctx) {
   right_ = f.ir_right.dock();
   const bool seen = omni_.any() || left_.any() || right_.any();
   if (seen) last_seen_ = ctx.now;
-  field_seen_ = field_seen_ || omni_.force_field || left_.force_field || right_.force_field;
+  field_seen_ = field_seen_ || near_dock();
   wall_left_ = std::max(f.light_bump_left_signal, f.light_bump_front_left_signal) >
                lineup_tuning::wall_beside_signal;
   wall_right_ = std::max(f.light_bump_right_signal, f.light_bump_front_right_signal) >
@@ -121,13 +121,12 @@ void Lineup::on_bump(const SensorFrame& f) {
   const bool on_the_way = phase_ == Phase::approach || phase_ == Phase::close_in ||
                           phase_ == Phase::cross || phase_ == Phase::detour ||
                           phase_ == Phase::detour_pass;
-  const bool near_dock = omni_.force_field || left_.force_field || right_.force_field;
   // The first crossing blocked in an attempt (a rug or furniture between the robot and the
   // line) is tried again nearer the dock, where the way across is shorter: going round on
   // the crossing heading leads on across what blocked it (a dining table's legs, session 20).
-  close_in_after_back_off_ = phase_ == Phase::cross && !near_dock && !crossing_blocked_;
+  close_in_after_back_off_ = phase_ == Phase::cross && !near_dock() && !crossing_blocked_;
   if (close_in_after_back_off_) crossing_blocked_ = true;
-  detour_after_back_off_ = on_the_way && !near_dock && !close_in_after_back_off_;
+  detour_after_back_off_ = on_the_way && !near_dock() && !close_in_after_back_off_;
   if (detour_after_back_off_) {
     // Only bumps back off further each time: the robot has no cliff sensor behind it, and
     // backing the way it came is known floor only as far as it came.
@@ -309,7 +308,10 @@ std::optional<Proposal> Lineup::close_in() {
   if (travelled() - phase_from_mm_ > s_.close_in_mm) {
     return sweep_again("close_in");
   }
-  return hold_heading(approach_heading_, s_.forward_mm_s, "close_in");
+  // A close-in after a blocked crossing can start just outside the force field: slow in it,
+  // as the approach does, in case the dock's body is what it meets.
+  return hold_heading(approach_heading_, near_dock() ? s_.close_forward_mm_s : s_.forward_mm_s,
+                      "close_in");
 }
 
 std::optional<Proposal> Lineup::back_to_near_side() {
@@ -380,8 +382,8 @@ std::optional<Proposal> Lineup::approach() {
   double lean = 0.0;
   if (omni_.red_buoy && !omni_.green_buoy) lean = radians(s_.lean_deg);  // right of the line
   if (omni_.green_buoy && !omni_.red_buoy) lean = -radians(s_.lean_deg);
-  const bool close = omni_.force_field || left_.force_field || right_.force_field;
-  return hold_heading(approach_heading_ + lean, close ? s_.close_forward_mm_s : s_.forward_mm_s,
+  return hold_heading(approach_heading_ + lean,
+                      near_dock() ? s_.close_forward_mm_s : s_.forward_mm_s,
                       lean == 0.0 ? "approach_on_line" : "approach_to_line");
 }
 

@@ -125,6 +125,8 @@ class Lineup {
   std::optional<Proposal> decide(const Context& ctx);
   double heading() const { return odometry_.heading_rad(); }
   double travelled() const { return odometry_.travelled_mm(); }
+  // In the dock's force field, by any receiver: what is met there is most likely the dock.
+  bool near_dock() const { return omni_.force_field || left_.force_field || right_.force_field; }
 
   // Lost IR ends the attempt only when moving off: on the spot, the omni receiver swings in
   // and out of a beam's edge, and a sweep or a turn needs to finish to be of use.

@@ -339,6 +339,31 @@ TEST(DockingLineup, ACrossingBlockedClosesInTowardsTheDockFirstAndGoesRoundTheSe
   EXPECT_TRUE(run_until(rig, robot, is("detour")));
 }
 
+// Blocked just outside the force field, the close-in towards the dock enters it: from there
+// it goes at close_forward_mm_s (100), as the approach does, in case what it meets is the dock.
+TEST(DockingLineup, ACloseInThatEntersTheForceFieldSlowsTo100MillimetresASecond) {
+  PluginRig rig("docking");
+  FakeDock robot{850, 160, pi / 2};  // 775 mm from the emitter, in the red beam alone
+  const auto crossing = [](const auto& p) {
+    return action(p) == "cross_to_line" && p.value().drive.forward_mm_s() > 0;
+  };
+  ASSERT_TRUE(run_until(rig, robot, crossing));
+  ASSERT_GT(std::hypot(robot.x_mm - emitter_x_mm, robot.y_mm), 550.0);
+  EXPECT_EQ(hit(rig, robot, bump_left), "drive_back");
+  double outside_mm_s = 0.0, inside_mm_s = 0.0;
+  ASSERT_TRUE(run_until(rig, robot, [&](const auto& p) {
+    if (action(p) != "close_in") return action(p) == "sweep_for_dock";
+    const double omni_x = robot.x_mm + omni_forward_mm * std::cos(robot.heading_rad);
+    const double omni_y = robot.y_mm + omni_forward_mm * std::sin(robot.heading_rad);
+    const bool in_field = std::hypot(omni_x - emitter_x_mm, omni_y) <= 550.0;
+    auto& fastest = in_field ? inside_mm_s : outside_mm_s;
+    fastest = std::max(fastest, p.value().drive.forward_mm_s());
+    return false;
+  }));
+  EXPECT_DOUBLE_EQ(outside_mm_s, 180.0);
+  EXPECT_DOUBLE_EQ(inside_mm_s, 100.0);
+}
+
 // Met again on the way (a pocket, the far legs of a chair it drove under): each bump of
 // the attempt backs it further out the way it came, up to four back-offs' worth.
 TEST(DockingLineup, EachFurtherBumpOnTheWayBacksOffFurther) {
