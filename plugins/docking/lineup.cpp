@@ -124,10 +124,12 @@ void Lineup::on_bump(const SensorFrame& f) {
   // The first crossing blocked in an attempt (a rug or furniture between the robot and the
   // line) is tried again nearer the dock, where the way across is shorter: going round on
   // the crossing heading leads on across what blocked it (a dining table's legs, session 20).
-  close_in_after_back_off_ = phase_ == Phase::cross && !near_dock() && !crossing_blocked_;
-  if (close_in_after_back_off_) crossing_blocked_ = true;
-  detour_after_back_off_ = on_the_way && !near_dock() && !close_in_after_back_off_;
-  if (detour_after_back_off_) {
+  after_back_off_ = AfterBackOff::sweep;
+  if (phase_ == Phase::cross && !near_dock() && !crossing_blocked_) {
+    crossing_blocked_ = true;
+    after_back_off_ = AfterBackOff::close_in;
+  } else if (on_the_way && !near_dock()) {
+    after_back_off_ = AfterBackOff::detour;
     // Only bumps back off further each time: the robot has no cliff sensor behind it, and
     // backing the way it came is known floor only as far as it came.
     if (f.any_bump()) ++bumps_on_the_way_;
@@ -310,8 +312,7 @@ std::optional<Proposal> Lineup::close_in() {
   }
   // A close-in after a blocked crossing can start just outside the force field: slow in it,
   // as the approach does, in case the dock's body is what it meets.
-  return hold_heading(approach_heading_, near_dock() ? s_.close_forward_mm_s : s_.forward_mm_s,
-                      "close_in");
+  return hold_heading(approach_heading_, inward_mm_s(), "close_in");
 }
 
 std::optional<Proposal> Lineup::back_to_near_side() {
@@ -382,8 +383,7 @@ std::optional<Proposal> Lineup::approach() {
   double lean = 0.0;
   if (omni_.red_buoy && !omni_.green_buoy) lean = radians(s_.lean_deg);  // right of the line
   if (omni_.green_buoy && !omni_.red_buoy) lean = -radians(s_.lean_deg);
-  return hold_heading(approach_heading_ + lean,
-                      near_dock() ? s_.close_forward_mm_s : s_.forward_mm_s,
+  return hold_heading(approach_heading_ + lean, inward_mm_s(),
                       lean == 0.0 ? "approach_on_line" : "approach_to_line");
 }
 
@@ -407,16 +407,19 @@ std::optional<Proposal> Lineup::orbit() {
 std::optional<Proposal> Lineup::back_off() {
   // Bumped again on the way in: the robot may be under a chair or in a pocket it drove
   // into along this bearing. Each bump backs it further out the way it came.
-  const double back_mm =
-      s_.back_off_mm * (detour_after_back_off_ ? std::clamp(bumps_on_the_way_, 1, 4) : 1);
+  const bool detour = after_back_off_ == AfterBackOff::detour;
+  const double back_mm = s_.back_off_mm * (detour ? std::clamp(bumps_on_the_way_, 1, 4) : 1);
   if (phase_from_mm_ - travelled() >= back_mm) {
-    if (close_in_after_back_off_) {
-      phase_ = Phase::turn_back;
-      return turn_then(approach_heading_, Phase::close_in, "close_in");
+    switch (after_back_off_) {
+      case AfterBackOff::sweep:
+        return sweep_again("drive_back");
+      case AfterBackOff::close_in:
+        phase_ = Phase::turn_back;
+        return turn_then(approach_heading_, Phase::close_in, "close_in");
+      case AfterBackOff::detour:
+        phase_ = Phase::detour_turn;
+        return turn_then(detour_heading_, Phase::detour, "detour");
     }
-    if (!detour_after_back_off_) return sweep_again("drive_back");
-    phase_ = Phase::detour_turn;
-    return turn_then(detour_heading_, Phase::detour, "detour");
   }
   return Proposal{DriveCommand::straight(-s_.back_mm_s), "drive_back"};
 }

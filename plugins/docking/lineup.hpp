@@ -127,6 +127,8 @@ class Lineup {
   double travelled() const { return odometry_.travelled_mm(); }
   // In the dock's force field, by any receiver: what is met there is most likely the dock.
   bool near_dock() const { return omni_.force_field || left_.force_field || right_.force_field; }
+  // Driving in towards the dock (the approach, a close-in): slower in its force field.
+  double inward_mm_s() const { return near_dock() ? s_.close_forward_mm_s : s_.forward_mm_s; }
 
   // Lost IR ends the attempt only when moving off: on the spot, the omni receiver swings in
   // and out of a beam's edge, and a sweep or a turn needs to finish to be of use.
@@ -207,11 +209,12 @@ class Lineup {
   // orbit: the direction round the dock, and where it ends once a colour is seen (-1: none)
   double orbit_dir_ = 1.0;
   double orbit_until_mm_ = -1.0;
-  // detour: whether the back-off is followed by one, its heading, and which way the last
-  // went (a bump on both sides alternates)
-  bool detour_after_back_off_ = false;
-  bool close_in_after_back_off_ = false;  // or closing in along the dock's bearing
-  int bumps_on_the_way_ = 0;              // in this attempt: each backs off further, out of a trap
+  // What the back-off is followed by: a sweep (near the dock), a close-in along the dock's
+  // bearing (the first crossing blocked) or a detour round what was met on the way.
+  enum class AfterBackOff { sweep, close_in, detour };
+  AfterBackOff after_back_off_ = AfterBackOff::sweep;
+  // detour: its heading, and which way the last went (a bump on both sides alternates)
+  int bumps_on_the_way_ = 0;  // in this attempt: each backs off further, out of a trap
   double detour_heading_ = 0.0;
   double detour_from_heading_ = 0.0;  // the heading the obstacle was met on
   double detour_dir_ = 1.0;

@@ -133,6 +133,11 @@ std::string approach_then(PluginRig& rig, FakeDock& robot, Hazard hazard) {
   return hit(rig, robot, hazard);
 }
 
+// Driving across onto the centre line (not turning to it).
+bool crossing_forward(const std::optional<Proposal>& p) {
+  return action(p) == "cross_to_line" && p.value().drive.forward_mm_s() > 0;
+}
+
 void bump_left(SensorFrame& f) {
   f.bump_left = true;
 }
@@ -312,10 +317,7 @@ TEST(DockingLineup, ABumpOnTheWayBacksOffThenGoesRoundTheObstacle) {
 TEST(DockingLineup, ACrossingBlockedClosesInTowardsTheDockFirstAndGoesRoundTheSecond) {
   PluginRig rig("docking");
   FakeDock robot{1200, 250, pi / 2};
-  const auto crossing = [](const auto& p) {
-    return action(p) == "cross_to_line" && p.value().drive.forward_mm_s() > 0;
-  };
-  ASSERT_TRUE(run_until(rig, robot, crossing));
+  ASSERT_TRUE(run_until(rig, robot, crossing_forward));
   const double dock_bearing = robot.bearing_to_emitter();  // from where it faced the dock
   EXPECT_EQ(hit(rig, robot, bump_left), "drive_back");
   const double blocked_x = robot.x_mm, blocked_y = robot.y_mm;
@@ -334,7 +336,7 @@ TEST(DockingLineup, ACrossingBlockedClosesInTowardsTheDockFirstAndGoesRoundTheSe
   }));
   EXPECT_FALSE(detoured);
   EXPECT_NEAR(from_x - robot.x_mm, 500.0, 25.0);  // nearer the dock by close_in_mm
-  ASSERT_TRUE(run_until(rig, robot, crossing));
+  ASSERT_TRUE(run_until(rig, robot, crossing_forward));
   EXPECT_EQ(hit(rig, robot, bump_left), "drive_back");
   EXPECT_TRUE(run_until(rig, robot, is("detour")));
 }
@@ -344,10 +346,7 @@ TEST(DockingLineup, ACrossingBlockedClosesInTowardsTheDockFirstAndGoesRoundTheSe
 TEST(DockingLineup, ACloseInThatEntersTheForceFieldSlowsTo100MillimetresASecond) {
   PluginRig rig("docking");
   FakeDock robot{850, 160, pi / 2};  // 775 mm from the emitter, in the red beam alone
-  const auto crossing = [](const auto& p) {
-    return action(p) == "cross_to_line" && p.value().drive.forward_mm_s() > 0;
-  };
-  ASSERT_TRUE(run_until(rig, robot, crossing));
+  ASSERT_TRUE(run_until(rig, robot, crossing_forward));
   ASSERT_GT(std::hypot(robot.x_mm - emitter_x_mm, robot.y_mm), 550.0);
   EXPECT_EQ(hit(rig, robot, bump_left), "drive_back");
   double outside_mm_s = 0.0, inside_mm_s = 0.0;
