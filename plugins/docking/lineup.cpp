@@ -100,15 +100,16 @@ std::optional<Proposal> Lineup::retreat() {
   return hold_heading(bearing_, s_.cross_mm_s, "retreat_from_dock");
 }
 
-Proposal Lineup::sweep_again(Label action) {
-  start_sweep();
+Proposal Lineup::sweep_again(Label action, double dir) {
+  start_sweep(dir);
   return Proposal{DriveCommand::stop(), action};
 }
 
-void Lineup::start_sweep() {
+void Lineup::start_sweep(double dir) {
   ++sweeps_;
   phase_ = Phase::sweep;
-  sweep_.start(heading());
+  sweep_dir_ = dir;
+  sweep_.start(sweep_dir_ * heading());
 }
 
 void Lineup::on_bump(const SensorFrame& f) {
@@ -213,22 +214,27 @@ std::optional<double> Lineup::dock_bearing(const SweepArcs& arcs) const {
 }
 
 std::optional<Proposal> Lineup::sweep(const Context& ctx) {
-  const double h = heading();
-  sweep_.add(h, {.left = left_.any(),
-                 .right = right_.any(),
+  // h: the heading in the sweep's frame, which turns positive (sweep_dir_).
+  const double h = sweep_dir_ * heading();
+  const bool ccw = sweep_dir_ > 0;
+  sweep_.add(h, {.left = (ccw ? left_ : right_).any(),
+                 .right = (ccw ? right_ : left_).any(),
                  .omni = omni_.any(),
                  .omni_buoy = omni_.red_buoy || omni_.green_buoy});
-  const Proposal spin{DriveCommand::spin(s_.sweep_mm_s), "sweep_for_dock"};
-  if (!sweep_.turned_once(h)) return spin;
-  if (!sweep_.decided()) {
-    const auto so_far = dock_bearing(sweep_.arcs());
-    sweep_.decide(so_far ? sweep_.encoder_turn_to(h, *so_far) : 0.0);
+  const Proposal spin{DriveCommand::spin(sweep_dir_ * s_.sweep_mm_s), "sweep_for_dock"};
+  if (!sweep_.turned_once(h)) {
+    if (!sweep_.side_arcs_whole()) return spin;
+  } else {
+    if (!sweep_.decided()) {
+      const auto so_far = dock_bearing(sweep_.arcs());
+      sweep_.decide(so_far ? sweep_.encoder_turn_to(h, *so_far) : 0.0);
+    }
+    if (sweep_.waiting(h)) return spin;
   }
-  if (sweep_.waiting(h)) return spin;
   const auto arcs = sweep_.arcs();
   const auto bearing = dock_bearing(arcs);
   if (!bearing) return rest(ctx);
-  bearing_ = h + sweep_.encoder_turn_to(h, *bearing);
+  bearing_ = heading() + sweep_dir_ * sweep_.encoder_turn_to(h, *bearing);
   if (!arcs.left() && !arcs.right()) {
     approach_heading_ = bearing_;
     if (!arcs.omni_buoy) {
@@ -325,7 +331,7 @@ std::optional<Proposal> Lineup::back_to_near_side() {
     return cross();
   }
   if (phase_from_mm_ - travelled() > s_.max_cross_mm / lineup_tuning::back_to_near_parts) {
-    return sweep_again("cross_to_line");
+    return sweep_towards_dock("cross_to_line");
   }
   return hold_heading(crossing_.heading, -s_.back_mm_s, "cross_to_line");
 }
@@ -362,7 +368,7 @@ std::optional<Proposal> Lineup::cross() {
     return recentre();
   }
   if (travelled() - phase_from_mm_ > s_.max_cross_mm) {
-    return sweep_again("cross_to_line");
+    return sweep_towards_dock("cross_to_line");
   }
   return hold_heading(crossing_.heading, s_.cross_mm_s, "cross_to_line");
 }
@@ -372,7 +378,7 @@ std::optional<Proposal> Lineup::recentre() {
   if (std::abs(to_go_mm) < lineup_tuning::recentre_done_mm) {
     recentred_ = true;
     sweeps_ = 0;  // on the line: the sweeps so far were not wasted
-    return sweep_again("centre_on_line");
+    return sweep_towards_dock("centre_on_line");
   }
   const double v =
       std::clamp(to_go_mm * lineup_tuning::recentre_gain, -s_.back_mm_s, s_.cross_mm_s);
@@ -395,7 +401,7 @@ std::optional<Proposal> Lineup::orbit() {
   const bool in_beam = orbit_until_mm_ >= 0 && travelled() >= orbit_until_mm_;
   if (in_beam || travelled() - phase_from_mm_ > s_.orbit_mm) {
     // in a beam at last (or far enough round): find the line from here
-    return sweep_again("orbit_dock");
+    return sweep_towards_dock("orbit_dock");
   }
   const double radius_mm = s_.orbit_radius_mm * (omni_.force_field ? lineup_tuning::orbit_wide
                                                                    : lineup_tuning::orbit_tight);

@@ -7,7 +7,9 @@
 // bumps the dock's body; the contacts need the robot within ±35 mm and ±20° of the line.
 //
 //   sweep     spin a full turn, noting at which headings (encoder odometry) each side
-//             receiver sees the dock; the emitter lies midway between the two arcs (or
+//             receiver sees the dock, or less once both side receivers, blind at the
+//             start, have each seen a whole arc; after crossing or orbiting it spins
+//             towards the side the dock is on; the emitter lies midway between the two arcs (or
 //             side_yaw from the one arc when parallax hides the other receiver); with
 //             no side arc, the omni arc's middle: a colour in it → close in along it, the
 //             force field alone → face it and sample (an orbit, not into the dock's wall);
@@ -134,9 +136,13 @@ class Lineup {
   // and out of a beam's edge, and a sweep or a turn needs to finish to be of use.
   bool driving() const { return phase_ == Phase::approach || phase_ == Phase::cross; }
   std::optional<Proposal> rest(const Context& ctx);
-  // Stops for this tick and starts a new sweep from here.
-  Proposal sweep_again(Label action);
-  void start_sweep();
+  // Stops for this tick and starts a new sweep from here, spinning `dir` (+1 CCW, -1 CW).
+  Proposal sweep_again(Label action, double dir = 1.0);
+  // From beside the line or round the dock, where the dock lies to the side it crossed or
+  // orbited away from: spinning that way, the sweep sees both side arcs whole in about 200°
+  // (side_arcs_whole) instead of going round the long way first.
+  Proposal sweep_towards_dock(Label action) { return sweep_again(action, -crossing_.dir); }
+  void start_sweep(double dir = 1.0);
   void on_bump(const SensorFrame& f);
 
   std::optional<Proposal> act(const Context& ctx);
@@ -193,7 +199,10 @@ class Lineup {
   // A wall beside the robot (its light bumps), on the left and on the right: an orbit
   // round the dock starts away from it, not into it.
   bool wall_left_ = false, wall_right_ = false;
-  SweepRecord sweep_;  // the sweep under way, or the last one
+  // The sweep under way, or the last one, kept in its own frame: headings times sweep_dir_,
+  // and left and right swapped when it spins clockwise, so that it always turns positive.
+  SweepRecord sweep_;
+  double sweep_dir_ = 1.0;
   ReversalGuard reversal_guard_;
   double bearing_ = 0.0, approach_heading_ = 0.0;
   // cross, back_to_near, recentre: onto the centre strip and back to its middle

@@ -17,6 +17,10 @@ constexpr int change_ticks = 2;
 // shipped sweep's ~1.3° a tick). An arc may end just after the start: two ticks on will do.
 constexpr int off_before_rising = 20, on_after_rising = 3;
 constexpr int on_before_falling = change_ticks, off_after_falling = 20;
+// A side receiver that saw the dock no later than this into the sweep may have begun inside
+// its arc, blinded at the start by a dropout (a 10% dropout gives three in a row 0.1% of the
+// time): its arc is not known to be whole before the turn is.
+constexpr int blind_ticks = 3;
 // A slipping wheel makes the encoders count more turn, never less: the edge's return is
 // looked for between a little under one turn (edge jitter) and half a turn more (a slip of
 // a third), past which the sweep gives up waiting.
@@ -73,12 +77,19 @@ void SweepRecord::track(Receiver r, bool on, double heading_rad) {
     run.edge_told = false;
     run.began_in_sweep = run.held_before > 0;
     run.began_on = run.began_on || (on && !run.began_in_sweep);
+    // Seeing the dock within a few ticks of the start may be a dropout at the start inside
+    // an arc that runs on across it; any later arc began in the sweep (no clean edge needed).
+    run.began_seeing =
+        run.began_seeing || (on && run.changes == 0 && run.held_before < blind_ticks);
+    run.rose = run.rose || on;
+    ++run.changes;
   }
   if (run.edge_told) return;
   const bool clean = run.on ? run.held >= on_after_rising && run.held_before >= off_before_rising
                             : run.held >= off_after_falling && run.held_before >= on_before_falling;
   if (!clean) return;
   run.edge_told = true;
+  if (!run.on && run.rose) ++run.whole_arcs;
   on_edge({r, run.on, run.changed_at});
 }
 
@@ -98,6 +109,12 @@ void SweepRecord::on_edge(const Edge& e) {
 
 bool SweepRecord::turned_once(double heading_rad) const {
   return heading_rad - from_rad_ >= turn;
+}
+
+bool SweepRecord::side_arcs_whole() const {
+  return std::all_of(runs_, runs_ + 2, [](const Runs& r) {
+    return !r.began_seeing && !r.on && r.against == 0 && r.whole_arcs > 0;
+  });
 }
 
 void SweepRecord::decide(double forward_turn_rad) {

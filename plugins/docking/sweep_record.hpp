@@ -45,6 +45,13 @@ class SweepRecord {
   // Each tick of the sweep: the encoder heading (unwrapped) and what was seen there.
   void add(double heading_rad, Sighting seen);
   bool turned_once(double heading_rad) const;
+  // Both side receivers began the sweep blind and have each seen one whole arc since, with
+  // nothing on now: those arcs give the bearing (dock_bearing uses the omni arc only when
+  // there is no side arc), so the rest of the turn adds nothing. Turning back to it retraces
+  // the same floor, so no slip needs measuring (a rug scales the arcs and the turn back
+  // alike). One turn from a start 90° off the dock is then about 200° (1.5 s shorter), and
+  // the turn back to face it 110° instead of 90° after a whole one.
+  bool side_arcs_whole() const;
   // Once turned once, told the turn that faces the dock by the record so far (positive:
   // on, past where the sweep began): whether to go on for the first edge's return.
   bool decided() const { return decided_; }
@@ -83,6 +90,10 @@ class SweepRecord {
     bool edge_told = true;        // the sweep's first state is no edge
     bool began_in_sweep = false;  // the current run began after the first tick
     bool began_on = false;        // the sweep's first state (debounced) was on
+    int changes = 0;              // debounced changes of state in the sweep
+    bool began_seeing = false;    // on at the start, or within blind_ticks of it
+    bool rose = false;            // came on in the sweep
+    int whole_arcs = 0;           // arcs it came on for, since ended by a clean falling edge
   };
   static constexpr std::size_t capacity = 4096;  // ticks; a slow full turn is ~800
 

@@ -142,17 +142,66 @@ void bump_left(SensorFrame& f) {
   f.bump_left = true;
 }
 
-TEST(DockingLineup, SweepsAFullTurnThenFacesTheEmitter) {
-  PluginRig rig("docking");
-  FakeDock robot{1200, 250, pi / 2};  // in the red lobe only, facing along the wall
-  double turned = 0, last = robot.heading_rad;
-  ASSERT_TRUE(run_until(rig, robot, [&](const auto& p) {
-    turned += std::abs(wrap(robot.heading_rad - last));
+// The turn the sweep makes (sweep_for_dock), and the heading when the robot then samples.
+struct SweepSeen {
+  double turned_deg = 0.0, spin_sign = 0.0;
+  bool sampled = false;
+};
+SweepSeen sweep_from_here(PluginRig& rig, FakeDock& robot) {
+  SweepSeen seen;
+  double last = robot.heading_rad;
+  seen.sampled = run_until(rig, robot, [&](const auto& p) {
+    if (action(p) == "sweep_for_dock") {
+      seen.turned_deg += std::abs(deg(wrap(robot.heading_rad - last)));
+      if (seen.spin_sign == 0.0) seen.spin_sign = p.value().drive.turn_rate_rad_s() > 0 ? 1 : -1;
+    }
     last = robot.heading_rad;
     return action(p) == "sample_dock";
-  }));
-  EXPECT_GE(deg(turned), 360.0);
+  });
+  return seen;
+}
+
+// Side receivers blind at the start: once each has seen its arc begin and end, the rest of
+// the turn adds nothing to the bearing, and the sweep ends there.
+TEST(DockingLineup, ASweepBegunBlindEndsOnceBothSideArcsAreWholeThenFacesTheEmitter) {
+  PluginRig rig("docking");
+  FakeDock robot{1200, 250, pi / 2};  // in the red lobe only, the dock 103° to the left
+  const auto seen = sweep_from_here(rig, robot);
+  ASSERT_TRUE(seen.sampled);
+  // The right receiver's arc ends 103 + 35 + 50 = 188° into the turn, confirmed 26° later.
+  EXPECT_GT(seen.turned_deg, 188.0);
+  EXPECT_LT(seen.turned_deg, 250.0);
   EXPECT_NEAR(deg(wrap(robot.heading_rad - robot.bearing_to_emitter())), 0.0, 6.0);
+}
+
+// A side receiver that sees the dock at the start may be in the middle of its arc: the
+// sweep goes the whole turn, so that the arc is whole in it.
+TEST(DockingLineup, ASweepBegunWithASideReceiverSeeingTheDockTurnsAWholeTurn) {
+  PluginRig rig("docking");
+  FakeDock robot{1200, 250, 0.0};
+  robot.heading_rad = robot.bearing_to_emitter() + 20.0 * pi / 180;  // the right one sees it
+  ASSERT_TRUE(robot.frame().ir_right.dock().any());
+  const auto seen = sweep_from_here(rig, robot);
+  ASSERT_TRUE(seen.sampled);
+  EXPECT_GE(seen.turned_deg, 360.0);
+  EXPECT_NEAR(deg(wrap(robot.heading_rad - robot.bearing_to_emitter())), 0.0, 6.0);
+}
+
+// On the line after crossing, the dock lies to the side it crossed from: the sweep spins
+// that way and is done in well under a turn.
+TEST(DockingLineup, OnTheLineAfterCrossingTheSweepSpinsTowardsTheDock) {
+  for (const double y : {250.0, -250.0}) {  // in the red lobe, then the green
+    PluginRig rig("docking");
+    FakeDock robot{1200, y, pi / 2};
+    ASSERT_TRUE(run_until(rig, robot, is("centre_on_line"))) << y;
+    ASSERT_TRUE(run_until(rig, robot, is("sweep_for_dock"))) << y;
+    const double dock_side = wrap(robot.bearing_to_emitter() - robot.heading_rad) > 0 ? 1 : -1;
+    const auto seen = sweep_from_here(rig, robot);
+    ASSERT_TRUE(seen.sampled) << y;
+    EXPECT_EQ(seen.spin_sign, dock_side) << y;
+    EXPECT_LT(seen.turned_deg, 300.0) << y;
+    EXPECT_NEAR(deg(wrap(robot.heading_rad - robot.bearing_to_emitter())), 0.0, 6.0) << y;
+  }
 }
 
 // On a rug the encoders count 18% more turn than the robot makes: the sweep measures that
@@ -328,7 +377,8 @@ TEST(DockingLineup, ACrossingBlockedClosesInTowardsTheDockFirstAndGoesRoundTheSe
   };
   ASSERT_TRUE(run_until(rig, robot, closing_in));
   EXPECT_NEAR(std::hypot(robot.x_mm - blocked_x, robot.y_mm - blocked_y), 150.0, 10.0);
-  EXPECT_NEAR(deg(wrap(robot.heading_rad - dock_bearing)), 0.0, 3.0);
+  // Along the heading it sampled on: the sweep's bearing (within 2°) and the turn's 2°.
+  EXPECT_NEAR(deg(wrap(robot.heading_rad - dock_bearing)), 0.0, 4.0);
   const double from_x = robot.x_mm;
   ASSERT_TRUE(run_until(rig, robot, [&](const auto& p) {
     detoured = detoured || action(p) == "detour";

@@ -133,5 +133,40 @@ TEST(SweepRecord, AnEdgeThatNeverComesBackWithinHalfATurnMoreIsNotWaitedForLonge
   EXPECT_LT(end, first_edge + 1.5 * 2.0 * pi + 0.5);
 }
 
+// Both side receivers over arcs of true heading (left: middle 1.2 rad, right: 2.4, each
+// ±0.8), spun until they are whole; the encoder heading then (or -1: never in one turn).
+double spin_until_arcs_whole(SweepRecord& r, double start_rad, double left_dropout_to_rad = -1) {
+  r.start(start_rad);
+  for (double h = start_rad; h < start_rad + 2.0 * pi; h += encoder_step_rad) {
+    const bool left = within(h, 1.2, 0.8) && h > left_dropout_to_rad;
+    r.add(h, {.left = left, .right = within(h, 2.4, 0.8)});
+    if (r.side_arcs_whole()) return h;
+  }
+  return -1.0;
+}
+
+TEST(SweepRecord, SideArcsBegunBlindAreWholeOnceTheLaterHasEndedCleanly) {
+  SweepRecord r;
+  const double end = spin_until_arcs_whole(r, 0.0);
+  // The right arc ends at 3.2 rad; its end is clean 20 ticks later.
+  EXPECT_NEAR(end, 3.2 + 20 * encoder_step_rad, 3 * encoder_step_rad);
+  const auto arcs = r.arcs();
+  EXPECT_NEAR(std::atan2(arcs.left_y, arcs.left_x), 1.2, 0.02);
+  EXPECT_NEAR(std::atan2(arcs.right_y, arcs.right_x), 2.4, 0.02);
+}
+
+// Begun inside the left arc, the arc runs on past the start: only a whole turn holds it all.
+TEST(SweepRecord, ASideReceiverSeeingTheDockAtTheStartNeverMakesTheArcsWhole) {
+  SweepRecord r;
+  EXPECT_LT(spin_until_arcs_whole(r, 1.0), 0.0);
+}
+
+// A dropout of the first ticks (flicker) is no state: a receiver blind for one tick at the
+// start, then seeing the dock, began seeing it.
+TEST(SweepRecord, AOneTickDropoutAtTheStartIsNotBegunBlind) {
+  SweepRecord r;
+  EXPECT_LT(spin_until_arcs_whole(r, 1.0, 1.0 + encoder_step_rad / 2), 0.0);
+}
+
 }  // namespace
 }  // namespace behave::plugins
