@@ -173,7 +173,8 @@ class Docking : public behave::Behaviour {
         .number("rest_s", l.rest_s, {.min = 0, .max = 3600})
         .integer("max_sweeps", l.max_sweeps, 1, 100)
         .number("retreat_mm", l.retreat_mm, {.min = 0, .max = 5000})
-        .integer("max_retreats", l.max_retreats, 0, 100);
+        .integer("max_retreats", l.max_retreats, 0, 100)
+        .integer("max_detours", l.max_detours, 0, 100);
     if (const auto status = bind.status(); !status) return status;
     lineup_strategy_ = behave::plugins::Lineup(l);
     return {};

@@ -56,6 +56,7 @@ std::optional<Proposal> Lineup::decide(const Context& ctx) {
     closed_in_ = false;
     recentred_ = false;
     bumps_on_the_way_ = 0;
+    detours_ = 0;
     crossing_blocked_ = false;
     retreats_ = 0;
     field_seen_ = false;
@@ -130,7 +131,7 @@ void Lineup::on_bump(const SensorFrame& f) {
     crossing_blocked_ = true;
     after_back_off_ = AfterBackOff::close_in;
   } else if (on_the_way && !near_dock()) {
-    after_back_off_ = AfterBackOff::detour;
+    after_back_off_ = ++detours_ > s_.max_detours ? AfterBackOff::rest : AfterBackOff::detour;
     // Only bumps back off further each time: the robot has no cliff sensor behind it, and
     // backing the way it came is known floor only as far as it came.
     if (f.any_bump()) ++bumps_on_the_way_;
@@ -174,7 +175,7 @@ std::optional<Proposal> Lineup::act(const Context& ctx) {
     case Phase::orbit:
       return orbit();
     case Phase::back_off:
-      return back_off();
+      return back_off(ctx);
     case Phase::detour_turn:
       return turn_then(detour_heading_, Phase::detour, "detour");
     case Phase::detour:
@@ -410,10 +411,11 @@ std::optional<Proposal> Lineup::orbit() {
   return Proposal{DriveCommand{s_.cross_mm_s - half, s_.cross_mm_s + half}, "orbit_dock"};
 }
 
-std::optional<Proposal> Lineup::back_off() {
+std::optional<Proposal> Lineup::back_off(const Context& ctx) {
   // Bumped again on the way in: the robot may be under a chair or in a pocket it drove
   // into along this bearing. Each bump backs it further out the way it came.
-  const bool detour = after_back_off_ == AfterBackOff::detour;
+  const bool detour =
+      after_back_off_ == AfterBackOff::detour || after_back_off_ == AfterBackOff::rest;
   const double back_mm = s_.back_off_mm * (detour ? std::clamp(bumps_on_the_way_, 1, 4) : 1);
   if (phase_from_mm_ - travelled() >= back_mm) {
     switch (after_back_off_) {
@@ -425,6 +427,8 @@ std::optional<Proposal> Lineup::back_off() {
       case AfterBackOff::detour:
         phase_ = Phase::detour_turn;
         return turn_then(detour_heading_, Phase::detour, "detour");
+      case AfterBackOff::rest:
+        return rest(ctx);
     }
   }
   return Proposal{DriveCommand::straight(-s_.back_mm_s), "drive_back"};

@@ -89,6 +89,10 @@ struct LineupSettings {
   // attempt, then rest.
   double retreat_mm = 700.0;
   int max_retreats = 2;
+  // max_detours: obstacles gone round in one attempt; met once more, back off and rest.
+  // Between a cot's legs and a toy, or a rug read as a drop, a close-in along a skewed
+  // bearing went bump, detour, bump for the rest of the trial, blind (nursery, session 21).
+  int max_detours = 4;
 };
 
 class Lineup {
@@ -173,7 +177,7 @@ class Lineup {
   // tighter when it does not, so the robot neither leaves the field nor runs into the dock.
   std::optional<Proposal> orbit();
 
-  std::optional<Proposal> back_off();
+  std::optional<Proposal> back_off(const Context& ctx);
   std::optional<Proposal> detour();
   std::optional<Proposal> detour_pass();
   std::optional<Proposal> retreat();
@@ -219,11 +223,13 @@ class Lineup {
   double orbit_dir_ = 1.0;
   double orbit_until_mm_ = -1.0;
   // What the back-off is followed by: a sweep (near the dock), a close-in along the dock's
-  // bearing (the first crossing blocked) or a detour round what was met on the way.
-  enum class AfterBackOff { sweep, close_in, detour };
+  // bearing (the first crossing blocked), a detour round what was met on the way, or, out of
+  // detours, a rest that leaves the robot to the other behaviours.
+  enum class AfterBackOff { sweep, close_in, detour, rest };
   AfterBackOff after_back_off_ = AfterBackOff::sweep;
   // detour: its heading, and which way the last went (a bump on both sides alternates)
   int bumps_on_the_way_ = 0;  // in this attempt: each backs off further, out of a trap
+  int detours_ = 0;           // in this attempt
   double detour_heading_ = 0.0;
   double detour_from_heading_ = 0.0;  // the heading the obstacle was met on
   double detour_dir_ = 1.0;

@@ -419,7 +419,7 @@ TEST(DockingLineup, EachFurtherBumpOnTheWayBacksOffFurther) {
   PluginRig rig("docking");
   FakeDock robot{1500, 0, pi};
   ASSERT_TRUE(run_until(rig, robot, is("approach_on_line")));
-  for (const double expected_mm : {150.0, 300.0, 450.0, 600.0, 600.0}) {
+  for (const double expected_mm : {150.0, 300.0, 450.0, 600.0}) {
     EXPECT_EQ(hit(rig, robot, [](SensorFrame& f) { f.bump_right = true; }), "drive_back");
     const double from_x = robot.x_mm, from_y = robot.y_mm;
     ASSERT_TRUE(run_until(rig, robot, is("detour")));
@@ -428,6 +428,40 @@ TEST(DockingLineup, EachFurtherBumpOnTheWayBacksOffFurther) {
       return action(p) == "detour" && p.value().drive.forward_mm_s() > 0;
     }));
   }
+}
+
+// Met once more than max_detours (4) in one attempt, the obstacles are not gone round again:
+// it backs off as far as the last and leaves the robot to the other behaviours for rest_s
+// (5 s), though it still sees the dock; then it starts a new attempt with a sweep.
+TEST(DockingLineup, OutOfDetoursInAnAttemptItBacksOffAndRests) {
+  PluginRig rig("docking");
+  FakeDock robot{1500, 0, pi};
+  ASSERT_TRUE(run_until(rig, robot, is("approach_on_line")));
+  const auto bump = [](SensorFrame& f) { f.bump_right = true; };
+  const auto detouring = [](const auto& p) {
+    return action(p) == "detour" && p.value().drive.forward_mm_s() > 0;
+  };
+  for (int detour = 1; detour <= 4; ++detour) {
+    EXPECT_EQ(hit(rig, robot, bump), "drive_back") << detour;
+    ASSERT_TRUE(run_until(rig, robot, detouring)) << detour;
+  }
+  EXPECT_EQ(hit(rig, robot, bump), "drive_back");
+  const double from_x = robot.x_mm, from_y = robot.y_mm;
+  bool detoured = false;
+  ASSERT_TRUE(run_until(rig, robot, [&](const auto& p) {
+    detoured = detoured || action(p) == "detour";
+    return !p.has_value();
+  }));
+  EXPECT_FALSE(detoured);
+  EXPECT_NEAR(std::hypot(robot.x_mm - from_x, robot.y_mm - from_y), 600.0, 10.0);
+  ASSERT_TRUE(robot.frame().ir_omni.dock().any());
+  int quiet_ticks = 0;
+  ASSERT_TRUE(run_until(rig, robot, [&](const auto& p) {
+    if (!p.has_value()) ++quiet_ticks;
+    return p.has_value();
+  }));
+  EXPECT_NEAR(quiet_ticks * 0.015, 5.0, 0.05);
+  EXPECT_EQ(action(rig.step(robot.frame())), "sweep_for_dock");
 }
 
 // Beside the dock along its wall (the light bumps see the wall on the left), the orbit
