@@ -107,6 +107,9 @@ Proposal Lineup::sweep_again(Label action, double dir) {
 }
 
 void Lineup::start_sweep(double dir) {
+  // One side receiver seeing the dock: towards it, the sweep can end on the two arcs' inner
+  // edges (inner_edges_bearing), a quarter of a turn, where the other way round is a whole.
+  if (left_.any() != right_.any()) dir = left_.any() ? 1.0 : -1.0;
   ++sweeps_;
   phase_ = Phase::sweep;
   sweep_dir_ = dir;
@@ -223,8 +226,9 @@ std::optional<Proposal> Lineup::sweep(const Context& ctx) {
                  .omni = omni_.any(),
                  .omni_buoy = omni_.red_buoy || omni_.green_buoy});
   const Proposal spin{DriveCommand::spin(sweep_dir_ * s_.sweep_mm_s), "sweep_for_dock"};
+  const auto inner = sweep_.turned_once(h) ? std::nullopt : sweep_.inner_edges_bearing();
   if (!sweep_.turned_once(h)) {
-    if (!sweep_.side_arcs_whole()) return spin;
+    if (!inner && !sweep_.side_arcs_whole()) return spin;
   } else {
     if (!sweep_.decided()) {
       const auto so_far = dock_bearing(sweep_.arcs());
@@ -233,7 +237,7 @@ std::optional<Proposal> Lineup::sweep(const Context& ctx) {
     if (sweep_.waiting(h)) return spin;
   }
   const auto arcs = sweep_.arcs();
-  const auto bearing = dock_bearing(arcs);
+  const auto bearing = inner ? inner : dock_bearing(arcs);
   if (!bearing) return rest(ctx);
   bearing_ = heading() + sweep_dir_ * sweep_.encoder_turn_to(h, *bearing);
   if (!arcs.left() && !arcs.right()) {

@@ -7,9 +7,11 @@
 // bumps the dock's body; the contacts need the robot within ±35 mm and ±20° of the line.
 //
 //   sweep     spin a full turn, noting at which headings (encoder odometry) each side
-//             receiver sees the dock, or less once both side receivers, blind at the
-//             start, have each seen a whole arc; after crossing or orbiting it spins
-//             towards the side the dock is on; the emitter lies midway between the two arcs (or
+//             receiver sees the dock, or less: once both side receivers, blind at the
+//             start, have each seen a whole arc, or, one seeing at the start, on the two
+//             arcs' inner edges (sweep_record.hpp); it spins towards the receiver that sees,
+//             or after crossing or orbiting towards the side the dock is on; the emitter
+//             lies midway between the two arcs (or
 //             side_yaw from the one arc when parallax hides the other receiver); with
 //             no side arc, the omni arc's middle: a colour in it → close in along it, the
 //             force field alone → face it and sample (an orbit, not into the dock's wall);

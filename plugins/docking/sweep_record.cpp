@@ -21,6 +21,10 @@ constexpr int on_before_falling = change_ticks, off_after_falling = 20;
 // its arc, blinded at the start by a dropout (a 10% dropout gives three in a row 0.1% of the
 // time): its arc is not known to be whole before the turn is.
 constexpr int blind_ticks = 3;
+// The inner edges of the two side arcs lie 2 × |fov/2 - yaw| apart: 30° for the Create 2's
+// 100° receivers at 35°, 60° at the ends of the plausible ranges. Farther apart, they are
+// not the two sides of one dock's bearing.
+constexpr double max_inner_edges_apart_rad = 90.0 * std::numbers::pi / 180.0;
 // A slipping wheel makes the encoders count more turn, never less: the edge's return is
 // looked for between a little under one turn (edge jitter) and half a turn more (a slip of
 // a third), past which the sweep gives up waiting.
@@ -81,15 +85,21 @@ void SweepRecord::track(Receiver r, bool on, double heading_rad) {
     // an arc that runs on across it; any later arc began in the sweep (no clean edge needed).
     run.began_seeing =
         run.began_seeing || (on && run.changes == 0 && run.held_before < blind_ticks);
+    if (on && !run.rose) run.rose_at = run.changed_at;
     run.rose = run.rose || on;
     ++run.changes;
   }
+  if (run.on && run.changes == 1 && run.held >= on_after_rising) run.rise_held = true;
   if (run.edge_told) return;
   const bool clean = run.on ? run.held >= on_after_rising && run.held_before >= off_before_rising
                             : run.held >= off_after_falling && run.held_before >= on_before_falling;
   if (!clean) return;
   run.edge_told = true;
   if (!run.on && run.rose) ++run.whole_arcs;
+  if (!run.on && !run.fell) {
+    run.fell = true;
+    run.fell_at = run.changed_at;
+  }
   on_edge({r, run.on, run.changed_at});
 }
 
@@ -115,6 +125,16 @@ bool SweepRecord::side_arcs_whole() const {
   return std::all_of(runs_, runs_ + 2, [](const Runs& r) {
     return !r.began_seeing && !r.on && r.against == 0 && r.whole_arcs > 0;
   });
+}
+
+std::optional<double> SweepRecord::inner_edges_bearing() const {
+  const auto& seeing = runs_[static_cast<int>(Receiver::left)];
+  const auto& blind = runs_[static_cast<int>(Receiver::right)];
+  // The seeing one came on at the start and went off once since (changes: on, then off).
+  if (!seeing.began_on || !seeing.fell || seeing.on || seeing.changes != 2) return std::nullopt;
+  if (blind.began_seeing || !blind.rise_held) return std::nullopt;
+  if (std::abs(seeing.fell_at - blind.rose_at) > max_inner_edges_apart_rad) return std::nullopt;
+  return (seeing.fell_at + blind.rose_at) / 2.0;
 }
 
 void SweepRecord::decide(double forward_turn_rad) {

@@ -52,6 +52,13 @@ class SweepRecord {
   // alike). One turn from a start 90° off the dock is then about 200° (1.5 s shorter), and
   // the turn back to face it 110° instead of 90° after a whole one.
   bool side_arcs_whole() const;
+  // The left receiver (in the sweep's frame: the one on the side it spins towards) saw the
+  // dock at the start and the right one did not: the turn carries the dock from the left's
+  // field into the right's. The right's first sighting and the left's last lie on either
+  // side of the dock's bearing, as far as the receivers' yaws are alike (their fields overlap
+  // there, or leave a gap, by |fov/2 - yaw| each side), so the bearing is midway between
+  // them, whatever the yaw and field of view: about 90° of turn, not a whole one.
+  std::optional<double> inner_edges_bearing() const;
   // Once turned once, told the turn that faces the dock by the record so far (positive:
   // on, past where the sweep began): whether to go on for the first edge's return.
   bool decided() const { return decided_; }
@@ -94,6 +101,10 @@ class SweepRecord {
     bool began_seeing = false;    // on at the start, or within blind_ticks of it
     bool rose = false;            // came on in the sweep
     int whole_arcs = 0;           // arcs it came on for, since ended by a clean falling edge
+    double rose_at = 0.0;         // where it first came on (when rose)
+    bool rise_held = false;       // and held on_after_rising ticks then
+    bool fell = false;            // a clean falling edge seen, the first at fell_at
+    double fell_at = 0.0;
   };
   static constexpr std::size_t capacity = 4096;  // ticks; a slow full turn is ~800
 

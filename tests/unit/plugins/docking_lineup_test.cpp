@@ -11,6 +11,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "behave/core/behaviour_set.hpp"
@@ -42,6 +43,7 @@ struct FakeDock {
   double strip_half_deg = 5.0;                  // half the centre strip (red and green overlap)
   std::uint16_t wall_left = 0, wall_right = 0;  // the side light bumps' signals
   double floor_grip = 1.0;  // on a rug (< 1) the body moves this share of the wheels' travel
+  double side_yaw_deg = 35.0, side_fov_deg = 100.0;  // the side receivers (create2-oi.md §5)
 
   // What a receiver at (px, py) looking along `facing` (± fov/2) receives.
   DockBeams beams_at(double px, double py, double facing, double fov_rad) const {
@@ -66,9 +68,9 @@ struct FakeDock {
     f.ir_omni = home_base_character(beams_at(omni_x, omni_y, heading_rad, omni_fov_rad));
     if (sides_see) {
       for (const double side : {1.0, -1.0}) {
-        const double yaw = heading_rad + side * 35.0 * pi / 180;
+        const double yaw = heading_rad + side * side_yaw_deg * pi / 180;
         const auto beams = beams_at(x_mm + radius_mm * std::cos(yaw),
-                                    y_mm + radius_mm * std::sin(yaw), yaw, 100.0 * pi / 180);
+                                    y_mm + radius_mm * std::sin(yaw), yaw, side_fov_deg * pi / 180);
         (side > 0 ? f.ir_left : f.ir_right) = home_base_character(beams);
       }
     }
@@ -174,13 +176,40 @@ TEST(DockingLineup, ASweepBegunBlindEndsOnceBothSideArcsAreWholeThenFacesTheEmit
   EXPECT_NEAR(deg(wrap(robot.heading_rad - robot.bearing_to_emitter())), 0.0, 6.0);
 }
 
-// A side receiver that sees the dock at the start may be in the middle of its arc: the
-// sweep goes the whole turn, so that the arc is whole in it.
-TEST(DockingLineup, ASweepBegunWithASideReceiverSeeingTheDockTurnsAWholeTurn) {
+// One side receiver seeing the dock at the start: the sweep spins towards it, and the dock
+// passes from that receiver's field into the other's. Midway between the other's first
+// sighting and the first one's last is the bearing, whatever the receivers' yaw and field of
+// view (the plugin assumes 35° and 100°), so the sweep ends there, not after a whole turn.
+TEST(DockingLineup, ASweepBegunWithOneSideReceiverSeeingEndsOnTheArcsInnerEdges) {
+  const std::pair<double, double> yaw_fov_deg[] = {
+      {35.0, 100.0}, {20.0, 100.0}, {50.0, 100.0}, {35.0, 60.0}, {35.0, 140.0}};
+  for (const auto& [yaw, fov] : yaw_fov_deg) {
+    for (const double side : {1.0, -1.0}) {
+      PluginRig rig("docking");
+      FakeDock robot{1200, 0, 0.0};
+      robot.side_yaw_deg = yaw;
+      robot.side_fov_deg = fov;
+      // The dock 50° off to one side (outside the other receiver's field at every yaw here).
+      robot.heading_rad = robot.bearing_to_emitter() - side * 50.0 * pi / 180;
+      const auto f = robot.frame();
+      ASSERT_NE(f.ir_left.dock().any(), f.ir_right.dock().any()) << yaw << " " << fov;
+      const auto seen = sweep_from_here(rig, robot);
+      ASSERT_TRUE(seen.sampled) << yaw << " " << fov << " " << side;
+      EXPECT_EQ(seen.spin_sign, side) << yaw << " " << fov << " " << side;
+      EXPECT_LT(seen.turned_deg, 150.0) << yaw << " " << fov << " " << side;
+      EXPECT_NEAR(deg(wrap(robot.heading_rad - robot.bearing_to_emitter())), 0.0, 4.0)
+          << yaw << " " << fov << " " << side;
+    }
+  }
+}
+
+// Both side receivers seeing the dock at the start: either may be in the middle of its arc,
+// so the sweep goes the whole turn, and the arcs are whole in it.
+TEST(DockingLineup, ASweepBegunWithBothSideReceiversSeeingTurnsAWholeTurn) {
   PluginRig rig("docking");
-  FakeDock robot{1200, 250, 0.0};
-  robot.heading_rad = robot.bearing_to_emitter() + 20.0 * pi / 180;  // the right one sees it
-  ASSERT_TRUE(robot.frame().ir_right.dock().any());
+  FakeDock robot{1200, 0, 0.0};
+  robot.heading_rad = robot.bearing_to_emitter() + 5.0 * pi / 180;
+  ASSERT_TRUE(robot.frame().ir_left.dock().any() && robot.frame().ir_right.dock().any());
   const auto seen = sweep_from_here(rig, robot);
   ASSERT_TRUE(seen.sampled);
   EXPECT_GE(seen.turned_deg, 360.0);

@@ -168,5 +168,52 @@ TEST(SweepRecord, AOneTickDropoutAtTheStartIsNotBegunBlind) {
   EXPECT_LT(spin_until_arcs_whole(r, 1.0, 1.0 + encoder_step_rad / 2), 0.0);
 }
 
+// Spun from heading 0 with the left receiver seeing the dock where `left` holds and the
+// right where `right` does, until the record gives the inner edges' bearing: that bearing,
+// or NaN after one turn.
+template <class Left, class Right>
+double spin_until_inner_edges(Left left, Right right) {
+  SweepRecord r;
+  r.start(0.0);
+  for (double h = 0.0; h < 2.0 * pi; h += encoder_step_rad) {
+    r.add(h, {.left = left(h), .right = right(h)});
+    if (const auto bearing = r.inner_edges_bearing()) return *bearing;
+  }
+  return std::nan("");
+}
+
+constexpr double degree = pi / 180;
+
+// The Create 2's side receivers (35° yaw, 100° fields) with the dock at heading `dock`: the
+// left sees it for headings dock - 85°..dock + 15°, the right for dock - 15°..dock + 85°.
+auto left_sees(double dock) {
+  return [dock](double h) { return within(h, dock - 35 * degree, 50 * degree); };
+}
+auto right_sees(double dock) {
+  return [dock](double h) { return within(h, dock + 35 * degree, 50 * degree); };
+}
+
+TEST(SweepRecord, TheLeftSeeingAtTheStartAndTheRightNotTheInnerEdgesGiveTheBearing) {
+  const double dock = 50 * degree;
+  EXPECT_NEAR(spin_until_inner_edges(left_sees(dock), right_sees(dock)), dock,
+              2 * encoder_step_rad);
+}
+
+TEST(SweepRecord, BothSeeingAtTheStartGiveNoInnerEdges) {
+  const double dock = 5 * degree;
+  EXPECT_TRUE(std::isnan(spin_until_inner_edges(left_sees(dock), right_sees(dock))));
+}
+
+// The left's arc ends, it sees again (a reflection, a second arc), and only then the right
+// begins: which of the left's ends is the inner edge is not known.
+TEST(SweepRecord, AFirstReceiverSeeingAgainBeforeTheOtherBeginsGivesNoInnerEdges) {
+  const auto left = [](double h) { return h < 20 * degree || within(h, 55 * degree, 5 * degree); };
+  const auto right = [](double h) { return within(h, 95 * degree, 25 * degree); };
+  EXPECT_TRUE(std::isnan(spin_until_inner_edges(left, right)));
+  // Without the second sighting, the same edges give a bearing midway (45°).
+  const auto left_once = [](double h) { return h < 20 * degree; };
+  EXPECT_NEAR(spin_until_inner_edges(left_once, right), 45 * degree, 2 * encoder_step_rad);
+}
+
 }  // namespace
 }  // namespace behave::plugins
