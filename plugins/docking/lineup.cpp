@@ -226,8 +226,9 @@ std::optional<Proposal> Lineup::sweep(const Context& ctx) {
                  .omni = omni_.any(),
                  .omni_buoy = omni_.red_buoy || omni_.green_buoy});
   const Proposal spin{DriveCommand::spin(sweep_dir_ * s_.sweep_mm_s), "sweep_for_dock"};
-  const auto inner = sweep_.turned_once(h) ? std::nullopt : sweep_.inner_edges_bearing();
+  std::optional<double> inner;  // the bearing from the arcs' inner edges, before one turn
   if (!sweep_.turned_once(h)) {
+    inner = sweep_.inner_edges_bearing();
     if (!inner && !sweep_.side_arcs_whole()) return spin;
   } else {
     if (!sweep_.decided()) {

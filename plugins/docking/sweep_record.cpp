@@ -85,9 +85,7 @@ void SweepRecord::track(Receiver r, bool on, double heading_rad) {
     // an arc that runs on across it; any later arc began in the sweep (no clean edge needed).
     run.began_seeing =
         run.began_seeing || (on && run.changes == 0 && run.held_before < blind_ticks);
-    if (on && !run.rose) run.rose_at = run.changed_at;
-    run.rose = run.rose || on;
-    ++run.changes;
+    if (run.changes++ == 0) run.rose_at = run.changed_at;  // off at first: a change is a rise
   }
   if (run.on && run.changes == 1 && run.held >= on_after_rising) run.rise_held = true;
   if (run.edge_told) return;
@@ -95,11 +93,8 @@ void SweepRecord::track(Receiver r, bool on, double heading_rad) {
                             : run.held >= off_after_falling && run.held_before >= on_before_falling;
   if (!clean) return;
   run.edge_told = true;
-  if (!run.on && run.rose) ++run.whole_arcs;
-  if (!run.on && !run.fell) {
-    run.fell = true;
-    run.fell_at = run.changed_at;
-  }
+  // Every fall follows a rise (each run starts off), so each clean one ends a whole arc.
+  if (!run.on && run.whole_arcs++ == 0) run.fell_at = run.changed_at;
   on_edge({r, run.on, run.changed_at});
 }
 
@@ -131,7 +126,8 @@ std::optional<double> SweepRecord::inner_edges_bearing() const {
   const auto& seeing = runs_[static_cast<int>(Receiver::left)];
   const auto& blind = runs_[static_cast<int>(Receiver::right)];
   // The seeing one came on at the start and went off once since (changes: on, then off).
-  if (!seeing.began_on || !seeing.fell || seeing.on || seeing.changes != 2) return std::nullopt;
+  if (!seeing.began_on || seeing.whole_arcs == 0 || seeing.on || seeing.changes != 2)
+    return std::nullopt;
   if (blind.began_seeing || !blind.rise_held) return std::nullopt;
   if (std::abs(seeing.fell_at - blind.rose_at) > max_inner_edges_apart_rad) return std::nullopt;
   return (seeing.fell_at + blind.rose_at) / 2.0;

@@ -99,11 +99,9 @@ class SweepRecord {
     bool began_on = false;        // the sweep's first state (debounced) was on
     int changes = 0;              // debounced changes of state in the sweep
     bool began_seeing = false;    // on at the start, or within blind_ticks of it
-    bool rose = false;            // came on in the sweep
-    int whole_arcs = 0;           // arcs it came on for, since ended by a clean falling edge
-    double rose_at = 0.0;         // where it first came on (when rose)
+    int whole_arcs = 0;           // arcs ended by a clean falling edge, the first at fell_at
+    double rose_at = 0.0;         // where it first came on (once changes > 0)
     bool rise_held = false;       // and held on_after_rising ticks then
-    bool fell = false;            // a clean falling edge seen, the first at fell_at
     double fell_at = 0.0;
   };
   static constexpr std::size_t capacity = 4096;  // ticks; a slow full turn is ~800
