@@ -107,8 +107,8 @@ Proposal Lineup::sweep_again(Label action, double dir) {
 }
 
 void Lineup::start_sweep(double dir) {
-  // One side receiver seeing the dock: towards it, the sweep can end on the two arcs' inner
-  // edges (inner_edges_bearing), a quarter of a turn, where the other way round is a whole.
+  // One side receiver seeing the dock: towards it, the sweep ends on the two arcs' inner
+  // edges (inner_edges_bearing) within a quarter of a turn; the other way round, a whole.
   if (left_.any() != right_.any()) dir = left_.any() ? 1.0 : -1.0;
   ++sweeps_;
   phase_ = Phase::sweep;

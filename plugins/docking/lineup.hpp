@@ -7,11 +7,11 @@
 // bumps the dock's body; the contacts need the robot within ±35 mm and ±20° of the line.
 //
 //   sweep     spin a full turn, noting at which headings (encoder odometry) each side
-//             receiver sees the dock, or less: once both side receivers, blind at the
-//             start, have each seen a whole arc, or, one seeing at the start, on the two
-//             arcs' inner edges (sweep_record.hpp); it spins towards the receiver that sees,
-//             or after crossing or orbiting towards the side the dock is on; the emitter
-//             lies midway between the two arcs (or
+//             receiver sees the dock, or less: it spins towards the receiver that sees,
+//             or after crossing or orbiting towards the side the dock is on, and ends on
+//             the two arcs' inner edges, midway between which the emitter lies (or once
+//             both arcs are whole: sweep_record.hpp); after a whole turn it lies midway
+//             between the two arcs (or
 //             side_yaw from the one arc when parallax hides the other receiver); with
 //             no side arc, the omni arc's middle: a colour in it → close in along it, the
 //             force field alone → face it and sample (an orbit, not into the dock's wall);
@@ -145,8 +145,8 @@ class Lineup {
   // Stops for this tick and starts a new sweep from here, spinning `dir` (+1 CCW, -1 CW).
   Proposal sweep_again(Label action, double dir = 1.0);
   // From beside the line or round the dock, where the dock lies to the side it crossed or
-  // orbited away from: spinning that way, the sweep sees both side arcs whole in about 200°
-  // (side_arcs_whole) instead of going round the long way first.
+  // orbited away from: spinning that way, the sweep reaches the arcs' inner edges in about
+  // 110° instead of going round the long way first.
   Proposal sweep_towards_dock(Label action) { return sweep_again(action, -crossing_.dir); }
   void start_sweep(double dir = 1.0);
   void on_bump(const SensorFrame& f);

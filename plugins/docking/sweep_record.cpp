@@ -125,10 +125,10 @@ bool SweepRecord::side_arcs_whole() const {
 std::optional<double> SweepRecord::inner_edges_bearing() const {
   const auto& seeing = runs_[static_cast<int>(Receiver::left)];
   const auto& blind = runs_[static_cast<int>(Receiver::right)];
-  // The seeing one came on at the start and went off once since (changes: on, then off).
-  if (!seeing.began_on || seeing.whole_arcs == 0 || seeing.on || seeing.changes != 2)
-    return std::nullopt;
-  if (blind.began_seeing || !blind.rise_held) return std::nullopt;
+  // The first has seen one arc (from the start or not) and its end: on, then off, cleanly.
+  if (seeing.whole_arcs == 0 || seeing.on || seeing.changes != 2) return std::nullopt;
+  // The other began blind, and began seeing after the first did.
+  if (blind.began_seeing || !blind.rise_held || blind.rose_at < seeing.rose_at) return std::nullopt;
   if (std::abs(seeing.fell_at - blind.rose_at) > max_inner_edges_apart_rad) return std::nullopt;
   return (seeing.fell_at + blind.rose_at) / 2.0;
 }

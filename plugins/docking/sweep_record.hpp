@@ -52,12 +52,13 @@ class SweepRecord {
   // alike). One turn from a start 90° off the dock is then about 200° (1.5 s shorter), and
   // the turn back to face it 110° instead of 90° after a whole one.
   bool side_arcs_whole() const;
-  // The left receiver (in the sweep's frame: the one on the side it spins towards) saw the
-  // dock at the start and the right one did not: the turn carries the dock from the left's
-  // field into the right's. The right's first sighting and the left's last lie on either
-  // side of the dock's bearing, as far as the receivers' yaws are alike (their fields overlap
-  // there, or leave a gap, by |fov/2 - yaw| each side), so the bearing is midway between
-  // them, whatever the yaw and field of view: about 90° of turn, not a whole one.
+  // Spinning towards the dock (in the sweep's frame, to the left), the turn carries it from
+  // the left receiver's field into the right's. Once the left's arc (seen from the start or
+  // not) has ended and the right, blind at the start, has begun seeing it, the right's first
+  // sighting and the left's last lie either side of the bearing, as far as the receivers
+  // are alike (their fields overlap there, or leave a gap, by |fov/2 - yaw| each side): the
+  // bearing is midway between them, whatever the yaw and field of view, and the rest of
+  // the turn is not needed.
   std::optional<double> inner_edges_bearing() const;
   // Once turned once, told the turn that faces the dock by the record so far (positive:
   // on, past where the sweep began): whether to go on for the first edge's return.

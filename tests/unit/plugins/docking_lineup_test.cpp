@@ -163,17 +163,20 @@ SweepSeen sweep_from_here(PluginRig& rig, FakeDock& robot) {
   return seen;
 }
 
-// Side receivers blind at the start: once each has seen its arc begin and end, the rest of
-// the turn adds nothing to the bearing, and the sweep ends there.
-TEST(DockingLineup, ASweepBegunBlindEndsOnceBothSideArcsAreWholeThenFacesTheEmitter) {
+// Side receivers blind at the start: the first arc passes whole and the other receiver
+// begins to see; the first's end and the other's start are the two inner edges, either side
+// of the bearing, and the sweep ends there.
+TEST(DockingLineup, ASweepBegunBlindEndsOnTheArcsInnerEdgesThenFacesTheEmitter) {
   PluginRig rig("docking");
   FakeDock robot{1200, 250, pi / 2};  // in the red lobe only, the dock 103° to the left
+  ASSERT_FALSE(robot.frame().ir_left.dock().any() || robot.frame().ir_right.dock().any());
   const auto seen = sweep_from_here(rig, robot);
   ASSERT_TRUE(seen.sampled);
-  // The right receiver's arc ends 103 + 35 + 50 = 188° into the turn, confirmed 26° later.
-  EXPECT_GT(seen.turned_deg, 188.0);
-  EXPECT_LT(seen.turned_deg, 250.0);
-  EXPECT_NEAR(deg(wrap(robot.heading_rad - robot.bearing_to_emitter())), 0.0, 6.0);
+  // The left receiver's arc ends 103 + 15 = 118° into the turn, confirmed 26° later; a whole
+  // arc from the right one as well would take until 188° and more.
+  EXPECT_GT(seen.turned_deg, 118.0);
+  EXPECT_LT(seen.turned_deg, 170.0);
+  EXPECT_NEAR(deg(wrap(robot.heading_rad - robot.bearing_to_emitter())), 0.0, 4.0);
 }
 
 // One side receiver seeing the dock at the start: the sweep spins towards it, and the dock

@@ -199,6 +199,12 @@ TEST(SweepRecord, TheLeftSeeingAtTheStartAndTheRightNotTheInnerEdgesGiveTheBeari
               2 * encoder_step_rad);
 }
 
+TEST(SweepRecord, BothBlindAtTheStartTheFirstArcsEndAndTheOthersStartGiveTheBearing) {
+  const double dock = 120 * degree;
+  EXPECT_NEAR(spin_until_inner_edges(left_sees(dock), right_sees(dock)), dock,
+              2 * encoder_step_rad);
+}
+
 TEST(SweepRecord, BothSeeingAtTheStartGiveNoInnerEdges) {
   const double dock = 5 * degree;
   EXPECT_TRUE(std::isnan(spin_until_inner_edges(left_sees(dock), right_sees(dock))));
