@@ -113,7 +113,7 @@ void Lineup::start_sweep(double dir) {
   ++sweeps_;
   phase_ = Phase::sweep;
   sweep_dir_ = dir;
-  sweep_.start(sweep_dir_ * heading());
+  sweep_.start(heading(), sweep_dir_);
 }
 
 void Lineup::on_bump(const SensorFrame& f) {
@@ -218,11 +218,9 @@ std::optional<double> Lineup::dock_bearing(const SweepArcs& arcs) const {
 }
 
 std::optional<Proposal> Lineup::sweep(const Context& ctx) {
-  // h: the heading in the sweep's frame, which turns positive (sweep_dir_).
-  const double h = sweep_dir_ * heading();
-  const bool ccw = sweep_dir_ > 0;
-  sweep_.add(h, {.left = (ccw ? left_ : right_).any(),
-                 .right = (ccw ? right_ : left_).any(),
+  const double h = heading();
+  sweep_.add(h, {.left = left_.any(),
+                 .right = right_.any(),
                  .omni = omni_.any(),
                  .omni_buoy = omni_.red_buoy || omni_.green_buoy});
   const Proposal spin{DriveCommand::spin(sweep_dir_ * s_.sweep_mm_s), "sweep_for_dock"};
@@ -231,16 +229,13 @@ std::optional<Proposal> Lineup::sweep(const Context& ctx) {
     inner = sweep_.inner_edges_bearing();
     if (!inner && !sweep_.side_arcs_whole()) return spin;
   } else {
-    if (!sweep_.decided()) {
-      const auto so_far = dock_bearing(sweep_.arcs());
-      sweep_.decide(so_far ? sweep_.encoder_turn_to(h, *so_far) : 0.0);
-    }
+    if (!sweep_.decided()) sweep_.decide(h, dock_bearing(sweep_.arcs()));
     if (sweep_.waiting(h)) return spin;
   }
   const auto arcs = sweep_.arcs();
   const auto bearing = inner ? inner : dock_bearing(arcs);
   if (!bearing) return rest(ctx);
-  bearing_ = heading() + sweep_dir_ * sweep_.encoder_turn_to(h, *bearing);
+  bearing_ = h + sweep_.encoder_turn_to(h, *bearing);
   if (!arcs.left() && !arcs.right()) {
     approach_heading_ = bearing_;
     if (!arcs.omni_buoy) {

@@ -205,8 +205,7 @@ class Lineup {
   // A wall beside the robot (its light bumps), on the left and on the right: an orbit
   // round the dock starts away from it, not into it.
   bool wall_left_ = false, wall_right_ = false;
-  // The sweep under way, or the last one, kept in its own frame: headings times sweep_dir_,
-  // and left and right swapped when it spins clockwise, so that it always turns positive.
+  // The sweep under way, or the last one, and its direction (1: counter-clockwise).
   SweepRecord sweep_;
   double sweep_dir_ = 1.0;
   ReversalGuard reversal_guard_;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace behave::plugins {
 namespace {
@@ -46,9 +47,10 @@ constexpr int confirm_allowance_ticks = off_after_falling + change_ticks;
 
 }  // namespace
 
-void SweepRecord::start(double from_rad) {
+void SweepRecord::start(double from_rad, double dir) {
   log_.clear();
-  from_rad_ = from_rad;
+  dir_ = dir < 0.0 ? -1.0 : 1.0;
+  from_rad_ = own(from_rad);
   for (auto& r : runs_)
     r = Runs{};
   first_.reset();
@@ -57,7 +59,9 @@ void SweepRecord::start(double from_rad) {
   decided_ = waiting_ = false;
 }
 
-void SweepRecord::add(double heading_rad, Sighting seen) {
+void SweepRecord::add(double encoder_heading_rad, Sighting seen) {
+  const double heading_rad = own(encoder_heading_rad);
+  if (dir_ < 0.0) std::swap(seen.left, seen.right);  // the turn's side is the left
   if (log_.size() < capacity) log_.push_back({heading_rad, seen});
   track(Receiver::left, seen.left, heading_rad);
   track(Receiver::right, seen.right, heading_rad);
@@ -112,7 +116,7 @@ void SweepRecord::on_edge(const Edge& e) {
   scale_ = measured < max_slipping_scale ? measured : 1.0;
 }
 
-bool SweepRecord::turned_once(double heading_rad) const {
+bool SweepRecord::turned_once_own(double heading_rad) const {
   return heading_rad - from_rad_ >= turn;
 }
 
@@ -130,12 +134,15 @@ std::optional<double> SweepRecord::inner_edges_bearing() const {
   // The other began blind, and began seeing after the first did.
   if (blind.began_seeing || !blind.rise_held || blind.rose_at < seeing.rose_at) return std::nullopt;
   if (std::abs(seeing.fell_at - blind.rose_at) > max_inner_edges_apart_rad) return std::nullopt;
-  return (seeing.fell_at + blind.rose_at) / 2.0;
+  return own((seeing.fell_at + blind.rose_at) / 2.0);
 }
 
-void SweepRecord::decide(double forward_turn_rad) {
+void SweepRecord::decide(double heading_rad, std::optional<double> bearing_rad) {
   decided_ = true;
   if (!first_ || log_.empty()) return;
+  // The turn on to the dock: positive when it lies on, past where the sweep began.
+  const double forward_turn_rad =
+      bearing_rad ? encoder_turn_own(own(heading_rad), own(*bearing_rad)) : 0.0;
   // Both ends debounced alike: a one-tick glimpse at the start is no state to end in.
   const bool consistent = std::all_of(std::begin(runs_), std::end(runs_),
                                       [](const Runs& r) { return r.began_on == r.on; });
@@ -146,25 +153,25 @@ void SweepRecord::decide(double forward_turn_rad) {
              (forward_turn_rad > 0.0 && lead <= forward_turn_rad + lead_past_the_turn_rad);
 }
 
-bool SweepRecord::waiting(double heading_rad) const {
+bool SweepRecord::waiting_own(double heading_rad) const {
   if (!waiting_ || back_) return false;
   const double per_tick = (heading_rad - from_rad_) / static_cast<double>(log_.size());
   return heading_rad - first_->heading_rad <= max_return + confirm_allowance_ticks * per_tick &&
          log_.size() < capacity;
 }
 
-double SweepRecord::true_heading(double heading_rad) const {
+double SweepRecord::true_own(double heading_rad) const {
   return from_rad_ + (heading_rad - from_rad_) * scale_;
 }
 
-double SweepRecord::encoder_turn_to(double heading_rad, double target_rad) const {
-  return std::remainder(target_rad - true_heading(heading_rad), turn) / scale_;
+double SweepRecord::encoder_turn_own(double heading_rad, double target_rad) const {
+  return std::remainder(target_rad - true_own(heading_rad), turn) / scale_;
 }
 
 SweepArcs SweepRecord::arcs() const {
   SweepArcs a;
   for (const auto& l : log_) {
-    const double h = true_heading(l.heading_rad);
+    const double h = true_own(l.heading_rad);
     if (h - from_rad_ >= turn) break;  // one true turn: the rest went round again
     const double c = std::cos(h), s = std::sin(h);
     if (l.seen.left) {
@@ -181,6 +188,13 @@ SweepArcs SweepRecord::arcs() const {
       ++a.omni_ticks;
       a.omni_buoy = a.omni_buoy || l.seen.omni_buoy;
     }
+  }
+  if (dir_ < 0.0) {  // back to the true frame: mirror the headings, unswap the receivers
+    std::swap(a.left_x, a.right_x);
+    std::swap(a.left_y, a.right_y);
+    a.left_y = -a.left_y;
+    a.right_y = -a.right_y;
+    a.omni_y = -a.omni_y;
   }
   return a;
 }

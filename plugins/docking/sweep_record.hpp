@@ -14,6 +14,10 @@
 // comes round again. The encoder turn between the two is one true turn, and it scales every
 // heading the sweep logged. Otherwise the sweep ends after one encoder turn, unscaled, as it
 // did before, at no cost in time.
+//
+// A sweep spins either way. Its record is kept in its own frame, where the turn is positive
+// (headings times the direction, and left and right swapped when clockwise), so the edge and
+// arc rules are written once; every heading and bearing in and out is in the robot's frame.
 #include <cstddef>
 #include <optional>
 #include <vector>
@@ -41,10 +45,12 @@ class SweepRecord {
  public:
   SweepRecord() { log_.reserve(capacity); }
 
-  void start(double from_rad);
+  // A sweep from encoder heading `from_rad`, spinning counter-clockwise (dir 1) or
+  // clockwise (dir -1).
+  void start(double from_rad, double dir = 1.0);
   // Each tick of the sweep: the encoder heading (unwrapped) and what was seen there.
   void add(double heading_rad, Sighting seen);
-  bool turned_once(double heading_rad) const;
+  bool turned_once(double heading_rad) const { return turned_once_own(own(heading_rad)); }
   // Both side receivers began the sweep blind and have each seen one whole arc since, with
   // nothing on now: those arcs give the bearing (dock_bearing uses the omni arc only when
   // there is no side arc), so the rest of the turn adds nothing. Turning back to it retraces
@@ -60,19 +66,22 @@ class SweepRecord {
   // bearing is midway between them, whatever the yaw and field of view, and the rest of
   // the turn is not needed.
   std::optional<double> inner_edges_bearing() const;
-  // Once turned once, told the turn that faces the dock by the record so far (positive:
-  // on, past where the sweep began): whether to go on for the first edge's return.
+  // Once turned once, at `heading_rad`, told the bearing the record gives so far (none:
+  // no bearing yet): whether to go on for the first edge's return.
   bool decided() const { return decided_; }
-  void decide(double forward_turn_rad);
+  void decide(double heading_rad, std::optional<double> bearing_rad);
   // Going on for it (until it comes round, or cannot any more).
-  bool waiting(double heading_rad) const;
+  bool waiting(double heading_rad) const { return waiting_own(own(heading_rad)); }
 
   // True turn per encoder turn, measured from an edge's return; 1 when not measured.
   double scale() const { return scale_; }
   // An encoder heading in the true frame (which agrees with it where the sweep began).
-  double true_heading(double heading_rad) const;
+  double true_heading(double heading_rad) const { return dir_ * true_own(own(heading_rad)); }
   // The encoder turn, from `heading_rad`, that faces true heading `target_rad`.
-  double encoder_turn_to(double heading_rad, double target_rad) const;
+  double encoder_turn_to(double heading_rad, double target_rad) const {
+    return dir_ * encoder_turn_own(own(heading_rad), own(target_rad));
+  }
+  // The arcs over one true turn, in the true frame.
   SweepArcs arcs() const;
 
  private:
@@ -107,10 +116,18 @@ class SweepRecord {
   };
   static constexpr std::size_t capacity = 4096;  // ticks; a slow full turn is ~800
 
+  // Everything below is in the sweep's own frame (see the top): `own` maps a heading into
+  // it and back (its own inverse).
+  double own(double heading_rad) const { return dir_ * heading_rad; }
+  bool turned_once_own(double heading_rad) const;
+  bool waiting_own(double heading_rad) const;
+  double true_own(double heading_rad) const;
+  double encoder_turn_own(double heading_rad, double target_rad) const;
   void track(Receiver r, bool on, double heading_rad);
   void on_edge(const Edge& e);
 
-  std::vector<Logged> log_;
+  std::vector<Logged> log_;  // own frame: own headings, left the receiver on the turn's side
+  double dir_ = 1.0;
   double from_rad_ = 0.0;
   Runs runs_[3];
   std::optional<Edge> first_;   // the first clean edge

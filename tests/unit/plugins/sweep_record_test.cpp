@@ -44,7 +44,8 @@ struct Spin {
       const bool glimpse = glimpse_at_start && tick == 0;
       r.add(encoder, {.left = seen || glimpse});
       if (r.turned_once(encoder)) {
-        if (!r.decided()) r.decide(forward_turn_rad);
+        // The bearing that lies forward_turn_rad on from here, by the record's scale.
+        if (!r.decided()) r.decide(encoder, r.true_heading(encoder) + forward_turn_rad * r.scale());
         if (!r.waiting(encoder)) return encoder;
       }
       encoder += encoder_step_rad;
@@ -171,11 +172,13 @@ TEST(SweepRecord, AOneTickDropoutAtTheStartIsNotBegunBlind) {
 // Spun from heading 0 with the left receiver seeing the dock where `left` holds and the
 // right where `right` does, until the record gives the inner edges' bearing: that bearing,
 // or NaN after one turn.
+// Spun clockwise (dir -1), the heading falls from 0 instead.
 template <class Left, class Right>
-double spin_until_inner_edges(Left left, Right right) {
+double spin_until_inner_edges(Left left, Right right, double dir = 1.0) {
   SweepRecord r;
-  r.start(0.0);
-  for (double h = 0.0; h < 2.0 * pi; h += encoder_step_rad) {
+  r.start(0.0, dir);
+  for (double turned = 0.0; turned < 2.0 * pi; turned += encoder_step_rad) {
+    const double h = dir * turned;
     r.add(h, {.left = left(h), .right = right(h)});
     if (const auto bearing = r.inner_edges_bearing()) return *bearing;
   }
@@ -203,6 +206,30 @@ TEST(SweepRecord, BothBlindAtTheStartTheFirstArcsEndAndTheOthersStartGiveTheBear
   const double dock = 120 * degree;
   EXPECT_NEAR(spin_until_inner_edges(left_sees(dock), right_sees(dock)), dock,
               2 * encoder_step_rad);
+}
+
+// Clockwise, the turn carries the dock from the right receiver's field into the left's;
+// the record mirrors that into its own frame and gives the bearing in the robot's.
+TEST(SweepRecord, SpinningClockwiseTheInnerEdgesGiveTheBearingInTheRobotsFrame) {
+  for (const double dock : {-50 * degree, -120 * degree}) {
+    EXPECT_NEAR(spin_until_inner_edges(left_sees(dock), right_sees(dock), -1.0), dock,
+                2 * encoder_step_rad)
+        << dock;
+  }
+  // The same dock spun towards the wrong way gives no inner edges: the right sees it first.
+  EXPECT_TRUE(
+      std::isnan(spin_until_inner_edges(left_sees(-50 * degree), right_sees(-50 * degree))));
+}
+
+TEST(SweepRecord, SpinningClockwiseTheArcsAreInTheRobotsFrame) {
+  SweepRecord r;
+  r.start(0.0, -1.0);
+  for (double h = 0.0; h > -2.0 * pi; h -= encoder_step_rad)
+    r.add(h, {.left = within(h, -1.2, 0.3), .right = within(h, -2.4, 0.3)});
+  const auto arcs = r.arcs();
+  EXPECT_NEAR(std::atan2(arcs.left_y, arcs.left_x), -1.2, 0.02);
+  EXPECT_NEAR(std::atan2(arcs.right_y, arcs.right_x), -2.4, 0.02);
+  EXPECT_NEAR(r.encoder_turn_to(-2.0 * pi, -1.2), -1.2, 1e-9);  // back the way it came
 }
 
 TEST(SweepRecord, BothSeeingAtTheStartGiveNoInnerEdges) {
