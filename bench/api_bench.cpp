@@ -5,9 +5,10 @@
 //      reply read to its newline and not parsed (as redis-benchmark reads redis's), beside
 //      redis GET of a value of the same size (bench/api_bench.sh);
 //   1. status requests per second and their latency, one client, back to back;
-//   2. the control loop's wake lateness with no clients, then with 64 watchers at the
-//      tick rate (all read by this program), from the daemon's own histogram (STATS).
-// With DAEMON_PID, also the daemon's CPU (user + system, of one core) in each window.
+//   2. the control loop's wake lateness, from the daemon's own histogram (STATS), with 64
+//      watchers at the tick rate (all read by this program) and with the same 64 connected
+//      and not watching, in alternating windows.
+// With DAEMON_PID, also the daemon's CPU (of one core) in each kind of window.
 //   bench_api SOCKET [SECONDS] [DAEMON_PID]
 #include <poll.h>
 #include <sys/socket.h>
@@ -15,8 +16,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <thread>
@@ -34,21 +37,22 @@ using SteadyClock = std::chrono::steady_clock;
 
 using behave::core::Histogram;
 
-// A process's user + system CPU time so far, in seconds (/proc/PID/stat, clock ticks).
+// A process's CPU time so far, in seconds: the sum of its threads' run time in
+// /proc/PID/task/*/schedstat (nanoseconds; utime and stime count 10 ms clock ticks, too
+// coarse for a few seconds at a few per cent).
 double cpu_s(long pid) {
   if (pid <= 0) return 0.0;
-  std::FILE* f = std::fopen(("/proc/" + std::to_string(pid) + "/stat").c_str(), "r");
-  if (!f) return 0.0;
-  char text[1024] = {};
-  const auto n = std::fread(text, 1, sizeof text - 1, f);
-  std::fclose(f);
-  const char* after_name = std::strrchr(text, ')');  // the name may hold spaces
-  if (n == 0 || !after_name) return 0.0;
-  unsigned long long utime = 0, stime = 0;
-  // Fields 3..13 skipped; 14 and 15 are utime and stime.
-  std::sscanf(after_name + 2, "%*c %*d %*d %*d %*d %*d %*u %*u %*u %*u %*u %llu %llu", &utime,
-              &stime);
-  return static_cast<double>(utime + stime) / static_cast<double>(::sysconf(_SC_CLK_TCK));
+  std::uint64_t ns = 0;
+  std::error_code ec;
+  for (const auto& task :
+       std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/task", ec)) {
+    std::FILE* f = std::fopen((task.path() / "schedstat").c_str(), "r");
+    if (!f) continue;
+    unsigned long long run_ns = 0;
+    if (std::fscanf(f, "%llu", &run_ns) == 1) ns += run_ns;
+    std::fclose(f);
+  }
+  return static_cast<double>(ns) / 1e9;
 }
 
 // The daemon's wake-lateness counts, by bucket of behave::core::Histogram (each STATS entry
@@ -148,6 +152,30 @@ void raw_status_rate(const std::string& socket, int count, std::chrono::seconds 
               reply_bytes);
 }
 
+// The windows of one kind (watchers on, or off), summed: the daemon's CPU, its wake
+// lateness and the watch messages delivered.
+constexpr int rounds = 8;
+struct Window {
+  double seconds = 0.0, cpu_s = 0.0;
+  std::vector<std::uint64_t> lateness = std::vector<std::uint64_t>(Histogram::bucket_count, 0);
+  std::uint64_t messages = 0;
+
+  void measure(ApiClient& c, long pid, std::chrono::milliseconds length,
+               const std::atomic<std::uint64_t>& received) {
+    const auto late_before = buckets(c);
+    const auto messages_before = received.load();
+    const double cpu_before = ::cpu_s(pid);
+    const auto start = SteadyClock::now();
+    std::this_thread::sleep_for(length);
+    cpu_s += ::cpu_s(pid) - cpu_before;
+    seconds += std::chrono::duration<double>(SteadyClock::now() - start).count();
+    messages += received.load() - messages_before;
+    const auto late_after = buckets(c);
+    for (std::size_t i = 0; i < lateness.size(); ++i)
+      lateness[i] += late_after[i] - late_before[i];
+  }
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -182,18 +210,11 @@ int main(int argc, char** argv) {
       latency_us[latency_us.size() / 2], latency_us[latency_us.size() * 99 / 100],
       latency_us.back());
 
-  const auto quiet_start = buckets(c);
-  const double quiet_cpu = cpu_s(daemon_pid);
-  std::this_thread::sleep_for(seconds);  // the measurement window itself
-  const double quiet_cpu_s = cpu_s(daemon_pid) - quiet_cpu;
-  const auto quiet_end = buckets(c);
-  report("wake lateness, no clients", quiet_start, quiet_end);
-
+  // The 64 watchers stay connected throughout; the windows alternate between all of them
+  // watching at the top rate and none, so a drift in the machine's load falls on both alike.
   std::vector<std::unique_ptr<ApiClient>> watchers;
-  for (int i = 0; i < 64; ++i) {
+  for (int i = 0; i < 64; ++i)
     watchers.push_back(std::make_unique<ApiClient>(socket));
-    watchers.back()->send({{"class", "watch"}, {"rate_hz", 1000}});  // capped at the tick rate
-  }
   std::atomic<bool> reading{true};
   std::atomic<std::uint64_t> received{0};
   std::thread reader([&] {
@@ -211,22 +232,37 @@ int main(int argc, char** argv) {
       }
     }
   });
-  std::this_thread::sleep_for(1s);  // let the watchers settle
-  const auto busy_start = buckets(c);
-  const double busy_cpu = cpu_s(daemon_pid);
-  std::this_thread::sleep_for(seconds);
-  const double busy_cpu_s = cpu_s(daemon_pid) - busy_cpu;
-  const auto busy_end = buckets(c);
+  const auto watch = [&](bool on) {
+    for (auto& w : watchers)
+      w->send(on ? json{{"class", "watch"}, {"rate_hz", 1000}}  // capped at the tick rate
+                 : json{{"class", "watch"}, {"enable", false}});
+    std::this_thread::sleep_for(300ms);  // let the change settle
+  };
+  Window quiet, busy;
+  const auto window = std::chrono::duration_cast<std::chrono::milliseconds>(seconds) / rounds;
+  for (int round = 0; round < rounds; ++round) {
+    quiet.measure(c, daemon_pid, window, received);
+    watch(true);
+    busy.measure(c, daemon_pid, window, received);
+    watch(false);
+  }
   reading = false;
   reader.join();
-  report("wake lateness, 64 watchers", busy_start, busy_end);
+  const std::vector<std::uint64_t> none(Histogram::bucket_count, 0);
+  report("wake lateness, no watchers", none, quiet.lateness);
+  report("wake lateness, 64 watchers", none, busy.lateness);
   std::printf("watch messages received: %llu (%.0f /s)\n",
-              static_cast<unsigned long long>(received.load()),
-              static_cast<double>(received.load()) / static_cast<double>(seconds.count() + 1));
+              static_cast<unsigned long long>(busy.messages),
+              static_cast<double>(busy.messages) / busy.seconds);
   if (daemon_pid > 0) {
-    const double window_s = static_cast<double>(seconds.count());
-    std::printf("daemon CPU, of one core: %.1f%% with no clients, %.1f%% with 64 watchers\n",
-                100.0 * quiet_cpu_s / window_s, 100.0 * busy_cpu_s / window_s);
+    const double added_s = busy.cpu_s / busy.seconds - quiet.cpu_s / quiet.seconds;
+    const auto messages = static_cast<double>(std::max<std::uint64_t>(busy.messages, 1));
+    std::printf(
+        "daemon CPU, of one core, %d alternating windows of %.1f s each: %.2f%% with no "
+        "watchers, %.2f%% with 64 watchers: %+.2f%% (%.2f us a message)\n",
+        rounds, quiet.seconds / rounds, 100.0 * quiet.cpu_s / quiet.seconds,
+        100.0 * busy.cpu_s / busy.seconds, 100.0 * added_s,
+        1e6 * added_s * busy.seconds / messages);
   }
   const auto stats = c.request({{"class", "stats"}});
   std::printf("api counters: %s\n", (*stats)["api"].dump().c_str());
