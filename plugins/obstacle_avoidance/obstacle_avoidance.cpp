@@ -7,6 +7,9 @@
 // between turning clockwise and counter-clockwise. Pinned (hit after hit in one small
 // place: a pocket, a wedge between two contacts 136° apart, where every turn or back-off
 // drives into the other contact) it retraces the path it came in by, out of the pocket.
+// A cliff still seen after the back-off (an edge met at a glancing angle) is backed away
+// from further, straight, the way the robot came: in Safe mode it trips to Passive if it
+// turns on the spot with a cliff seen, so the turn waits until the cliff sensors are clear.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -31,7 +34,7 @@ using behave::plugins::turn_time;
 using std::chrono::nanoseconds;
 
 enum class Side { left, right, both };
-enum class Phase { idle, back_off, rotate, retrace };
+enum class Phase { idle, back_off, clear_cliff, rotate, retrace };
 
 struct Settings {
   double back_off_speed_mm_s = 100.0;  // back_off_speed_mm_s
@@ -66,6 +69,8 @@ constexpr double retrace_gain = 2.5;
 constexpr double retrace_max_omega_rad_s = 1.2;
 // Odometry's drift since a drop was seen, allowed for when backing off towards it.
 constexpr double drop_margin_mm = 60.0;
+// Backing away from a cliff still seen goes at most this far.
+constexpr double clear_cliff_max_mm = 400.0;
 
 // Which side the hazard is on, if any.
 std::optional<Side> hazard_side(const behave::SensorFrame& f) {
@@ -123,12 +128,20 @@ class ObstacleAvoidance : public behave::Behaviour {
       }
     }
     if (phase_ == Phase::back_off && ctx.now >= phase_end_) {
-      // Still pressed after backing off: pinched (a wedge narrower behind than ahead), so
-      // the next back-off goes the other way.
-      if (side) back_sign_ = -back_sign_;
-      phase_ = Phase::rotate;
-      phase_end_ = ctx.now + rotate_time_;
+      if (back_sign_ < 0 && ctx.frame.any_cliff() && !a_drop_behind(ctx.now)) {
+        phase_ = Phase::clear_cliff;
+        clear_from_mm_ = odometry_.driven_mm();
+      } else {
+        // Still pressed after backing off: pinched (a wedge narrower behind than ahead), so
+        // the next back-off goes the other way.
+        if (side) back_sign_ = -back_sign_;
+        start_rotating(ctx.now);
+      }
     }
+    if (phase_ == Phase::clear_cliff &&
+        (!ctx.frame.any_cliff() || a_drop_behind(ctx.now) ||
+         odometry_.driven_mm() - clear_from_mm_ >= clear_cliff_max_mm))
+      start_rotating(ctx.now);
     if (phase_ == Phase::rotate && ctx.now >= phase_end_) {
       if (!side) back_sign_ = -1.0;  // free again
       phase_ = Phase::idle;
@@ -147,6 +160,8 @@ class ObstacleAvoidance : public behave::Behaviour {
       case Phase::back_off:
         return propose(DriveCommand::straight(back_sign_ * s_.back_off_speed_mm_s),
                        back_sign_ < 0 ? "back_off" : "push_out");
+      case Phase::clear_cliff:
+        return propose(DriveCommand::straight(-s_.back_off_speed_mm_s), "back_from_cliff");
       case Phase::rotate:
         return propose(DriveCommand::spin(turn_sign_ * s_.spin_speed_mm_s),
                        turn_sign_ > 0 ? "rotate_ccw" : "rotate_cw");
@@ -195,6 +210,11 @@ class ObstacleAvoidance : public behave::Behaviour {
     }
     phase_ = Phase::back_off;
     phase_end_ = ctx.now + seconds(s_.back_off_mm / s_.back_off_speed_mm_s);
+  }
+
+  void start_rotating(TimePoint now) {
+    phase_ = Phase::rotate;
+    phase_end_ = now + rotate_time_;
   }
 
   // Pinned: the last pinned_hits hits came within the window, all near here.
@@ -321,6 +341,7 @@ class ObstacleAvoidance : public behave::Behaviour {
   TimePoint phase_end_{};
   TimePoint last_end_{};
   nanoseconds rotate_time_{0};
+  double clear_from_mm_ = 0.0;  // odometry's distance driven when backing from a cliff began
   double turn_sign_ = 1.0;
   int repeats_ = 0;
   bool hazard_last_ = false;

@@ -245,6 +245,56 @@ TEST(ObstacleAvoidance, ABumpWithTheDropAheadOrFarAwayStillBacksOff) {
   EXPECT_EQ(rig.step(robot.frame(true)).value().action.view(), "back_off");
 }
 
+// An edge met at a glancing angle is still under a cliff sensor after the 40 mm back-off.
+// In Safe mode a turn on the spot with a cliff seen trips the robot to Passive, and it
+// stays there (nursery: 180 s between a toy and a dark rug): it backs on, straight, the way
+// it came, until the sensors are clear, and only then turns away.
+TEST(ObstacleAvoidance, ACliffStillSeenAfterTheBackOffIsBackedAwayFromStraightBeforeTurning) {
+  PluginRig rig("obstacle_avoidance");
+  Robot robot;
+  const double edge_cleared_at_mm = -150.0;  // the right cliff sensor clears 150 mm back
+  const auto frame = [&] {
+    auto f = robot.frame();
+    f.cliff_right = robot.x_mm > edge_cleared_at_mm;
+    return f;
+  };
+  auto p = rig.step(frame());
+  ASSERT_EQ(p.value().action.view(), "back_off");
+  for (int i = 0; i < 400 && robot.x_mm > edge_cleared_at_mm; ++i) {
+    robot.drive(p.value().drive);
+    const auto f = frame();
+    p = rig.step(f);
+    ASSERT_TRUE(p);
+    if (!f.cliff_right) break;
+    if (robot.x_mm < -45.0) {
+      EXPECT_EQ(p.value().action.view(), "back_from_cliff");
+    }
+    EXPECT_LT(p.value().drive.forward_mm_s(), 0.0);
+    EXPECT_DOUBLE_EQ(p.value().drive.turn_rate_rad_s(), 0.0);  // straight: Safe mode allows it
+  }
+  ASSERT_LE(robot.x_mm, edge_cleared_at_mm);
+  EXPECT_EQ(p.value().action.view(), "rotate_ccw");  // clear: away from the right
+}
+
+// Backing from a cliff that never clears (its edge runs on behind) stops after 400 mm.
+TEST(ObstacleAvoidance, BackingFromACliffThatStaysSeenEndsAfterFourHundredMillimetres) {
+  PluginRig rig("obstacle_avoidance");
+  Robot robot;
+  const auto frame = [&] {
+    auto f = robot.frame();
+    f.cliff_front_left = true;
+    return f;
+  };
+  auto p = rig.step(frame());
+  for (int i = 0; i < 1000 && p && p.value().action.view() != "rotate_cw"; ++i) {
+    robot.drive(p.value().drive);
+    p = rig.step(frame());
+  }
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p.value().action.view(), "rotate_cw");
+  EXPECT_NEAR(robot.x_mm, -440.0, 10.0);  // the 40 mm back-off, then 400 mm more
+}
+
 TEST(ObstacleAvoidance, RefusesImpossibleTurnBounds) {
   PluginRig rig("obstacle_avoidance", {{"min_turn_deg", 90.0}, {"max_turn_deg", 30.0}});
   EXPECT_FALSE(rig.status());
