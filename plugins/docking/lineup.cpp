@@ -112,8 +112,7 @@ void Lineup::start_sweep(double dir) {
   if (left_.any() != right_.any()) dir = left_.any() ? 1.0 : -1.0;
   ++sweeps_;
   phase_ = Phase::sweep;
-  sweep_dir_ = dir;
-  sweep_.start(heading(), sweep_dir_);
+  sweep_.start(heading(), dir);
 }
 
 void Lineup::on_bump(const SensorFrame& f) {
@@ -223,7 +222,7 @@ std::optional<Proposal> Lineup::sweep(const Context& ctx) {
                  .right = right_.any(),
                  .omni = omni_.any(),
                  .omni_buoy = omni_.red_buoy || omni_.green_buoy});
-  const Proposal spin{DriveCommand::spin(sweep_dir_ * s_.sweep_mm_s), "sweep_for_dock"};
+  const Proposal spin{DriveCommand::spin(sweep_.dir() * s_.sweep_mm_s), "sweep_for_dock"};
   std::optional<double> inner;  // the bearing from the arcs' inner edges, before one turn
   if (!sweep_.turned_once(h)) {
     inner = sweep_.inner_edges_bearing();

@@ -205,9 +205,7 @@ class Lineup {
   // A wall beside the robot (its light bumps), on the left and on the right: an orbit
   // round the dock starts away from it, not into it.
   bool wall_left_ = false, wall_right_ = false;
-  // The sweep under way, or the last one, and its direction (1: counter-clockwise).
-  SweepRecord sweep_;
-  double sweep_dir_ = 1.0;
+  SweepRecord sweep_;  // the sweep under way, or the last one
   ReversalGuard reversal_guard_;
   double bearing_ = 0.0, approach_heading_ = 0.0;
   // cross, back_to_near, recentre: onto the centre strip and back to its middle

@@ -48,6 +48,7 @@ class SweepRecord {
   // A sweep from encoder heading `from_rad`, spinning counter-clockwise (dir 1) or
   // clockwise (dir -1).
   void start(double from_rad, double dir = 1.0);
+  double dir() const { return dir_; }
   // Each tick of the sweep: the encoder heading (unwrapped) and what was seen there.
   void add(double heading_rad, Sighting seen);
   bool turned_once(double heading_rad) const { return turned_once_own(own(heading_rad)); }
