@@ -5,6 +5,7 @@
 # behave-sim received them (its echo's CLOCK_MONOTONIC stamps), RUNS times (default 10):
 # behaved with three stand-in behaviours (bench/lib.sh), start_mode = "auto".
 #   bench/startup_to_drive.sh [RUNS] [BUILD_DIR]
+# SIM_ARGS: more behave-sim serve flags (e.g. "--wire-both-ways --adapter-latency-ms 1").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${1:-10}
@@ -14,7 +15,7 @@ trap 'kill ${daemon_pid:-} ${sim_pid:-} 2>/dev/null || true; rm -rf "$dir"' EXIT
 results=()
 for _ in $(seq "$runs"); do
   "$build/sim/behave-sim" serve --world config/worlds/seed-arena.toml --link "$dir/create2" \
-    --echo > "$dir/sim.out" &
+    --echo ${SIM_ARGS:-} > "$dir/sim.out" &
   sim_pid=$!
   until grep -q device: "$dir/sim.out" 2>/dev/null; do sleep 0.05; done
   write_config "$build" "" > "$dir/behaved.toml"
@@ -37,6 +38,7 @@ for line in open(sys.argv[1]):
 print(f"{1000 * (drive - start):.1f}")
 PY
 )")
+  [ -n "${KEEP_ECHO:-}" ] && cp "$dir/sim.out" "$KEEP_ECHO"
   rm -f "$dir/sim.out"
 done
 printf '%s\n' "${results[@]}" | sort -n | python3 -c '

@@ -6,6 +6,7 @@ add_library(behave_oi STATIC
   src/command_reader.cpp
   src/decode.cpp
   src/frame_check.cpp
+  src/query_reply.cpp
   src/recording.cpp
   src/sensor_encode.cpp
   src/stream_copies.cpp

@@ -134,6 +134,12 @@ void RejectionCounts::add(const Rejection& r) {
 
 namespace behave::oi {
 
+Rejection SensorStream::prove(std::span<const std::uint8_t> payload, SensorFrame& decoded) {
+  if (const Rejection rejection = check_ranges(payload)) return rejection;
+  if (!decode_stream_payload(payload, decoded)) return {RejectKind::out_of_range, 0};
+  return plausibility_.check(decoded);
+}
+
 bool SensorStream::claims_hazard(std::span<const std::uint8_t> payload) {
   std::size_t offset = 0;
   while (offset < payload.size()) {

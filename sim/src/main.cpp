@@ -96,7 +96,8 @@ int main(int argc, char** argv) {
   serve->add_flag("--echo-frames", serve_options.echo_frames,
                   "print the CLOCK_MONOTONIC time each frame's last byte went out on stdout");
   serve->add_option("--trace-frames", serve_options.trace_frames_path,
-                    "write a digest of every frame sent here, one per line");
+                    "write a digest of every frame sent here, one per line (a query reply as the "
+                    "frame of its ids)");
   serve->add_flag("--wire-both-ways", serve_options.wire_both_ways,
                   "the host's bytes reach the robot at the 115200 wire rate too");
   serve

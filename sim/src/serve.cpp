@@ -274,6 +274,11 @@ int serve(Simulation& sim, const ServeOptions& options, const std::atomic<bool>&
     if (file)
       std::fprintf(file, "%016llx\n", static_cast<unsigned long long>(oi::frame_digest(frame)));
   });
+  if (frame_trace) {
+    sim.on_reply_sent([file = frame_trace.get()](std::span<const std::uint8_t> as_frame) {
+      std::fprintf(file, "%016llx\n", static_cast<unsigned long long>(oi::frame_digest(as_frame)));
+    });
+  }
   std::cout << "device: " << options.link_path << std::endl;
   if (options.echo) echo_commands(sim);
   std::size_t events_echoed = 0;

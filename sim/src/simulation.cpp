@@ -165,7 +165,9 @@ void Simulation::receive(std::span<const std::uint8_t> bytes) {
         was_reset = true;
         break;
       case OiEffect::query: {
-        const auto reply = oi::encode_query_reply(oi_.query_ids(), sense());
+        const SensorFrame sensed = sense();
+        const auto reply = oi::encode_query_reply(oi_.query_ids(), sensed);
+        if (reply_sink_) reply_sink_(oi::encode_stream_frame(oi_.query_ids(), sensed));
         send(reply);
         take_odometry_if_reported(oi_.query_ids());
         break;

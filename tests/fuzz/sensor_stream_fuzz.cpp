@@ -17,8 +17,9 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace behave;
   if (size < 3) return 0;
-  // The first byte picks the packet list (group 100, the default list once or twice), the
-  // second the chunk size, the third the pace.
+  // The first byte picks the packet list (group 100, the default list once or twice) and
+  // whether the start-up query's reply is awaited first, the second the chunk size, the
+  // third the pace.
   static const std::uint8_t group_100[] = {100};
   static const auto twice = oi::stream_request(oi::default_stream_packets, 2);
   const std::span<const std::uint8_t> ids =
@@ -28,6 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::size_t chunk = 1 + data[1] % 97;
   const auto pace = std::chrono::milliseconds(1 + data[2] % 40);
   oi::SensorStream stream(ids);
+  if ((data[0] / 3) % 2 == 1) stream.await_reply();
   const std::span<const std::uint8_t> bytes(data + 3, size - 3);
   TimePoint now{}, last_stamp{};
   std::uint64_t frames = 0;
@@ -49,6 +51,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         });
     if (fed.frames > 0 && frames == 0) std::abort();
   }
-  if (frames + stream.rejected().frames_rejected != stream.stats().frames) std::abort();
+  if (frames + stream.rejected().frames_rejected != stream.stats().frames + stream.replies().taken)
+    std::abort();
   return 0;
 }

@@ -35,8 +35,8 @@ using ::testing::IsEmpty;
 using ::testing::Not;
 using namespace std::chrono_literals;
 
-constexpr int op_start = 128, op_safe = 131, op_full = 132, op_stream = 148, op_drive_direct = 145,
-              op_stop = 173;
+constexpr int op_start = 128, op_safe = 131, op_full = 132, op_stream = 148, op_query_list = 149,
+              op_drive_direct = 145, op_stop = 173;
 
 bool drives(const Rx& rx, std::vector<int> data) {
   return rx.op == op_drive_direct && rx.data == data;
@@ -45,26 +45,34 @@ bool is_zero_drive(const Rx& rx) {
   return drives(rx, {0, 0, 0, 0});
 }
 
-// Start, the drive mode and the stream request go out together, so the robot is in Safe by
-// its first frame and the first drive can follow it.
-TEST(Daemon, StartsTheRobotWithStartSafeAndTheStreamBeforeAnyDrive) {
+// Start, the drive mode, a Query List and the stream request go out together, so the robot
+// is in Safe by the query's reply, which it answers at once: the first drive follows the
+// reply, before the stream's first frame (a period after the stream request) could be out.
+TEST(Daemon, StartsTheRobotWithStartSafeAQueryAndTheStreamAndDrivesOnTheReply) {
   DaemonRig rig(shipped_world("seed-arena"));
   ASSERT_TRUE(rig.ready());
   rig.start_daemon(rig.write_config(scripted_behaviour("drive", 100, 120)));
-  const auto first = rig.wait_for([](const Rx& rx) { return rx.op >= 0; });
+  const auto next_command = [&rig] {
+    return rig.wait_for([](const Rx& rx) { return rx.op >= 0; });
+  };
+  const auto first = next_command();
   ASSERT_TRUE(first);
   EXPECT_EQ(first->op, op_start);
-  const auto second = rig.wait_for([](const Rx& rx) { return rx.op >= 0; });
+  const auto second = next_command();
   ASSERT_TRUE(second);
   EXPECT_EQ(second->op, op_safe);
-  const auto stream = rig.wait_for([](const Rx& rx) { return rx.op >= 0; });
-  ASSERT_TRUE(stream);
-  EXPECT_EQ(stream->op, op_stream);
   // The default list twice, each packet by its own id: N, then the ids.
   std::vector<int> expected{static_cast<int>(2 * oi::default_stream_packets.size())};
   for (int copy = 0; copy < 2; ++copy)
     expected.insert(expected.end(), oi::default_stream_packets.begin(),
                     oi::default_stream_packets.end());
+  const auto query = next_command();
+  ASSERT_TRUE(query);
+  EXPECT_EQ(query->op, op_query_list);
+  EXPECT_EQ(query->data, expected);
+  const auto stream = next_command();
+  ASSERT_TRUE(stream);
+  EXPECT_EQ(stream->op, op_stream);
   EXPECT_EQ(stream->data, expected);
   // Zero drives may come first (a stop is repeated while not driving); the first moving
   // one comes with the robot in Safe, and no Start after it knocked it back to Passive.
@@ -74,9 +82,12 @@ TEST(Daemon, StartsTheRobotWithStartSafeAndTheStreamBeforeAnyDrive) {
   ASSERT_TRUE(next);
   EXPECT_EQ(next->op, op_drive_direct);
   EXPECT_EQ(next->mode, "safe");
+  // Simulated time, so a loaded machine cannot make it pass or fail: no stream frame exists
+  // before this, so only the reply can have been driven on.
+  EXPECT_LT(next->t, stream->t + 0.015) << "the first drive waited for the stream";
 }
 
-// In idle nothing asks for a drive mode: Start and the stream only.
+// In idle nothing asks for a drive mode: Start, the query and the stream only.
 TEST(Daemon, InIdleItSendsStartAndTheStreamButNoDriveMode) {
   DaemonRig rig(shipped_world("seed-arena"));
   rig.start_daemon(rig.write_config(scripted_behaviour("drive", 100, 120), "behaved.toml",
@@ -84,7 +95,10 @@ TEST(Daemon, InIdleItSendsStartAndTheStreamButNoDriveMode) {
   ASSERT_TRUE(rig.wait_for_op(op_start));
   const auto next = rig.wait_for([](const Rx& rx) { return rx.op >= 0; });
   ASSERT_TRUE(next);
-  EXPECT_EQ(next->op, op_stream);
+  EXPECT_EQ(next->op, op_query_list);
+  const auto after = rig.wait_for([](const Rx& rx) { return rx.op >= 0; });
+  ASSERT_TRUE(after);
+  EXPECT_EQ(after->op, op_stream);
 }
 
 TEST(Daemon, DrivesWhatTheWinningBehaviourProposesRightWheelFirst) {
@@ -106,7 +120,7 @@ TEST(Daemon, TheControlThreadWakesOnEachFrameAndWritesItsDrivesWhole) {
     if (!rx.event.empty()) return false;  // the simulator's own events, not commands
     if (rx.op == op_drive_direct) ++drives_seen;
     const bool known = rx.op == op_start || rx.op == op_safe || rx.op == op_full ||
-                       rx.op == op_stream || rx.op == op_drive_direct;
+                       rx.op == op_query_list || rx.op == op_stream || rx.op == op_drive_direct;
     if (!known || (rx.op == op_drive_direct && rx.data.size() != 4)) strange.push_back(rx.op);
     return drives_seen == 100;
   });

@@ -13,6 +13,7 @@ behave_unit_test(unit_oi
   oi/packets_test.cpp
   oi/packet_fields_test.cpp
   oi/frame_check_test.cpp
+  oi/query_reply_test.cpp
   oi/stream_copies_test.cpp
   oi/commands_test.cpp
   oi/command_reader_test.cpp

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <utility>
 
 #include "behave/io/device_claim.hpp"
 #include "behave/io/latency_timer.hpp"
@@ -104,7 +105,14 @@ SerialLink::Opened SerialLink::open() {
   retries_ = 0;
   stream_.expect(request_);
   last_frame_ = Clock::now();
-  request_stream();
+  // The start-up query goes with the first open only: a reopen follows a link lost or a
+  // stream stalled, and a robot whose stream stalls may still answer a query; one fresh
+  // frame a reopen would drive it on for a moment, again at every reopen.
+  const Query query = std::exchange(first_open_, false) ? Query::first : Query::none;
+  // What the robot sent before this open (an earlier daemon's stream) would be taken for
+  // the reply.
+  if (query == Query::first) ::tcflush(port_.native_handle(), TCIFLUSH);
+  request_stream(query);
   read();
   arm_watchdog();
   return Opened::yes;
@@ -112,13 +120,17 @@ SerialLink::Opened SerialLink::open() {
 
 // Start puts the OI in Passive from any mode, Off included; then the drive mode, if the
 // daemon means to drive, and the stream, so that the first frame can be driven on. The
-// mode manager corrects the mode from there once frames agree on it.
-void SerialLink::request_stream() {
+// mode manager corrects the mode from there once frames agree on it. At open, a Query List
+// of the stream's own list goes before the stream: the robot answers it at once, where the
+// stream's first frame comes a period after the request (15 ms), so the first drive can be
+// that much sooner.
+void SerialLink::request_stream(Query query) {
   ++counters_.stream_requests;
   send(oi::encode_start());
   if (settings_.mode_at_start) {
     if (auto mode = settings_.mode_at_start()) send(std::move(*mode));
   }
+  if (query == Query::first && stream_.await_reply()) send(oi::encode_query_list(request_));
   send(oi::encode_stream(request_));
 }
 
@@ -277,6 +289,10 @@ void SerialLink::take(std::span<const std::uint8_t> bytes) {
   }
   counters_.rejected = stream_.rejected();
   if (fed.copies_resampled) send_one_copy();
+  if (fed.reply_rejected)
+    spdlog::info(
+        "the reply to the start-up query (149) was not a proven frame (bytes lost, or sent "
+        "before it); the first stream frame is waited for instead");
   if (fed.frames > 0) {
     last_frame_ = arrived;
     retries_ = 0;
@@ -297,7 +313,8 @@ void SerialLink::arm_watchdog() {
              " requests");
         return;
       }
-      request_stream();  // a robot reset (Off, no stream) needs Start and the stream again
+      // A robot reset (Off, no stream) needs Start and the stream again.
+      request_stream(Query::none);
     }
     arm_watchdog();
   });

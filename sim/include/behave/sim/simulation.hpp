@@ -108,6 +108,11 @@ class Simulation {
   void on_frame_sent(std::function<void(std::span<const std::uint8_t>)> sink) {
     frame_sink_ = std::move(sink);
   }
+  // Called with every query reply laid out as the stream frame of the same ids would be, so
+  // that a host's trace of the frames it took can be matched against what was sent.
+  void on_reply_sent(std::function<void(std::span<const std::uint8_t>)> sink) {
+    reply_sink_ = std::move(sink);
+  }
 
  private:
   void physics_tick();
@@ -173,6 +178,7 @@ class Simulation {
   SimCounters counters_;
   CommandObserver observer_;
   std::function<void(std::span<const std::uint8_t>)> frame_sink_;
+  std::function<void(std::span<const std::uint8_t>)> reply_sink_;
   std::vector<std::uint8_t> odometry_ids_;  // the list odometry_reported_ is for
   OdometryReported odometry_reported_;
 };

@@ -99,7 +99,8 @@ class SerialLink {
   void reopen_after(std::chrono::milliseconds delay);
   void reopen();
   void lost(const std::string& why);
-  void request_stream();
+  enum class Query { none, first };
+  void request_stream(Query query);
   void send_one_copy();
   void trace(std::span<const std::uint8_t> payload);
   void read();
@@ -132,6 +133,7 @@ class SerialLink {
   LinkState state_ = LinkState::closed;
   Clock::time_point last_frame_{};
   int retries_ = 0;
+  bool first_open_ = true;  // the start-up query goes with it
   std::chrono::milliseconds backoff_{100};
   LinkCounters counters_;
   std::uint64_t generation_ = 0;      // bumps on every close: stale callbacks see a new value
