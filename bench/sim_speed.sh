@@ -5,6 +5,8 @@
 # simulated seconds per CPU second with --jobs 1 (per core), the wall-clock speed-up of
 # --jobs 2, and whether every trial's JSON is the same with 1 and with 2 jobs.
 #   bench/sim_speed.sh [TRIALS] [BUILD_DIR]
+# WORLDS: the world files (default config/worlds/*.toml; the held-out homes are
+# config/worlds/homes/*.toml).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 trials=${1:-40}
@@ -15,7 +17,7 @@ trap 'rm -rf "$work"' EXIT
 
 echo "| world | simulated | --jobs 1, CPU | per core | --jobs 1, wall | --jobs 2, wall | speed-up | per-seed JSON, 1 against 2 |"
 echo "|---|---|---|---|---|---|---|---|"
-for world in config/worlds/*.toml; do
+for world in ${WORLDS:-config/worlds/*.toml}; do
   name=$(basename "$world" .toml)
   for jobs in 1 2; do
     /usr/bin/time -o "$work/time-$jobs" -f "%U %S %e" "$sim" run --world "$world" \

@@ -378,7 +378,12 @@ void Daemon::act(const TickOutput& out) {
     }
     recorder_.decision(out, names_, written);
   }
-  if (out.send_drive && out.fresh) sense_to_act_.record(written - out.frame_stamp);
+  // A frame's first drive only: a deadline tick on a late frame's predecessor repeats the
+  // drive, and its age is the frame's lateness, not the time taken to act on it.
+  if (out.send_drive && out.fresh && out.frame_stamp != last_acted_frame_) {
+    sense_to_act_.record(written - out.frame_stamp);
+    last_acted_frame_ = out.frame_stamp;
+  }
   control_api_->answer(out.replies);
 }
 

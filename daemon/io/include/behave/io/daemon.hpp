@@ -100,6 +100,7 @@ class Daemon {
   std::vector<core::QuarantineRecord> persisted_;  // quarantines the store holds
   std::vector<TickOutput> drained_;                // one drain's outputs, reused
   core::Histogram sense_to_act_;                   // frame arrival to its drive being written
+  TimePoint last_acted_frame_{};                   // the stamp of the frame last driven on
   Recorder recorder_;
   std::uint64_t seed_ = 0;  // the controller's, for a recording's meta record // for the API's
                             // recording clients
