@@ -333,13 +333,17 @@ void Daemon::on_link(LinkState state, const std::string& why) {
   if (events_) events_->link(state, why);
 }
 
+// Readiness, then one read: a read armed again at once would first try the eventfd, find it
+// empty (EAGAIN) and only then wait, a wasted system call every tick.
 void Daemon::wait_for_outputs() {
-  wake_.async_read_some(asio::buffer(&wake_count_, sizeof wake_count_),
-                        [this](const boost::system::error_code& ec, std::size_t) {
-                          if (ec) return;
-                          drain_outputs();
-                          wait_for_outputs();
-                        });
+  wake_.async_wait(asio::posix::descriptor_base::wait_read,
+                   [this](const boost::system::error_code& ec) {
+                     if (ec) return;
+                     [[maybe_unused]] const auto n =
+                         ::read(wake_.native_handle(), &wake_count_, sizeof wake_count_);
+                     drain_outputs();
+                     wait_for_outputs();
+                   });
 }
 
 void Daemon::drain_outputs() {

@@ -233,8 +233,8 @@ void SerialLink::flushed_when_written(std::uint64_t handed) {
 }
 
 // One wake per frame: the tty holds the reader back (VMIN) until the bytes that can complete
-// the frame begun are there, and the wait is for readiness alone, so each wake is one read()
-// and never a read that finds nothing (EAGAIN).
+// the frame begun are there, and the wait is for readiness alone; then those bytes are read
+// with no wait between (read_promised), and never a read that finds nothing (EAGAIN).
 void SerialLink::read() {
   hold_until(stream_.bytes_to_complete());
   port_.async_read_some(
@@ -245,19 +245,39 @@ void SerialLink::read() {
           lost("link lost: " + ec.message());
           return;
         }
-        const auto n = ::read(port_.native_handle(), buffer_.data(), buffer_.size());
-        if (n < 0 && (errno == EAGAIN || errno == EINTR)) {
-          read();
+        const Read got = read_promised();
+        if (got.bytes > 0) take(std::span(buffer_.data(), got.bytes));
+        if (generation != generation_) return;  // what was taken closed the port
+        if (got.ended) {
+          lost(got.error == 0 ? std::string("link lost: end of file")
+                              : "link lost: " + std::string(std::strerror(got.error)));
           return;
         }
-        if (n <= 0) {
-          lost(n == 0 ? std::string("link lost: end of file")
-                      : "link lost: " + std::string(std::strerror(errno)));
-          return;
-        }
-        take(std::span(buffer_.data(), static_cast<std::size_t>(n)));
         read();
       });
+}
+
+// Linux's tty layer hands one read() at most 64 bytes while VMIN is over 64 (the n_tty
+// read continues past its 64-byte chunk only once VMIN bytes are copied), so a frame of 135
+// comes in three reads. Readiness promised VMIN bytes (one on what is not a tty): they are
+// read back to back, and no read is made past them.
+SerialLink::Read SerialLink::read_promised() {
+  const std::size_t promised = vmin_ > 0 ? vmin_ : 1;
+  Read got;
+  while (got.bytes < promised && got.bytes < buffer_.size()) {
+    const auto n =
+        ::read(port_.native_handle(), buffer_.data() + got.bytes, buffer_.size() - got.bytes);
+    if (n > 0) {
+      got.bytes += static_cast<std::size_t>(n);
+      continue;
+    }
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0 && errno == EAGAIN) break;  // fewer than promised after all: wait again
+    got.ended = true;
+    got.error = n == 0 ? 0 : errno;
+    break;
+  }
+  return got;
 }
 
 // Sets the tty's VMIN to `bytes` (at most 255, what a cc_t holds) when it changes. Not a tty

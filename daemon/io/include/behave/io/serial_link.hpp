@@ -104,6 +104,12 @@ class SerialLink {
   void send_one_copy();
   void trace(std::span<const std::uint8_t> payload);
   void read();
+  struct Read {
+    std::size_t bytes = 0;
+    bool ended = false;  // end of file or an error: the link is lost
+    int error = 0;       // errno, if an error
+  };
+  Read read_promised();
   void hold_until(std::size_t bytes);
   void take(std::span<const std::uint8_t> bytes);
   void write_next();
