@@ -11,6 +11,7 @@
 #include "behave/core/api_request.hpp"
 #include "behave/core/behaviour_set.hpp"
 #include "behave/core/decision_text.hpp"
+#include "behave/oi/opcodes.hpp"
 #include "behave/oi/sensor_stream.hpp"
 #include "behave/sim/recording_file.hpp"
 #include "behave/sim/run_command.hpp"
@@ -70,6 +71,12 @@ class DecisionReplay {
       frame_ = f;
       ++done_.frames;
     });
+  }
+
+  // The daemon's start-up Query List (149): its reply is the next bytes, as the daemon read them.
+  void to_robot(const oi::Record& r) {
+    if (!r.payload.empty() && r.payload[0] == static_cast<std::uint8_t>(oi::Opcode::query_list))
+      stream_.await_reply();
   }
 
   void request(const oi::Record& r) {
@@ -180,6 +187,9 @@ int replay_decisions_command(const RunOptions& o) {
         break;
       case oi::RecordKind::from_robot:
         if (meta_seen) replay.from_robot(*r);
+        break;
+      case oi::RecordKind::to_robot:
+        if (meta_seen) replay.to_robot(*r);
         break;
       case oi::RecordKind::request:
         replay.request(*r);

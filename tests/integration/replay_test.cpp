@@ -7,10 +7,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <poll.h>
+#include <sys/inotify.h>
 #include <termios.h>
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
@@ -227,6 +229,58 @@ TEST(SimReplay, ARecordedTrialReplaysInLockstepWithEveryDecisionTheSame) {
   EXPECT_GT(report["decisions"].get<int>(), 1000);  // 30 s at 66.7 Hz, or to the dock
   EXPECT_EQ(report["same"], report["decisions"]);
   std::filesystem::remove_all(dir);
+}
+
+// Waits (inotify on the file, bounded) until `path` holds a byte: a recorder has its first
+// records.
+bool wait_for_bytes(const std::string& path, std::chrono::milliseconds timeout) {
+  if (!test::wait_for_path(path, true, timeout)) return false;
+  const int watch = ::inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
+  ::inotify_add_watch(watch, path.c_str(), IN_MODIFY);
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  bool written = false;
+  while (!(written = std::filesystem::file_size(path) > 0)) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    pollfd p{watch, POLLIN, 0};
+    if (left.count() <= 0 || ::poll(&p, 1, static_cast<int>(left.count())) <= 0) break;
+    char events[4096];
+    while (::read(watch, events, sizeof events) > 0) {
+    }
+  }
+  ::close(watch);
+  return written;
+}
+
+// A recording begun before the robot was plugged in holds the start-up Query List and its
+// reply: the lockstep replay awaits the reply as the daemon did, so its first drive, on the
+// reply, is replayed too, and every decision is the same.
+TEST(SimReplay, ARecordingFromStartUpReplaysTheQueryReplyAsTheDaemonTookIt) {
+  DaemonRig rig(test::shipped_world("seed-arena"));
+  const auto config = rig.write_config(test::scripted_behaviour("drive", 100, 100));
+  const auto later = rig.dir() + "/plugged-in-later";
+  rig.start_daemon(config, {"--device", later});
+  ASSERT_TRUE(test::wait_for_path(rig.socket_path(), true, 10s));
+  const auto file = rig.dir() + "/from-start.bhr";
+  Process recorder(
+      {BEHAVE_CTL_BIN, "--socket", rig.socket_path(), "record", file, "--duration", "3"});
+  ASSERT_TRUE(wait_for_bytes(file, 10s)) << recorder.stderr_text();  // recording, no robot yet
+  std::filesystem::create_symlink(rig.dir() + "/create2", later);
+  ASSERT_EQ(recorder.wait_exit(30s), 0) << recorder.stderr_text();
+  const auto recorded = read_recording(file);
+  const auto commands = of_kind(recorded, oi::RecordKind::to_robot);
+  ASSERT_TRUE(std::any_of(commands.begin(), commands.end(), [](const oi::Record& r) {
+    return !r.payload.empty() && r.payload[0] == 149;
+  })) << "the recording began after the start-up query";
+  int code = -1;
+  const auto replayed = sim_run(
+      {"--replay", file, "--config", config, "--plugin-dir", BEHAVE_TEST_PLUGIN_DIR, "--json"},
+      code);
+  EXPECT_EQ(code, 0);
+  ASSERT_EQ(replayed.size(), 1U);
+  const auto report = nlohmann::json::parse(replayed[0]);
+  EXPECT_GT(report["decisions"].get<int>(), 100);
+  EXPECT_EQ(report["same"], report["decisions"]) << replayed[0];
 }
 
 TEST(SimReplay, ABehaviourChangedSinceTheRecordingShowsWhereItsDecisionsDiffer) {
