@@ -6,6 +6,7 @@
 # driving, against behave-sim on a pty. Needs strace (apt-get install strace). strace slows
 # each call; the counts, not the times, are the figure.
 #   bench/io_syscalls.sh [SECONDS] [BUILD_DIR]
+# KEEP_TRACE=FILE keeps strace's own output there.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-10}
@@ -21,8 +22,8 @@ daemon_pid=$!
 sleep 2
 # The serial port: the descriptor open on the pty's slave side.
 serial_fd=$(ls -l /proc/$daemon_pid/fd | awk '$NF ~ /^\/dev\/pts\// {print $(NF-2); exit}')
-timeout -s INT "$seconds" strace -f -qq -o "$dir/trace" -e trace=${TRACE_CALLS:-read,epoll_wait,ioctl} -p $daemon_pid || true
-[ -n "${KEEP_TRACE:-}" ] && cp "$dir/trace" "$KEEP_TRACE"; ls -l /proc/$daemon_pid/fd > "${KEEP_TRACE:-/dev/null}.fds" 2>/dev/null || true
+timeout -s INT "$seconds" strace -f -qq -o "$dir/trace" -e trace=read,epoll_wait,ioctl -p $daemon_pid || true
+if [ -n "${KEEP_TRACE:-}" ]; then cp "$dir/trace" "$KEEP_TRACE"; fi
 python3 - "$dir/trace" "$daemon_pid" "$serial_fd" <<'PY'
 import re, sys
 from collections import Counter

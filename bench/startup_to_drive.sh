@@ -5,7 +5,8 @@
 # behave-sim received them (its echo's CLOCK_MONOTONIC stamps), RUNS times (default 10):
 # behaved with three stand-in behaviours (bench/lib.sh), start_mode = "auto".
 #   bench/startup_to_drive.sh [RUNS] [BUILD_DIR]
-# SIM_ARGS: more behave-sim serve flags (e.g. "--wire-both-ways --adapter-latency-ms 1").
+# SIM_ARGS: more behave-sim serve flags (e.g. "--wire-both-ways --adapter-latency-ms 1");
+# KEEP_ECHO=FILE keeps the last run's behave-sim echo there.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${1:-10}
@@ -38,7 +39,7 @@ for line in open(sys.argv[1]):
 print(f"{1000 * (drive - start):.1f}")
 PY
 )")
-  [ -n "${KEEP_ECHO:-}" ] && cp "$dir/sim.out" "$KEEP_ECHO"
+  if [ -n "${KEEP_ECHO:-}" ]; then cp "$dir/sim.out" "$KEEP_ECHO"; fi
   rm -f "$dir/sim.out"
 done
 printf '%s\n' "${results[@]}" | sort -n | python3 -c '
