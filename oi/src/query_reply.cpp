@@ -8,25 +8,19 @@
 
 namespace behave::oi {
 
+// The sizes come from the packet table, as the stream parser's do: an unknown id, or a list
+// whose frame payload would not fit its N byte, awaits nothing.
 void QueryReply::expect(std::span<const std::uint8_t> ids) {
   ids_.assign(ids.begin(), ids.end());
-  sizes_.clear();
-  data_size_ = 0;
-  fits_ = true;
-  for (auto id : ids) {
-    const auto size = data_size(id);
-    if (!size) fits_ = false;
-    sizes_.push_back(size.value_or(0));
-    data_size_ += size.value_or(0);
-  }
-  fits_ = fits_ && data_size_ > 0 && data_size_ + ids_.size() <= payload_.size();
+  const auto payload = stream_payload_size(ids);
+  data_size_ = payload && *payload <= payload_.size() ? *query_reply_size(ids) : 0;
   awaiting_ = false;
   have_ = 0;
 }
 
 bool QueryReply::await() {
   have_ = 0;
-  awaiting_ = fits_;
+  awaiting_ = data_size_ > 0;
   return awaiting_;
 }
 
@@ -40,12 +34,13 @@ std::size_t QueryReply::take(std::span<const std::uint8_t> bytes) {
 
 std::span<const std::uint8_t> QueryReply::payload() {
   std::size_t at = 0, from = 0;
-  for (std::size_t i = 0; i < ids_.size(); ++i) {
-    payload_[at++] = ids_[i];
-    std::copy_n(data_.begin() + static_cast<long>(from), sizes_[i],
+  for (const auto id : ids_) {
+    const std::size_t size = *data_size(id);  // known: expect() took the list
+    payload_[at++] = id;
+    std::copy_n(data_.begin() + static_cast<long>(from), size,
                 payload_.begin() + static_cast<long>(at));
-    at += sizes_[i];
-    from += sizes_[i];
+    at += size;
+    from += size;
   }
   return {payload_.data(), at};
 }

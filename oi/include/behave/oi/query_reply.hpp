@@ -35,9 +35,7 @@ class QueryReply {
 
  private:
   std::vector<std::uint8_t> ids_;
-  std::vector<std::uint8_t> sizes_;  // each id's data bytes
-  std::size_t data_size_ = 0;
-  bool fits_ = false;  // ids and data within one frame's 255-byte payload
+  std::size_t data_size_ = 0;  // 0: the list cannot be laid out as one frame's payload
   bool awaiting_ = false;
   std::size_t have_ = 0;
   std::array<std::uint8_t, 255> data_{};
