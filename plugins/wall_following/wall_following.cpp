@@ -12,6 +12,7 @@
 #include <numbers>
 #include <random>
 
+#include "../common/doorways.hpp"
 #include "../common/turn_history.hpp"
 #include "../common/units.hpp"
 #include "../common/visit_map.hpp"
@@ -82,6 +83,13 @@ struct Settings {
   double round_mm_s = 150.0;       // round_mm_s: speed round a convex corner
   double round_radius_mm = 240.0;  // round_radius_mm: its radius (robot radius + the gap)
   double round_after_mm = 90.0;    // round_after_mm: driven on past the wall's end first
+  // through_deg: a wall's end rounded this far with no wall in sight is a doorway or a
+  // partition's end. The first time at each, go straight on through and cross what lies
+  // beyond (a room's middle, which a dock's beams reach into) rather than follow the wall
+  // round into it; 0: always round. doorway_known_mm: one this near a doorway gone through
+  // before is that one, rounded as before.
+  double through_deg = 90.0;
+  double doorway_known_mm = 600.0;
   PidGains side{1.2, 0.3, 0.08, 1.0, 2.0};   // kp, ki, kd on the normalised side signal
   PidGains front{2.5, 0.0, 0.15, 0.0, 2.0};  // kp, kd on the normalised front signal
   int oscillation_flips = 6;                 // oscillation_flips: this many turn reversals ...
@@ -152,6 +160,8 @@ class WallFollowing : public behave::Behaviour {
         .number("round_mm_s", s_.round_mm_s, {.above = 0, .max = 500})
         .number("round_radius_mm", s_.round_radius_mm, {.above = 0, .max = 5000})
         .number("round_after_mm", s_.round_after_mm, {.min = 0, .max = 1000})
+        .number("through_deg", s_.through_deg, {.min = 0, .max = round_max_deg})
+        .number("doorway_known_mm", s_.doorway_known_mm, {.min = 0, .max = 10000})
         .number("kp", s_.side.kp, {.min = 0, .max = 100})
         .number("ki", s_.side.ki, {.min = 0, .max = 100})
         .number("kd", s_.side.kd, {.min = 0, .max = 100})
@@ -179,6 +189,7 @@ class WallFollowing : public behave::Behaviour {
     if (const auto status = bind.status(); !status) return status;
     s_.left_side = side == "left";
     s_.side.output_limit = s_.front.output_limit = s_.max_turn_rad_s;
+    doorways_.set_known_mm(s_.doorway_known_mm);
     side_pid_ = Pid(s_.side);
     front_pid_ = Pid(s_.front);
     return {};
@@ -312,6 +323,7 @@ class WallFollowing : public behave::Behaviour {
     if (v.near) {
       last_near_ = ctx.now;
       near_at_mm_ = odometry_.driven_mm();
+      near_heading_rad_ = odometry_.heading_rad();
     }
     if (gave_up_the_search(v)) return drive(DriveCommand::straight(s_.speed_mm_s), "seek_wall");
     // The wall just ended beside the robot (a convex corner, a door jamb, a partition's
@@ -322,12 +334,14 @@ class WallFollowing : public behave::Behaviour {
     if (v.wall) rounding_ = false;
     if (!v.wall && !rounding_ && ctx.now - last_near_ < seconds(round_within_s)) {
       rounding_ = true;
+      through_decided_ = false;
       round_from_rad_ = odometry_.heading_rad();
     }
     // Round until the wall is seen again, or most of a full turn without it (then seek).
     if (rounding_ && std::abs(odometry_.heading_rad() - round_from_rad_) < radians(round_max_deg)) {
       side_pid_.reset();
       last_wall_ = ctx.now;  // still following: no seek meanwhile
+      if (at_a_new_doorway()) return go_through();
       search_from_rad_ = odometry_.heading_rad();
       if (odometry_.driven_mm() - near_at_mm_ < s_.round_after_mm)
         return drive(DriveCommand::straight(s_.round_mm_s), "round_corner");
@@ -357,6 +371,26 @@ class WallFollowing : public behave::Behaviour {
     const double v_mm_s =
         v.front > s_.front_stop ? 0.0 : s_.speed_mm_s * std::clamp(share, min_speed_share, 1.0);
     return turn(omega, v_mm_s, action);
+  }
+
+  // Rounded through_deg past a wall's end with nothing in sight, at a doorway not gone
+  // through before. Decided once a rounding, there: further round, the robot is elsewhere.
+  // The turn counts from the heading along the wall, before the fading signal turned the
+  // robot towards it: through_deg 90 crosses square to the wall.
+  bool at_a_new_doorway() {
+    if (s_.through_deg <= 0 || through_decided_ ||
+        std::abs(odometry_.heading_rad() - near_heading_rad_) < radians(s_.through_deg))
+      return false;
+    through_decided_ = true;
+    return doorways_.first_time_at(odometry_.x_mm(), odometry_.y_mm());
+  }
+  // Straight on across what lies beyond, as leaving does, until the next wall.
+  std::optional<Proposal> go_through() {
+    rounding_ = false;
+    phase_ = Phase::leave;
+    lost_old_wall_ = false;
+    reset_controllers();
+    return drive(DriveCommand::straight(s_.speed_mm_s), "through_doorway");
   }
 
   // Turning towards a wall that never comes back (a glimpse of one at an angle) circles on
@@ -546,10 +580,12 @@ class WallFollowing : public behave::Behaviour {
   behave::FrameInterval frame_interval_;  // the PIDs' rates take the robot's frame interval
   double frame_dt_s_ = 0.0;
   TimePoint last_wall_{};
-  TimePoint last_near_{};    // a wall last within about the followed distance
-  double near_at_mm_ = 0.0;  // and the odometry's distance driven then
-  bool rounding_ = false;    // round a wall's end, from this heading
+  TimePoint last_near_{};          // a wall last within about the followed distance
+  double near_at_mm_ = 0.0;        // and the odometry's distance driven then
+  double near_heading_rad_ = 0.0;  // and its heading: along the wall
+  bool rounding_ = false;          // round a wall's end, from this heading
   double round_from_rad_ = 0.0;
+  bool through_decided_ = false;  // this rounding has passed through_deg
   TimePoint escape_until_{};
   double escape_sign_ = 1.0;  // the timed turn's sense (CCW positive)
   behave::Label escape_label_ = "escape_corner";
@@ -571,6 +607,7 @@ class WallFollowing : public behave::Behaviour {
   behave::plugins::VisitMap visits_{visit_cell_mm};
   behave::plugins::WallMarks walls_;
   behave::plugins::TurnHistory turns_;
+  behave::plugins::Doorways doorways_;
   double left_at_mm_ = 0.0;  // odometry's travel when it last left a wall
   LightBumps lights_;
   std::array<TimePoint, 16> flips_{};

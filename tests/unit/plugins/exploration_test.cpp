@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Copyright (c) 2026, The behave authors
 // What the behaviours remember of where the robot has been: the visit map, the turn
-// history and the trail (plugins/common).
+// history, the trail and the doorways gone through (plugins/common).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <numbers>
 
+#include "../../plugins/common/doorways.hpp"
 #include "../../plugins/common/trail.hpp"
 #include "../../plugins/common/turn_history.hpp"
 #include "../../plugins/common/visit_map.hpp"
@@ -129,6 +130,30 @@ TEST(Trail, KeepsAPointEverySpacingAndFindsWhereItLeftAPlace) {
   for (int i = 0; i < 500; ++i)
     trail.add(3000.0 + 100.0 * i, 0.0);
   EXPECT_EQ(trail.size(), Trail::capacity);  // bounded
+}
+
+// A doorway is new once: again within known_mm (from its other side, or with odometry a
+// little off) it is the same one; further off it is another.
+TEST(Doorways, EachIsNewOnceAndOneWithinKnownMmIsTheSame) {
+  Doorways doorways(600.0);
+  EXPECT_TRUE(doorways.first_time_at(1000.0, 2000.0));
+  EXPECT_FALSE(doorways.first_time_at(1000.0, 2000.0));
+  EXPECT_FALSE(doorways.first_time_at(1320.0, 2000.0));  // the jamb's other side, 800 mm door
+  EXPECT_FALSE(doorways.first_time_at(1400.0, 2400.0));  // 566 mm off
+  EXPECT_TRUE(doorways.first_time_at(1000.0, 2700.0));   // 700 mm off: another
+  EXPECT_EQ(doorways.size(), 2U);
+}
+
+TEST(Doorways, APositionNotFiniteIsNeverNewAndTheOldestAreForgotten) {
+  Doorways doorways(600.0);
+  EXPECT_FALSE(doorways.first_time_at(std::numeric_limits<double>::quiet_NaN(), 0.0));
+  EXPECT_FALSE(doorways.first_time_at(0.0, std::numeric_limits<double>::infinity()));
+  EXPECT_EQ(doorways.size(), 0U);
+  for (std::size_t i = 0; i < Doorways::capacity + 1; ++i)
+    EXPECT_TRUE(doorways.first_time_at(1000.0 * static_cast<double>(i), 0.0));
+  EXPECT_EQ(doorways.size(), Doorways::capacity);
+  EXPECT_TRUE(doorways.first_time_at(0.0, 0.0));  // the first, forgotten
+  EXPECT_FALSE(doorways.first_time_at(2000.0, 0.0));
 }
 
 }  // namespace

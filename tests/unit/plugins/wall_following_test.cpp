@@ -305,8 +305,9 @@ TEST(WallFollowing, ACornerEscapeBelowTheLeavesLeastTurnsThatFar) {
 
 // The wall ends beside the robot (a door jamb): it drives on past the end, then arcs round
 // it at round_radius_mm and round_mm_s, not spinning on the spot, until the wall is back.
+// (With through_deg 0: no doorway is gone straight through.)
 TEST(WallFollowing, TheEndOfAWallIsRoundedOnAnArc) {
-  PluginRig rig("wall_following");
+  PluginRig rig("wall_following", {{"through_deg", 0.0}});
   Wheels wheels;
   for (int i = 0; i < 10; ++i)
     rig.step(wheels.frame(side_signal(700)));
@@ -332,6 +333,85 @@ TEST(WallFollowing, TheEndOfAWallIsRoundedOnAnArc) {
   }
   p = rig.step(wheels.frame(side_signal(600)));
   EXPECT_EQ(p.value().action.view(), "follow_wall");
+}
+
+// Follows a wall on the right along +x, loses it, and rounds its end until `done` says so
+// or the rounding has turned 200°; the last proposal.
+template <typename Done>
+std::optional<Proposal> round_a_walls_end(PluginRig& rig, Wheels& wheels, Done done) {
+  std::optional<Proposal> p;
+  for (int i = 0; i < 10; ++i) {
+    p = rig.step(wheels.frame(side_signal(700)));
+    wheels.drive(p);
+  }
+  const double from_deg = wheels.heading_deg();
+  for (int i = 0; i < 2000 && from_deg - wheels.heading_deg() < 200.0; ++i) {
+    p = rig.step(wheels.frame(side_signal(0)));
+    if (done(p)) break;
+    wheels.drive(p);
+  }
+  return p;
+}
+bool through(const std::optional<Proposal>& p) {
+  return p && p.value().action.view() == "through_doorway";
+}
+
+// A wall's end rounded a quarter turn with nothing in sight is a doorway (or a partition's
+// end): the first time, it goes straight on through, across what lies beyond, rather than
+// round into the wall on the other side.
+TEST(WallFollowing, ADoorwayIsGoneStraightThroughAfterAQuarterTurnRound) {
+  PluginRig rig("wall_following");
+  Wheels wheels;
+  auto p = round_a_walls_end(rig, wheels, through);
+  ASSERT_TRUE(through(p)) << "still " << p.value().action.view() << " at " << wheels.heading_deg()
+                          << "°";
+  EXPECT_NEAR(wheels.heading_deg(), -90.0, 3.0);  // a quarter turn clockwise: into the door
+  EXPECT_DOUBLE_EQ(p.value().drive.turn_rate_rad_s(), 0.0);
+  EXPECT_NEAR(p.value().drive.forward_mm_s(), 300.0, 1e-9);
+  for (int i = 0; i < 100; ++i) {  // across the room beyond, until a wall
+    wheels.drive(p);
+    p = rig.step(wheels.frame(side_signal(0)));
+    ASSERT_EQ(p.value().drive.turn_rate_rad_s(), 0.0) << "step " << i;
+  }
+  auto wall_ahead = side_signal(0);
+  wall_ahead.light_bump_centre_left_signal = wall_ahead.light_bump_centre_right_signal = 900;
+  p = rig.step(wheels.frame(wall_ahead));
+  EXPECT_EQ(p.value().action.view(), "turn_from_wall");
+}
+
+// Back at a doorway it went through (here from the same side; odometry a few centimetres
+// off), it rounds the jamb as it did before doorways were crossed: once through each is
+// enough, and crossing back and forth between the same rooms would be a loop.
+TEST(WallFollowing, ADoorwayGoneThroughBeforeIsRoundedAsAWallsEnd) {
+  PluginRig rig("wall_following");
+  Wheels wheels;
+  ASSERT_TRUE(through(round_a_walls_end(rig, wheels, through)));
+  // Back to where the wall was first lost, heading along it again, in moves odometry takes
+  // exactly: turn on the spot, straight, turn on the spot.
+  const double quarter_mm = std::numbers::pi / 4.0 * create2::wheelbase_mm;
+  wheels.left_mm -= quarter_mm;  // to face +x
+  wheels.right_mm += quarter_mm;
+  rig.step(wheels.frame(side_signal(0)));
+  ASSERT_NEAR(wheels.heading_deg(), 0.0, 3.0);
+  for (const auto& [left_mm, right_mm] :
+       {std::pair{-380.0, -380.0}, std::pair{-quarter_mm, quarter_mm}, std::pair{240.0, 240.0},
+        std::pair{quarter_mm, -quarter_mm}}) {
+    wheels.left_mm += left_mm;
+    wheels.right_mm += right_mm;
+    rig.step(wheels.frame(side_signal(0)));
+  }
+  const auto p = round_a_walls_end(rig, wheels, through);
+  EXPECT_FALSE(through(p));
+  EXPECT_EQ(p.value().action.view(), "round_corner");
+  EXPECT_LT(wheels.heading_deg(), -190.0);  // on round, past the quarter turn
+}
+
+// Off, every wall's end is rounded.
+TEST(WallFollowing, WithThroughDegZeroNoDoorwayIsGoneThrough) {
+  PluginRig rig("wall_following", {{"through_deg", 0.0}});
+  Wheels wheels;
+  const auto p = round_a_walls_end(rig, wheels, through);
+  EXPECT_EQ(p.value().action.view(), "round_corner");
 }
 
 TEST(WallFollowing, BumpsComingFastLeaveTheCornerOnceBackInControl) {
