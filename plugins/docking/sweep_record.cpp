@@ -26,6 +26,11 @@ constexpr int blind_ticks = 3;
 // 100° receivers at 35°, 60° at the ends of the plausible ranges. Farther apart, they are
 // not the two sides of one dock's bearing.
 constexpr double max_inner_edges_apart_rad = 90.0 * std::numbers::pi / 180.0;
+// An arc begun in the turn and narrower than this is a glimpse, not a receiver's field
+// swept across the emitter (60° at the narrowest plausible field, less some parallax): a
+// receiver at a beam's edge, in the beam for a few degrees of the turn. Its end is no inner
+// edge: in nursery, a 4° glimpse and the other receiver's field gave a bearing 43° off.
+constexpr double min_inner_arc_rad = 20.0 * std::numbers::pi / 180.0;
 // A slipping wheel makes the encoders count more turn, never less: the edge's return is
 // looked for between a little under one turn (edge jitter) and half a turn more (a slip of
 // a third), past which the sweep gives up waiting.
@@ -131,6 +136,7 @@ std::optional<double> SweepRecord::inner_edges_bearing() const {
   const auto& blind = runs_[static_cast<int>(Receiver::right)];
   // The first has seen one arc (from the start or not) and its end: on, then off, cleanly.
   if (seeing.whole_arcs == 0 || seeing.on || seeing.changes != 2) return std::nullopt;
+  if (!seeing.began_on && seeing.fell_at - seeing.rose_at < min_inner_arc_rad) return std::nullopt;
   // The other began blind, and began seeing after the first did.
   if (blind.began_seeing || !blind.rise_held || blind.rose_at < seeing.rose_at) return std::nullopt;
   if (std::abs(seeing.fell_at - blind.rose_at) > max_inner_edges_apart_rad) return std::nullopt;

@@ -248,5 +248,17 @@ TEST(SweepRecord, AFirstReceiverSeeingAgainBeforeTheOtherBeginsGivesNoInnerEdges
   EXPECT_NEAR(spin_until_inner_edges(left_once, right), 45 * degree, 2 * encoder_step_rad);
 }
 
+// A receiver at a beam's edge is in it for a few degrees of the turn only: that glimpse is
+// no field swept across the emitter, and its end no inner edge (in nursery a 4° glimpse and
+// the other receiver's whole field gave a bearing 43° off the dock's, into the rug). A
+// narrow arc that is a field still gives one.
+TEST(SweepRecord, AGlimpseIsNoArcAndItsEndNoInnerEdge) {
+  const auto right = [](double h) { return within(h, 110 * degree, 45 * degree); };  // from 65°
+  const auto glimpse = [](double h) { return within(h, 40 * degree, 2 * degree); };
+  EXPECT_TRUE(std::isnan(spin_until_inner_edges(glimpse, right)));
+  const auto narrow = [](double h) { return within(h, 30 * degree, 15 * degree); };  // to 45°
+  EXPECT_NEAR(spin_until_inner_edges(narrow, right), 55 * degree, 2 * encoder_step_rad);
+}
+
 }  // namespace
 }  // namespace behave::plugins
