@@ -384,7 +384,8 @@ class WallFollowing : public behave::Behaviour {
     through_decided_ = true;
     return doorways_.first_time_at(odometry_.x_mm(), odometry_.y_mm());
   }
-  // Straight on across what lies beyond, as leaving does, until the next wall.
+  // Straight on across what lies beyond until the next wall, driven as a leave is. It is no
+  // leave: the loop and island checks go on counting from where they were.
   std::optional<Proposal> go_through() {
     rounding_ = false;
     phase_ = Phase::leave;
