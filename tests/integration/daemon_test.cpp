@@ -47,11 +47,14 @@ bool is_zero_drive(const Rx& rx) {
 
 // Start, the drive mode, a Query List and the stream request go out together, so the robot
 // is in Safe by the query's reply, which it answers at once: the first drive follows the
-// reply, before the stream's first frame (a period after the stream request) could be out.
+// reply. The stream is stalled here, so no frame ever comes and only the reply can be
+// driven on, however loaded the machine (timing the drive against the first frame's slot
+// failed once in CI, with the daemon 19 ms late on a busy machine).
 TEST(Daemon, StartsTheRobotWithStartSafeAQueryAndTheStreamAndDrivesOnTheReply) {
-  DaemonRig rig(shipped_world("seed-arena"));
+  DaemonRig rig(shipped_world("seed-arena"), {"--stall-at", "0", "--stall-for", "600"});
   ASSERT_TRUE(rig.ready());
-  rig.start_daemon(rig.write_config(scripted_behaviour("drive", 100, 120)));
+  rig.start_daemon(rig.write_config(scripted_behaviour("drive", 100, 120), "behaved.toml",
+                                    "stale_after_ms = 2000\n", "", "stream_timeout_ms = 10000\n"));
   const auto next_command = [&rig] {
     return rig.wait_for([](const Rx& rx) { return rx.op >= 0; });
   };
@@ -82,9 +85,6 @@ TEST(Daemon, StartsTheRobotWithStartSafeAQueryAndTheStreamAndDrivesOnTheReply) {
   ASSERT_TRUE(next);
   EXPECT_EQ(next->op, op_drive_direct);
   EXPECT_EQ(next->mode, "safe");
-  // Simulated time, so a loaded machine cannot make it pass or fail: no stream frame exists
-  // before this, so only the reply can have been driven on.
-  EXPECT_LT(next->t, stream->t + 0.015) << "the first drive waited for the stream";
 }
 
 // In idle nothing asks for a drive mode: Start, the query and the stream only.
