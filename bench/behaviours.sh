@@ -13,8 +13,10 @@
 #   held-out homes (config/worlds/homes, written after the behaviours and never tuned on
 #     before they were measured): each with the shipped defaults, with all the worst beam
 #     and receiver ends and noise at once, and the original decision table beside;
+#   unseen homes (config/worlds/unseen, written in session 25 after every other choice):
+#     each with the shipped defaults (not in the default set: name the section);
 # Prints markdown tables. Usage: bench/behaviours.sh [TRIALS] [BUILD_DIR] [SECTIONS]
-# SECTIONS: any of docking, homes, robustness, walls (default all); JOBS threads (default 2);
+# SECTIONS: any of docking, homes, unseen, robustness, walls (default all but unseen); JOBS threads (default 2);
 # ROBUST_TRIALS for the robustness and worst-at-once rows (default TRIALS); ROBUST_WORLDS
 # the worlds of the robustness rows (default "seed-arena room"; bench/robustness_matrix.py
 # turns those rows into a table of variant by world).
@@ -88,6 +90,17 @@ for world in $homes; do
   docking_row "shipped defaults" "$world"
   N=$robust_trials docking_row "all of the worst ends at once, with noise" "$world" "${worst[@]}"
   N=$robust_trials CONFIG="$work/seed.toml" docking_row "the original table (seed)" "$world"
+done
+fi
+
+if [[ " $sections " == *" unseen "* ]]; then
+# Homes written after every choice so far (config/worlds/unseen), measured as shipped.
+echo
+echo "### Unseen homes, $trials trials per world"
+echo
+docking_header
+for world in $(cd config/worlds && ls unseen/*.toml | sed 's/\.toml$//'); do
+  docking_row "shipped defaults" "$world"
 done
 fi
 

@@ -33,10 +33,11 @@ TEST(WorldLoader, LoadsEveryShippedWorld) {
   }
 }
 
-// Every world file shipped, the held-out homes too, loads and has a dock and a start.
+// Every world file shipped, the held-out and the unseen homes too, loads and has a start.
 TEST(WorldLoader, EveryWorldFileLoads) {
   int homes = 0;
-  for (const auto& dir : {std::string("/config/worlds"), std::string("/config/worlds/homes")}) {
+  for (const auto& dir : {std::string("/config/worlds"), std::string("/config/worlds/homes"),
+                          std::string("/config/worlds/unseen")}) {
     for (const auto& entry : std::filesystem::directory_iterator(BEHAVE_SOURCE_DIR + dir)) {
       if (entry.path().extension() != ".toml") continue;
       auto world = load_world(entry.path().string());
