@@ -87,9 +87,12 @@ struct Settings {
   // partition's end. The first time at each, go straight on through and cross what lies
   // beyond (a room's middle, which a dock's beams reach into) rather than follow the wall
   // round into it; 0: always round. doorway_known_mm: one this near a doorway gone through
-  // before is that one, rounded as before.
+  // before is that one, rounded as before. passage_mm: a crossing that meets something
+  // ahead within this is into a passage (a bed or a wardrobe beside the door), not a room:
+  // turn into it on the spot towards the followed side, as the rounding would have gone.
   double through_deg = 90.0;
   double doorway_known_mm = 600.0;
+  double passage_mm = 600.0;
   PidGains side{1.2, 0.3, 0.08, 1.0, 2.0};   // kp, ki, kd on the normalised side signal
   PidGains front{2.5, 0.0, 0.15, 0.0, 2.0};  // kp, kd on the normalised front signal
   int oscillation_flips = 6;                 // oscillation_flips: this many turn reversals ...
@@ -162,6 +165,7 @@ class WallFollowing : public behave::Behaviour {
         .number("round_after_mm", s_.round_after_mm, {.min = 0, .max = 1000})
         .number("through_deg", s_.through_deg, {.min = 0, .max = round_max_deg})
         .number("doorway_known_mm", s_.doorway_known_mm, {.min = 0, .max = 10000})
+        .number("passage_mm", s_.passage_mm, {.min = 0, .max = 10000})
         .number("kp", s_.side.kp, {.min = 0, .max = 100})
         .number("ki", s_.side.ki, {.min = 0, .max = 100})
         .number("kd", s_.side.kd, {.min = 0, .max = 100})
@@ -228,6 +232,7 @@ class WallFollowing : public behave::Behaviour {
       return leave_wall(ctx, s_.corner_escape_deg);
     }
     if (phase_ == Phase::cliff_turn) return turn_along_cliff();
+    if (phase_ == Phase::passage_turn) return turn_into_passage();
     if (ctx.now < escape_until_) return turn(escape_sign_ * spot_turn_rad_s(), 0.0, escape_label_);
     if (leave_when_back_ && ctx.won_last_tick && !f.any_cliff()) {
       leave_when_back_ = false;
@@ -249,7 +254,8 @@ class WallFollowing : public behave::Behaviour {
  private:
   // follow: hold the wall. leave: drive straight until the next wall (after leaving one, or
   // giving up on a lost one). cliff_turn: turn along a cliff's edge, then leave.
-  enum class Phase { follow, leave, cliff_turn };
+  // passage_turn: turn into the passage a doorway opened onto, then seek along it.
+  enum class Phase { follow, leave, cliff_turn, passage_turn };
 
   // The filtered signals on the followed side and ahead.
   struct Sides {
@@ -299,8 +305,16 @@ class WallFollowing : public behave::Behaviour {
   std::optional<Proposal> find_wall(const Context& ctx, const Sides& v) {
     if (phase_ == Phase::leave) {
       if (!v.wall) lost_old_wall_ = true;
-      if (v.front > s_.front_seen || (v.near && lost_old_wall_)) phase_ = Phase::follow;
+      if (v.front > s_.front_seen || (v.near && lost_old_wall_)) {
+        phase_ = Phase::follow;
+        if (v.front > s_.front_seen && into_a_passage()) {
+          phase_ = Phase::passage_turn;
+          passage_heading_rad_ = crossing_heading_rad_ + toward() * std::numbers::pi / 2.0;
+          return turn_into_passage();
+        }
+      }
     }
+    if (phase_ != Phase::leave) crossing_ = false;
     if (v.wall && phase_ == Phase::follow) {
       if (no_wall_for(ctx.now) > seconds(s_.seek_after_s)) start_following(ctx.now);
       last_wall_ = ctx.now;
@@ -387,11 +401,21 @@ class WallFollowing : public behave::Behaviour {
   // Straight on across what lies beyond until the next wall, driven as a leave is. It is no
   // leave: the loop and island checks go on counting from where they were.
   std::optional<Proposal> go_through() {
+    crossing_ = true;
+    crossing_from_mm_ = odometry_.driven_mm();
+    crossing_heading_rad_ = odometry_.heading_rad();
     rounding_ = false;
     phase_ = Phase::leave;
     lost_old_wall_ = false;
     reset_controllers();
     return drive(DriveCommand::straight(s_.speed_mm_s), "through_doorway");
+  }
+
+  // A doorway's crossing stopped short by something ahead: the doorway opens onto a
+  // passage beside it, which the crossing would leave by turning away from the followed
+  // side, back out through the doorway.
+  bool into_a_passage() const {
+    return crossing_ && odometry_.driven_mm() - crossing_from_mm_ < s_.passage_mm;
   }
 
   // Turning towards a wall that never comes back (a glimpse of one at an angle) circles on
@@ -431,6 +455,21 @@ class WallFollowing : public behave::Behaviour {
         std::clamp(cliff_heading_gain * error, -s_.max_turn_rad_s, s_.max_turn_rad_s) *
         spot_turn_share;
     return turn(omega, 0.0, "turn_along_cliff");
+  }
+
+  // Square to the crossing, towards the followed side: along the passage, with the wall
+  // whose end was rounded on that side. Then straight on until a wall is near.
+  std::optional<Proposal> turn_into_passage() {
+    const double error = wrap_rad(passage_heading_rad_ - odometry_.heading_rad());
+    if (std::abs(error) < cliff_heading_done_rad) {
+      phase_ = Phase::leave;
+      lost_old_wall_ = true;
+      return drive(DriveCommand::straight(s_.speed_mm_s), "seek_wall");
+    }
+    const double omega =
+        std::clamp(cliff_heading_gain * error, -s_.max_turn_rad_s, s_.max_turn_rad_s) *
+        spot_turn_share;
+    return turn(omega, 0.0, "turn_into_passage");
   }
 
   // Since a wall was last seen, or since the first step if none has been.
@@ -571,6 +610,7 @@ class WallFollowing : public behave::Behaviour {
   void reset() {
     reset_controllers();
     rounding_ = false;
+    crossing_ = false;
     phase_ = Phase::follow;
     flip_count_ = 0;
     last_sign_ = 0;
@@ -587,6 +627,10 @@ class WallFollowing : public behave::Behaviour {
   bool rounding_ = false;          // round a wall's end, from this heading
   double round_from_rad_ = 0.0;
   bool through_decided_ = false;  // this rounding has passed through_deg
+  bool crossing_ = false;         // going through a doorway, from this distance driven
+  double crossing_from_mm_ = 0.0;
+  double crossing_heading_rad_ = 0.0;
+  double passage_heading_rad_ = 0.0;  // passage_turn's target
   TimePoint escape_until_{};
   double escape_sign_ = 1.0;  // the timed turn's sense (CCW positive)
   behave::Label escape_label_ = "escape_corner";

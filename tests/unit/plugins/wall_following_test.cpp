@@ -368,11 +368,52 @@ TEST(WallFollowing, ADoorwayIsGoneStraightThroughAfterAQuarterTurnRound) {
   EXPECT_NEAR(wheels.heading_deg(), -90.0, 3.0);  // a quarter turn clockwise: into the door
   EXPECT_DOUBLE_EQ(p.value().drive.turn_rate_rad_s(), 0.0);
   EXPECT_NEAR(p.value().drive.forward_mm_s(), 300.0, 1e-9);
-  for (int i = 0; i < 100; ++i) {  // across the room beyond, until a wall
+  for (int i = 0; i < 200; ++i) {  // 900 mm across the room beyond, until a wall
     wheels.drive(p);
     p = rig.step(wheels.frame(side_signal(0)));
     ASSERT_EQ(p.value().drive.turn_rate_rad_s(), 0.0) << "step " << i;
   }
+  auto wall_ahead = side_signal(0);
+  wall_ahead.light_bump_centre_left_signal = wall_ahead.light_bump_centre_right_signal = 900;
+  p = rig.step(wheels.frame(wall_ahead));
+  EXPECT_EQ(p.value().action.view(), "turn_from_wall");
+}
+
+// Something ahead within passage_mm (600) of the doorway (a bed beside the door) makes the
+// room beyond a passage: turning away from the followed side there would lead back out
+// through the doorway, so it turns a quarter turn the other way, along the passage, as the
+// rounding would have gone, and seeks along it.
+TEST(WallFollowing, ACrossingStoppedShortTurnsIntoThePassageTowardsTheFollowedSide) {
+  PluginRig rig("wall_following");
+  Wheels wheels;
+  auto p = round_a_walls_end(rig, wheels, through);
+  ASSERT_TRUE(through(p));
+  for (int i = 0; i < 60; ++i) {  // 270 mm beyond the doorway
+    wheels.drive(p);
+    p = rig.step(wheels.frame(side_signal(0)));
+  }
+  auto wall_ahead = side_signal(0);
+  wall_ahead.light_bump_centre_left_signal = wall_ahead.light_bump_centre_right_signal = 900;
+  p = rig.step(wheels.frame(wall_ahead));
+  EXPECT_EQ(p.value().action.view(), "turn_into_passage");
+  EXPECT_LT(p.value().drive.turn_rate_rad_s(), 0.0);  // clockwise: the right side followed
+  EXPECT_DOUBLE_EQ(p.value().drive.forward_mm_s(), 0.0);
+  for (int i = 0; i < 400 && p.value().action.view() == "turn_into_passage"; ++i) {
+    wheels.drive(p);
+    p = rig.step(wheels.frame(side_signal(0)));
+  }
+  EXPECT_NEAR(wheels.heading_deg(), -180.0, 3.0);
+  EXPECT_EQ(p.value().action.view(), "seek_wall");
+  EXPECT_DOUBLE_EQ(p.value().drive.turn_rate_rad_s(), 0.0);
+}
+
+// passage_mm 0: every crossing that meets a wall turns away from the followed side.
+TEST(WallFollowing, WithPassageMmZeroACrossingStoppedShortTurnsFromTheWall) {
+  PluginRig rig("wall_following", {{"passage_mm", 0.0}});
+  Wheels wheels;
+  auto p = round_a_walls_end(rig, wheels, through);
+  ASSERT_TRUE(through(p));
+  wheels.drive(p);
   auto wall_ahead = side_signal(0);
   wall_ahead.light_bump_centre_left_signal = wall_ahead.light_bump_centre_right_signal = 900;
   p = rig.step(wheels.frame(wall_ahead));
