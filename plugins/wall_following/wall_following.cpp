@@ -51,6 +51,8 @@ constexpr double hard_turn_share = 0.4;
 // Turning along a cliff: heading gain (rad/s per rad) and when the heading is reached.
 constexpr double cliff_heading_gain = 3.0;
 constexpr double cliff_heading_done_rad = 0.05;
+constexpr double passage_margin_deg = 15.0;  // past square, into a passage (turn_into_passage)
+constexpr double stopped_mm_s = 20.0;        // slower than this is stopped
 // A wall lost this recently is rounded (a convex corner), not searched for, for at most
 // this much turn.
 constexpr double round_within_s = 1.0;
@@ -309,7 +311,9 @@ class WallFollowing : public behave::Behaviour {
         phase_ = Phase::follow;
         if (v.front > s_.front_seen && into_a_passage()) {
           phase_ = Phase::passage_turn;
-          passage_heading_rad_ = crossing_heading_rad_ + toward() * std::numbers::pi / 2.0;
+          passage_heading_rad_ =
+              crossing_heading_rad_ + toward() * radians(90.0 + passage_margin_deg);
+          passage_at_mm_ = -std::numeric_limits<double>::infinity();  // stop first
           return turn_into_passage();
         }
       }
@@ -457,9 +461,18 @@ class WallFollowing : public behave::Behaviour {
     return turn(omega, 0.0, "turn_along_cliff");
   }
 
-  // Square to the crossing, towards the followed side: along the passage, with the wall
-  // whose end was rounded on that side. Then straight on until a wall is near.
+  // From a stop, on the spot towards the followed side: along the passage, with the wall
+  // whose end was rounded on that side. The robot's encoders count in the commanded
+  // direction, so a wheel reversed while still rolling forward counts the wrong way (a
+  // turn begun at 300 mm/s came out 15° short): stop first. Then a quarter turn and
+  // passage_margin_deg more, so what error is left errs towards the wall rounded, which the
+  // side light bump picks up, not into what stopped the crossing. Then straight on until a
+  // wall is near.
   std::optional<Proposal> turn_into_passage() {
+    const double moved_mm = std::abs(odometry_.driven_mm() - passage_at_mm_);
+    passage_at_mm_ = odometry_.driven_mm();
+    if (moved_mm > stopped_mm_s * frame_dt_s_)
+      return drive(DriveCommand::straight(0.0), "turn_into_passage");
     const double error = wrap_rad(passage_heading_rad_ - odometry_.heading_rad());
     if (std::abs(error) < cliff_heading_done_rad) {
       phase_ = Phase::leave;
@@ -631,6 +644,7 @@ class WallFollowing : public behave::Behaviour {
   double crossing_from_mm_ = 0.0;
   double crossing_heading_rad_ = 0.0;
   double passage_heading_rad_ = 0.0;  // passage_turn's target
+  double passage_at_mm_ = 0.0;
   TimePoint escape_until_{};
   double escape_sign_ = 1.0;  // the timed turn's sense (CCW positive)
   behave::Label escape_label_ = "escape_corner";

@@ -381,8 +381,9 @@ TEST(WallFollowing, ADoorwayIsGoneStraightThroughAfterAQuarterTurnRound) {
 
 // Something ahead within passage_mm (600) of the doorway (a bed beside the door) makes the
 // room beyond a passage: turning away from the followed side there would lead back out
-// through the doorway, so it turns a quarter turn the other way, along the passage, as the
-// rounding would have gone, and seeks along it.
+// through the doorway, so it stops, turns on the spot the other way, along the passage, as
+// the rounding would have gone (a quarter turn and 15° more: towards the wall rounded), and
+// seeks along it.
 TEST(WallFollowing, ACrossingStoppedShortTurnsIntoThePassageTowardsTheFollowedSide) {
   PluginRig rig("wall_following");
   Wheels wheels;
@@ -395,6 +396,11 @@ TEST(WallFollowing, ACrossingStoppedShortTurnsIntoThePassageTowardsTheFollowedSi
   auto wall_ahead = side_signal(0);
   wall_ahead.light_bump_centre_left_signal = wall_ahead.light_bump_centre_right_signal = 900;
   p = rig.step(wheels.frame(wall_ahead));
+  EXPECT_EQ(p.value().action.view(), "turn_into_passage");  // a stop first
+  EXPECT_DOUBLE_EQ(p.value().drive.left_mm_s, 0.0);
+  EXPECT_DOUBLE_EQ(p.value().drive.right_mm_s, 0.0);
+  wheels.drive(p);
+  p = rig.step(wheels.frame(side_signal(0)));
   EXPECT_EQ(p.value().action.view(), "turn_into_passage");
   EXPECT_LT(p.value().drive.turn_rate_rad_s(), 0.0);  // clockwise: the right side followed
   EXPECT_DOUBLE_EQ(p.value().drive.forward_mm_s(), 0.0);
@@ -402,7 +408,7 @@ TEST(WallFollowing, ACrossingStoppedShortTurnsIntoThePassageTowardsTheFollowedSi
     wheels.drive(p);
     p = rig.step(wheels.frame(side_signal(0)));
   }
-  EXPECT_NEAR(wheels.heading_deg(), -180.0, 3.0);
+  EXPECT_NEAR(wheels.heading_deg(), -90.0 - 105.0, 3.0);
   EXPECT_EQ(p.value().action.view(), "seek_wall");
   EXPECT_DOUBLE_EQ(p.value().drive.turn_rate_rad_s(), 0.0);
 }
