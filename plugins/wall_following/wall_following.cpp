@@ -48,9 +48,10 @@ constexpr double min_speed_share = 0.3;
 // A turn faster than this share of max_turn_rad_s counts as a hard turn, whose reversals
 // are the corner oscillation.
 constexpr double hard_turn_share = 0.4;
-// Turning along a cliff: heading gain (rad/s per rad) and when the heading is reached.
-constexpr double cliff_heading_gain = 3.0;
-constexpr double cliff_heading_done_rad = 0.05;
+// Turning on the spot to a heading (along a cliff, into a passage): gain (rad/s per rad)
+// and when the heading is reached.
+constexpr double heading_gain = 3.0;
+constexpr double heading_done_rad = 0.05;
 constexpr double passage_margin_deg = 15.0;  // past square, into a passage (turn_into_passage)
 constexpr double stopped_mm_s = 20.0;        // slower than this is stopped
 // A wall lost this recently is rounded (a convex corner), not searched for, for at most
@@ -449,16 +450,18 @@ class WallFollowing : public behave::Behaviour {
   std::optional<Proposal> turn_along_cliff() {
     const double target =
         cliff_heading_rad_ - toward() * (std::numbers::pi / 2.0 + radians(s_.cliff_clear_deg));
-    const double error = wrap_rad(target - odometry_.heading_rad());
-    if (std::abs(error) < cliff_heading_done_rad) {
-      phase_ = Phase::leave;
-      lost_old_wall_ = false;
-      return drive(DriveCommand::straight(s_.speed_mm_s), "seek_wall");
-    }
+    if (auto turning = turn_to(target, "turn_along_cliff")) return turning;
+    phase_ = Phase::leave;
+    lost_old_wall_ = false;
+    return drive(DriveCommand::straight(s_.speed_mm_s), "seek_wall");
+  }
+  // On the spot towards `target_rad`; nullopt once it is reached.
+  std::optional<Proposal> turn_to(double target_rad, behave::Label action) {
+    const double error = wrap_rad(target_rad - odometry_.heading_rad());
+    if (std::abs(error) < heading_done_rad) return std::nullopt;
     const double omega =
-        std::clamp(cliff_heading_gain * error, -s_.max_turn_rad_s, s_.max_turn_rad_s) *
-        spot_turn_share;
-    return turn(omega, 0.0, "turn_along_cliff");
+        std::clamp(heading_gain * error, -s_.max_turn_rad_s, s_.max_turn_rad_s) * spot_turn_share;
+    return turn(omega, 0.0, action);
   }
 
   // From a stop, on the spot towards the followed side: along the passage, with the wall
@@ -473,16 +476,10 @@ class WallFollowing : public behave::Behaviour {
     passage_at_mm_ = odometry_.driven_mm();
     if (moved_mm > stopped_mm_s * frame_dt_s_)
       return drive(DriveCommand::straight(0.0), "turn_into_passage");
-    const double error = wrap_rad(passage_heading_rad_ - odometry_.heading_rad());
-    if (std::abs(error) < cliff_heading_done_rad) {
-      phase_ = Phase::leave;
-      lost_old_wall_ = true;
-      return drive(DriveCommand::straight(s_.speed_mm_s), "seek_wall");
-    }
-    const double omega =
-        std::clamp(cliff_heading_gain * error, -s_.max_turn_rad_s, s_.max_turn_rad_s) *
-        spot_turn_share;
-    return turn(omega, 0.0, "turn_into_passage");
+    if (auto turning = turn_to(passage_heading_rad_, "turn_into_passage")) return turning;
+    phase_ = Phase::leave;
+    lost_old_wall_ = true;
+    return drive(DriveCommand::straight(s_.speed_mm_s), "seek_wall");
   }
 
   // Since a wall was last seen, or since the first step if none has been.
@@ -644,7 +641,7 @@ class WallFollowing : public behave::Behaviour {
   double crossing_from_mm_ = 0.0;
   double crossing_heading_rad_ = 0.0;
   double passage_heading_rad_ = 0.0;  // passage_turn's target
-  double passage_at_mm_ = 0.0;
+  double passage_at_mm_ = 0.0;        // the distance driven at the last tick of its stop
   TimePoint escape_until_{};
   double escape_sign_ = 1.0;  // the timed turn's sense (CCW positive)
   behave::Label escape_label_ = "escape_corner";
