@@ -355,6 +355,12 @@ std::optional<Proposal> round_a_walls_end(PluginRig& rig, Wheels& wheels, Done d
 bool through(const std::optional<Proposal>& p) {
   return p && p.value().action.view() == "through_doorway";
 }
+// Nothing beside, a wall close ahead: the end of a crossing.
+SensorFrame wall_ahead() {
+  auto f = side_signal(0);
+  f.light_bump_centre_left_signal = f.light_bump_centre_right_signal = 900;
+  return f;
+}
 
 // A wall's end rounded a quarter turn with nothing in sight is a doorway (or a partition's
 // end): the first time, it goes straight on through, across what lies beyond, rather than
@@ -373,9 +379,7 @@ TEST(WallFollowing, ADoorwayIsGoneStraightThroughAfterAQuarterTurnRound) {
     p = rig.step(wheels.frame(side_signal(0)));
     ASSERT_EQ(p.value().drive.turn_rate_rad_s(), 0.0) << "step " << i;
   }
-  auto wall_ahead = side_signal(0);
-  wall_ahead.light_bump_centre_left_signal = wall_ahead.light_bump_centre_right_signal = 900;
-  p = rig.step(wheels.frame(wall_ahead));
+  p = rig.step(wheels.frame(wall_ahead()));
   EXPECT_EQ(p.value().action.view(), "turn_from_wall");
 }
 
@@ -393,9 +397,7 @@ TEST(WallFollowing, ACrossingStoppedShortTurnsIntoThePassageTowardsTheFollowedSi
     wheels.drive(p);
     p = rig.step(wheels.frame(side_signal(0)));
   }
-  auto wall_ahead = side_signal(0);
-  wall_ahead.light_bump_centre_left_signal = wall_ahead.light_bump_centre_right_signal = 900;
-  p = rig.step(wheels.frame(wall_ahead));
+  p = rig.step(wheels.frame(wall_ahead()));
   EXPECT_EQ(p.value().action.view(), "turn_into_passage");  // a stop first
   EXPECT_DOUBLE_EQ(p.value().drive.left_mm_s, 0.0);
   EXPECT_DOUBLE_EQ(p.value().drive.right_mm_s, 0.0);
@@ -420,9 +422,7 @@ TEST(WallFollowing, WithPassageMmZeroACrossingStoppedShortTurnsFromTheWall) {
   auto p = round_a_walls_end(rig, wheels, through);
   ASSERT_TRUE(through(p));
   wheels.drive(p);
-  auto wall_ahead = side_signal(0);
-  wall_ahead.light_bump_centre_left_signal = wall_ahead.light_bump_centre_right_signal = 900;
-  p = rig.step(wheels.frame(wall_ahead));
+  p = rig.step(wheels.frame(wall_ahead()));
   EXPECT_EQ(p.value().action.view(), "turn_from_wall");
 }
 
